@@ -1,0 +1,119 @@
+//! Tangential force: spring with history S re-oriented with the contact frame, dashpot, and the
+//! Coulomb cap with a slip rule (S12 §2.2–2.4, Eqs. 7, 17–19; spec §4).
+
+use super::{ContactOptions, History, PairLaw, SlipRule, rotate};
+use glam::DVec3;
+
+/// Re-orients S with the contact frame (two stages of spec §4.1), then adds u_t h and stores n̂.
+///
+/// Stage 1 turns S about the mean normal n̂_m = normalize(n̂_old + n̂) by (h/2)(ω_p + ω_n)·n̂_m;
+/// stage 2 applies the rotation carrying n̂_old onto n̂. Both are skipped on a contact's first step.
+#[inline]
+pub fn advance_spring(hist: &mut History, n: DVec3, spin_sum: DVec3, u_t: DVec3, h: f64) {
+    if hist.age > 0 {
+        let mean = hist.n_old + n;
+        let len = mean.length();
+        if len > 0.0 {
+            let nm = mean / len;
+            let angle = 0.5 * h * spin_sum.dot(nm);
+            if angle != 0.0 {
+                let (sin, cos) = angle.sin_cos();
+                hist.s = rotate(hist.s, nm, cos, sin);
+            }
+        }
+        let c = hist.n_old.cross(n);
+        let sin = c.length();
+        if sin > 0.0 {
+            let cos = n.dot(hist.n_old);
+            hist.s = rotate(hist.s, c / sin, cos, sin);
+        }
+    } else {
+        hist.s = DVec3::ZERO;
+    }
+    hist.s += u_t * h;
+    hist.n_old = n;
+}
+
+/// Tangential force on p (N) after the Coulomb test; may reset or truncate `hist.s`.
+/// `ct` is the tangential dashpot (kg/s), `fn_mag` = |F_N| (N).
+#[inline]
+pub fn force(
+    law: &PairLaw,
+    opts: &ContactOptions,
+    hist: &mut History,
+    u_t: DVec3,
+    ct: f64,
+    fn_mag: f64,
+) -> DVec3 {
+    let cap = law.mu_s * fn_mag;
+    match opts.slip_rule {
+        SlipRule::Pkdgrav => {
+            let trial = law.kt * hist.s + ct * u_t;
+            if trial.length_squared() <= cap * cap {
+                return trial;
+            }
+            hist.s = DVec3::ZERO;
+            let ut = u_t.length();
+            if ut > 0.0 {
+                (cap.min(ct * ut) / ut) * u_t
+            } else {
+                DVec3::ZERO
+            }
+        }
+        SlipRule::Truncate => {
+            let spring = law.kt * hist.s;
+            let s2 = spring.length_squared();
+            if s2 <= cap * cap {
+                return spring + ct * u_t;
+            }
+            let scale = cap / s2.sqrt();
+            hist.s *= scale;
+            scale * spring
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn law(mu_s: f64) -> PairLaw {
+        PairLaw { kn: 1e7, kt: 1e7 * 2.0 / 7.0, cn_factor: 0.0, ct_factor: 0.0, mu_s, mu_r: 0.0, mu_t: 0.0 }
+    }
+
+    #[test]
+    fn zero_friction_gives_no_tangential_force() {
+        let mut h = History { s: DVec3::new(1e-6, 0.0, 0.0), n_old: DVec3::Z, age: 3 };
+        let f = force(&law(0.0), &ContactOptions::default(), &mut h, DVec3::X, 0.5, 10.0);
+        assert_eq!(f, DVec3::ZERO);
+        assert_eq!(h.s, DVec3::ZERO, "pkdgrav resets the spring on slip");
+    }
+
+    #[test]
+    fn pkdgrav_slip_caps_dashpot() {
+        let mut h = History { s: DVec3::new(1e-3, 0.0, 0.0), n_old: DVec3::Z, age: 3 };
+        // dashpot alone 0.5 N < cap 1 N: F_T = C_t |u_t| t̂
+        let f = force(&law(0.1), &ContactOptions::default(), &mut h, DVec3::X, 0.5, 10.0);
+        assert!((f - DVec3::new(0.5, 0.0, 0.0)).length() < 1e-15);
+    }
+
+    #[test]
+    fn truncate_keeps_spring_on_the_cone() {
+        let mut h = History { s: DVec3::new(1e-3, 0.0, 0.0), n_old: DVec3::Z, age: 3 };
+        let opts = ContactOptions { slip_rule: SlipRule::Truncate, ..Default::default() };
+        let l = law(0.1);
+        let f = force(&l, &opts, &mut h, DVec3::ZERO, 0.0, 10.0);
+        assert!((f.length() - 1.0).abs() < 1e-12);
+        assert!((l.kt * h.s.length() - 1.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn spring_follows_a_rigid_rotation_of_the_normal() {
+        let mut h = History { s: DVec3::new(1e-6, 0.0, 0.0), n_old: DVec3::Z, age: 1 };
+        let a = 0.01_f64;
+        let n = DVec3::new(a.sin(), 0.0, a.cos());
+        advance_spring(&mut h, n, DVec3::ZERO, DVec3::ZERO, 1e-6);
+        assert!((h.s.length() - 1e-6).abs() < 1e-18);
+        assert!(h.s.dot(n).abs() < 1e-18, "S stays tangent");
+    }
+}

@@ -1,0 +1,15 @@
+//! The native SSDEM engine (spec §1–9): particles, neighbour search, the contact law, wall
+//! primitives, rigid bodies (container and projectile), and the step pipeline.
+
+pub mod body;
+pub mod contact;
+pub mod neighbors;
+pub mod particles;
+pub mod walls;
+pub mod world;
+
+pub use body::{Body, BodyGeometry, BodyPart, Dynamics, Prescribed, ReducedMass};
+pub use contact::{ContactOptions, PairLaw, PairMaterial, RollingLever, SlipRule};
+pub use particles::Particles;
+pub use walls::Shape;
+pub use world::{Diverged, Energy, MaterialTable, World, WorldConfig};

@@ -1,0 +1,948 @@
+//! The step pipeline (spec §6.1) as explicit stages, and the `World` facade that owns them.
+//!
+//! One step of length h, KDK leapfrog (S12 Eq. 1):
+//! 1. opening kick v ← v + (h/2) a, ω ← ω + (h/2) ω̇ (bodies likewise);
+//! 2. drift r ← r + h v; prescribed bodies placed at X(t + h), dynamic bodies drifted;
+//! 3. neighbour check: rebuild if a grain moved > skin/2, or a grain plus a wall > skin;
+//! 4. predicted velocities v_pred = v + (h/2) a_n used by every dashpot (spec §2);
+//! 5. contacts: pairs in parallel (each once, history in place), gathered per particle in a fixed
+//!    order; grain–wall contacts in parallel, applied in candidate order;
+//! 6. closing kick with the new accelerations; NaN and overlap guards.
+//!
+//! Every reduction uses fixed chunks, so results are bit-identical for any number of threads.
+
+use super::body::{Body, BodyGeometry, Dynamics, ReducedMass};
+use super::contact::{self, ContactOptions, Geometry, History, Kinematics, Output, PairLaw, RollingLever};
+use super::neighbors::{CHUNK, NeighborList};
+use super::particles::Particles;
+use super::walls::Shape;
+use glam::{DQuat, DVec3};
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+
+/// Contact laws for every pair of materials, symmetric, indexed `a * n + b`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct MaterialTable {
+    /// Number of materials.
+    pub n: usize,
+    /// Laws, row-major.
+    pub laws: Vec<PairLaw>,
+}
+
+impl MaterialTable {
+    /// A table where every pair uses `law`.
+    pub fn uniform(n: usize, law: PairLaw) -> Self {
+        Self { n, laws: vec![law; n * n] }
+    }
+    /// Sets the law of the pair (a, b) and (b, a).
+    pub fn set(&mut self, a: u16, b: u16, law: PairLaw) {
+        let (a, b) = (a as usize, b as usize);
+        self.laws[a * self.n + b] = law;
+        self.laws[b * self.n + a] = law;
+    }
+    /// The law between materials `a` and `b`.
+    #[inline]
+    pub fn get(&self, a: u16, b: u16) -> &PairLaw {
+        &self.laws[a as usize * self.n + b as usize]
+    }
+}
+
+/// Run-wide numerical settings.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct WorldConfig {
+    /// Time step h (s).
+    pub h: f64,
+    /// Uniform gravitational acceleration (m/s²).
+    pub gravity: DVec3,
+    /// Verlet skin (m).
+    pub skin: f64,
+    /// Contact-model switches.
+    pub options: ContactOptions,
+    /// Re-order particles into cell order at each rebuild (faster; results stay deterministic).
+    pub sort_particles: bool,
+    /// Overlaps above this fraction of the smaller radius are counted (spec §1: 3 %).
+    pub overlap_warn: f64,
+    /// Overlap fraction at which the run stops as diverged (spec §1: 50 %).
+    pub overlap_fatal: f64,
+}
+
+impl Default for WorldConfig {
+    fn default() -> Self {
+        Self {
+            h: 1e-7,
+            gravity: DVec3::new(0.0, 0.0, -9.81),
+            skin: 0.0,
+            options: ContactOptions::default(),
+            sort_particles: true,
+            overlap_warn: 0.03,
+            overlap_fatal: 0.5,
+        }
+    }
+}
+
+/// Overlap bookkeeping over the whole run.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct OverlapStats {
+    /// Largest overlap seen, as a fraction of the smaller radius.
+    pub max_ratio: f64,
+    /// Number of contact-steps with overlap above the warning fraction.
+    pub above_warn: u64,
+}
+
+/// Wall-clock time spent in each stage (for `ejecta bench`).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct StageTimes {
+    /// Neighbour checks and rebuilds.
+    pub neighbors: Duration,
+    /// Particle–particle contacts and the force gather.
+    pub pairs: Duration,
+    /// Grain–wall and grain–projectile contacts.
+    pub walls: Duration,
+    /// Kicks, drift and predicted velocities.
+    pub integrate: Duration,
+}
+
+/// Why a run stopped early: a NaN or an overlap beyond the fatal limit.
+#[derive(Clone, Debug, PartialEq, thiserror::Error, Serialize, Deserialize)]
+#[error("diverged at step {step} (t = {time:.6e} s), particle {particle}: {reason}")]
+pub struct Diverged {
+    /// Step number at which it happened.
+    pub step: u64,
+    /// Simulated time (s).
+    pub time: f64,
+    /// Permanent id of the offending particle.
+    pub particle: u32,
+    /// What was detected.
+    pub reason: String,
+}
+
+/// Energy budget (J).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
+pub struct Energy {
+    /// Translational kinetic energy of the grains (J).
+    pub kinetic: f64,
+    /// Rotational kinetic energy of the grains (J).
+    pub rotational: f64,
+    /// Energy stored in contact springs, ½k_n x² + ½k_t|S|² (J).
+    pub spring: f64,
+    /// Gravitational potential energy −Σ m g·r (J).
+    pub gravitational: f64,
+    /// Kinetic energy of dynamic bodies (J).
+    pub bodies: f64,
+}
+
+impl Energy {
+    /// Sum of all terms (J).
+    pub fn total(&self) -> f64 {
+        self.kinetic + self.rotational + self.spring + self.gravitational + self.bodies
+    }
+}
+
+#[derive(Clone, Copy, Default)]
+struct WallOut {
+    f: DVec3,
+    tp: DVec3,
+    body_torque: DVec3,
+}
+
+#[derive(Clone, Copy)]
+struct ChunkDiag {
+    max_ratio: f64,
+    above: u64,
+    fatal: Option<(usize, f64)>,
+}
+
+impl ChunkDiag {
+    const NONE: ChunkDiag = ChunkDiag { max_ratio: 0.0, above: 0, fatal: None };
+    fn merge(self, o: ChunkDiag) -> ChunkDiag {
+        ChunkDiag {
+            max_ratio: self.max_ratio.max(o.max_ratio),
+            above: self.above + o.above,
+            fatal: match (self.fatal, o.fatal) {
+                (Some(a), Some(b)) => Some(if a.0 <= b.0 { a } else { b }),
+                (a, b) => a.or(b),
+            },
+        }
+    }
+}
+
+#[derive(Default)]
+struct Scratch {
+    vpred: Vec<DVec3>,
+    wpred: Vec<DVec3>,
+    pair_buf: Vec<(DVec3, DVec3)>,
+    wall_buf: Vec<WallOut>,
+    shapes: Vec<Shape>,
+    owners: Vec<(u16, u16)>,
+    body_vpred: Vec<DVec3>,
+    body_wpred: Vec<DVec3>,
+    body_radius: Vec<f64>,
+}
+
+/// The whole simulation state and the step pipeline.
+#[derive(Serialize, Deserialize)]
+pub struct World {
+    /// Grains.
+    pub particles: Particles,
+    /// Walls, container and projectile.
+    pub bodies: Vec<Body>,
+    /// Pair laws.
+    pub materials: MaterialTable,
+    /// Numerical settings.
+    pub cfg: WorldConfig,
+    /// Simulated time (s).
+    pub time: f64,
+    /// Steps taken.
+    pub step: u64,
+    /// Neighbour and wall-candidate lists with contact histories.
+    pub nl: NeighborList,
+    /// Overlap statistics over the run.
+    pub overlaps: OverlapStats,
+    body_ref: Vec<(DVec3, DQuat)>,
+    primed: bool,
+    #[serde(skip)]
+    scratch: Scratch,
+    #[serde(skip)]
+    pool: Option<Arc<rayon::ThreadPool>>,
+    /// Time spent per stage since creation (not saved in checkpoints).
+    #[serde(skip)]
+    pub times: StageTimes,
+}
+
+impl World {
+    /// Assembles a world. Forces are evaluated lazily before the first step.
+    pub fn new(particles: Particles, bodies: Vec<Body>, materials: MaterialTable, cfg: WorldConfig) -> Self {
+        let nl = NeighborList::new(cfg.skin, cfg.sort_particles);
+        let mut w = Self {
+            particles,
+            bodies,
+            materials,
+            cfg,
+            time: 0.0,
+            step: 0,
+            nl,
+            overlaps: OverlapStats::default(),
+            body_ref: Vec::new(),
+            primed: false,
+            scratch: Scratch::default(),
+            pool: None,
+            times: StageTimes::default(),
+        };
+        w.refresh_shapes();
+        w
+    }
+
+    /// Runs the world's parallel stages on `threads` threads (0 = rayon's global pool).
+    pub fn set_threads(&mut self, threads: usize) {
+        self.pool = if threads == 0 {
+            None
+        } else {
+            Some(Arc::new(rayon::ThreadPoolBuilder::new().num_threads(threads).build().expect("thread pool")))
+        };
+    }
+
+    /// Serialises the complete state (positions, velocities, histories, lists) for a checkpoint.
+    pub fn to_bytes(&self) -> Vec<u8> {
+        postcard::to_stdvec(self).expect("world state serialises")
+    }
+
+    /// Restores a state written by [`World::to_bytes`].
+    pub fn from_bytes(bytes: &[u8]) -> Result<World, postcard::Error> {
+        let mut w: World = postcard::from_bytes(bytes)?;
+        w.refresh_shapes();
+        Ok(w)
+    }
+
+    /// Must be called after bodies are added, removed or re-shaped by hand.
+    pub fn refresh_shapes(&mut self) {
+        self.scratch.shapes.clear();
+        self.scratch.owners.clear();
+        self.scratch.body_radius.clear();
+        for (b, body) in self.bodies.iter().enumerate() {
+            for (k, s) in body.world_shapes().into_iter().enumerate() {
+                self.scratch.shapes.push(s);
+                self.scratch.owners.push((b as u16, k as u16));
+            }
+            let r = body.bounding_radius();
+            self.scratch.body_radius.push(if r.is_finite() { r } else { 0.0 });
+        }
+    }
+
+    /// Forces a neighbour-list rebuild at the next step (after adding or deleting particles or
+    /// bodies).
+    pub fn invalidate(&mut self) {
+        self.refresh_shapes();
+        self.nl.ref_pos.clear();
+        self.nl.wall_particle.clear();
+        self.nl.wall_index.clear();
+        self.nl.wall_history.clear();
+        self.nl.row_start.clear();
+        self.primed = false;
+    }
+
+    fn in_pool<R: Send>(&mut self, f: impl FnOnce(&mut Self) -> R + Send) -> R {
+        match self.pool.clone() {
+            Some(p) => p.install(|| f(self)),
+            None => f(self),
+        }
+    }
+
+    /// Advances `n` steps, stopping at the first divergence.
+    pub fn run_steps(&mut self, n: u64) -> Result<(), Diverged> {
+        self.in_pool(|w| {
+            for _ in 0..n {
+                w.step_inner()?;
+            }
+            Ok(())
+        })
+    }
+
+    /// Advances one step.
+    pub fn step(&mut self) -> Result<(), Diverged> {
+        self.run_steps(1)
+    }
+
+    fn ensure_primed(&mut self) -> Result<(), Diverged> {
+        if !self.primed {
+            self.refresh_shapes();
+            self.rebuild();
+            let n = self.particles.len();
+            self.scratch.vpred = self.particles.vel.clone();
+            self.scratch.wpred = self.particles.omega.clone();
+            self.scratch.body_vpred = self.bodies.iter().map(|b| b.vel).collect();
+            self.scratch.body_wpred = self.bodies.iter().map(|b| b.omega()).collect();
+            debug_assert_eq!(self.scratch.vpred.len(), n);
+            self.compute_forces()?;
+            self.primed = true;
+        }
+        Ok(())
+    }
+
+    fn step_inner(&mut self) -> Result<(), Diverged> {
+        self.ensure_primed()?;
+        let h = self.cfg.h;
+        let g = self.cfg.gravity;
+        let t0 = Instant::now();
+        // 1–2. opening kick and drift
+        {
+            let p = &mut self.particles;
+            let (pos, vel, omega) = (&mut p.pos, &mut p.vel, &mut p.omega);
+            let (force, torque, mass, radius) = (&p.force, &p.torque, &p.mass, &p.radius);
+            pos.par_chunks_mut(CHUNK)
+                .zip(vel.par_chunks_mut(CHUNK))
+                .zip(omega.par_chunks_mut(CHUNK))
+                .enumerate()
+                .for_each(|(c, ((x, v), w))| {
+                    let base = c * CHUNK;
+                    for k in 0..x.len() {
+                        let i = base + k;
+                        let inv_m = 1.0 / mass[i];
+                        v[k] += 0.5 * h * (force[i] * inv_m + g);
+                        w[k] += 0.5 * h * torque[i] * (2.5 * inv_m / (radius[i] * radius[i]));
+                        x[k] += h * v[k];
+                    }
+                });
+        }
+        let t_next = self.time + h;
+        for b in &mut self.bodies {
+            match b.dynamics {
+                Dynamics::Prescribed(m) => {
+                    b.pos = b.pos0 + m.displacement(t_next);
+                    b.vel = m.velocity_at(t_next);
+                }
+                Dynamics::Reactive1D { .. } => {
+                    b.vel += 0.5 * h * b.acceleration(g);
+                    b.pos += h * b.vel;
+                }
+                Dynamics::SixDof => {
+                    b.vel += 0.5 * h * b.acceleration(g);
+                    b.ang_mom += 0.5 * h * b.torque;
+                    b.pos += h * b.vel;
+                    let w = b.omega();
+                    b.orient = (DQuat::from_scaled_axis(h * w) * b.orient).normalize();
+                }
+            }
+        }
+        self.time = t_next;
+        self.step += 1;
+        let t1 = Instant::now();
+        self.times.integrate += t1 - t0;
+
+        // 3. neighbour check
+        self.refresh_shapes_fast();
+        let dp = self.nl.max_displacement(&self.particles);
+        if !dp.is_finite() || 2.0 * dp >= self.cfg.skin || dp + self.max_body_displacement() >= self.cfg.skin {
+            if let Some(i) = self.first_non_finite() {
+                return Err(self.diverged(i, "non-finite position".into()));
+            }
+            self.rebuild();
+        }
+        let t2 = Instant::now();
+        self.times.neighbors += t2 - t1;
+
+        // 4. predicted velocities
+        {
+            let p = &self.particles;
+            let s = &mut self.scratch;
+            s.vpred.resize(p.len(), DVec3::ZERO);
+            s.wpred.resize(p.len(), DVec3::ZERO);
+            s.vpred
+                .par_chunks_mut(CHUNK)
+                .zip(s.wpred.par_chunks_mut(CHUNK))
+                .enumerate()
+                .for_each(|(c, (vp, wp))| {
+                    let base = c * CHUNK;
+                    for k in 0..vp.len() {
+                        let i = base + k;
+                        let inv_m = 1.0 / p.mass[i];
+                        vp[k] = p.vel[i] + 0.5 * h * (p.force[i] * inv_m + g);
+                        wp[k] = p.omega[i] + 0.5 * h * p.torque[i] * (2.5 * inv_m / (p.radius[i] * p.radius[i]));
+                    }
+                });
+            s.body_vpred.clear();
+            s.body_wpred.clear();
+            for b in &self.bodies {
+                match b.dynamics {
+                    Dynamics::Prescribed(_) => {
+                        s.body_vpred.push(b.vel);
+                        s.body_wpred.push(DVec3::ZERO);
+                    }
+                    _ => {
+                        s.body_vpred.push(b.vel + 0.5 * h * b.acceleration(g));
+                        s.body_wpred.push(b.omega_for(b.ang_mom + 0.5 * h * b.torque));
+                    }
+                }
+            }
+        }
+        self.times.integrate += t2.elapsed();
+
+        // 5. contacts
+        self.compute_forces()?;
+
+        // 6. closing kick
+        let t5 = Instant::now();
+        let bad = {
+            let p = &mut self.particles;
+            let (vel, omega) = (&mut p.vel, &mut p.omega);
+            let (force, torque, mass, radius) = (&p.force, &p.torque, &p.mass, &p.radius);
+            vel.par_chunks_mut(CHUNK)
+                .zip(omega.par_chunks_mut(CHUNK))
+                .enumerate()
+                .map(|(c, (v, w))| {
+                    let base = c * CHUNK;
+                    let mut bad = None;
+                    for k in 0..v.len() {
+                        let i = base + k;
+                        let inv_m = 1.0 / mass[i];
+                        v[k] += 0.5 * h * (force[i] * inv_m + g);
+                        w[k] += 0.5 * h * torque[i] * (2.5 * inv_m / (radius[i] * radius[i]));
+                        if bad.is_none() && !(v[k].is_finite() && w[k].is_finite()) {
+                            bad = Some(i);
+                        }
+                    }
+                    bad
+                })
+                .reduce(|| None, |a, b| match (a, b) {
+                    (Some(x), Some(y)) => Some(x.min(y)),
+                    (x, y) => x.or(y),
+                })
+        };
+        for b in &mut self.bodies {
+            match b.dynamics {
+                Dynamics::Prescribed(_) => {}
+                Dynamics::Reactive1D { .. } => b.vel += 0.5 * h * b.acceleration(g),
+                Dynamics::SixDof => {
+                    b.vel += 0.5 * h * b.acceleration(g);
+                    b.ang_mom += 0.5 * h * b.torque;
+                }
+            }
+        }
+        self.times.integrate += t5.elapsed();
+        if let Some(i) = bad {
+            return Err(self.diverged(i, "non-finite velocity or spin".into()));
+        }
+        Ok(())
+    }
+
+    fn diverged(&self, i: usize, reason: String) -> Diverged {
+        Diverged { step: self.step, time: self.time, particle: self.particles.id[i], reason }
+    }
+
+    fn first_non_finite(&self) -> Option<usize> {
+        self.particles.pos.iter().position(|x| !x.is_finite())
+    }
+
+    /// Update world shapes of moving bodies (prescribed or dynamic) without reallocating.
+    fn refresh_shapes_fast(&mut self) {
+        let mut w = 0;
+        for body in &self.bodies {
+            let moving = match body.dynamics {
+                Dynamics::Prescribed(m) => m.velocity != DVec3::ZERO || m.amplitude != 0.0,
+                _ => true,
+            };
+            if moving {
+                for s in body.world_shapes() {
+                    self.scratch.shapes[w] = s;
+                    w += 1;
+                }
+            } else {
+                w += body.n_parts();
+            }
+        }
+    }
+
+    fn max_body_displacement(&self) -> f64 {
+        self.bodies
+            .iter()
+            .zip(&self.body_ref)
+            .zip(&self.scratch.body_radius)
+            .map(|((b, (x0, q0)), r)| {
+                let ang = if *r > 0.0 { (b.orient * q0.inverse()).to_axis_angle().1.abs() } else { 0.0 };
+                b.pos.distance(*x0) + ang * r
+            })
+            .fold(0.0, f64::max)
+    }
+
+    fn rebuild(&mut self) {
+        let perm = self.nl.rebuild(&mut self.particles, &self.scratch.shapes);
+        let s = &mut self.scratch;
+        if self.nl.sort_particles && !s.vpred.is_empty() {
+            s.vpred = perm.iter().map(|&i| s.vpred[i as usize]).collect();
+            s.wpred = perm.iter().map(|&i| s.wpred[i as usize]).collect();
+        }
+        self.body_ref = self.bodies.iter().map(|b| (b.pos, b.orient)).collect();
+    }
+
+    /// Evaluates every contact force at the current positions and predicted velocities.
+    fn compute_forces(&mut self) -> Result<(), Diverged> {
+        let t0 = Instant::now();
+        let h = self.cfg.h;
+        let n = self.particles.len();
+        let opts = self.cfg.options;
+        let (warn, fatal) = (self.cfg.overlap_warn, self.cfg.overlap_fatal);
+        let nl = &mut self.nl;
+        let p = &mut self.particles;
+        let s = &mut self.scratch;
+        let mats = &self.materials;
+        s.pair_buf.resize(nl.partner.len(), (DVec3::ZERO, DVec3::ZERO));
+
+        // Phase A: rows in parallel. Split histories and buffers at chunk boundaries.
+        let mut hist_parts: Vec<&mut [History]> = Vec::new();
+        let mut buf_parts: Vec<&mut [(DVec3, DVec3)]> = Vec::new();
+        {
+            let mut hrest: &mut [History] = &mut nl.history;
+            let mut brest: &mut [(DVec3, DVec3)] = &mut s.pair_buf;
+            let mut start = 0usize;
+            for c in 0..n.div_ceil(CHUNK) {
+                let end = nl.row_start[((c + 1) * CHUNK).min(n)] as usize;
+                let (h1, h2) = std::mem::take(&mut hrest).split_at_mut(end - start);
+                let (b1, b2) = std::mem::take(&mut brest).split_at_mut(end - start);
+                hist_parts.push(h1);
+                buf_parts.push(b1);
+                hrest = h2;
+                brest = b2;
+                start = end;
+            }
+        }
+        let (pos, radius, mass, material) = (&p.pos, &p.radius, &p.mass, &p.material);
+        let (vpred, wpred, omega) = (&s.vpred, &s.wpred, &p.omega);
+        let (row_start, partner) = (&nl.row_start, &nl.partner);
+        let diag = p
+            .force
+            .par_chunks_mut(CHUNK)
+            .zip(p.torque.par_chunks_mut(CHUNK))
+            .zip(hist_parts.into_par_iter().zip(buf_parts.into_par_iter()))
+            .enumerate()
+            .map(|(c, ((fo, to), (hist, buf)))| {
+                let base = c * CHUNK;
+                let k0 = row_start[base] as usize;
+                let mut d = ChunkDiag::NONE;
+                for a in 0..fo.len() {
+                    let i = base + a;
+                    let mut fsum = DVec3::ZERO;
+                    let mut tsum = DVec3::ZERO;
+                    for k in row_start[i] as usize..row_start[i + 1] as usize {
+                        let j = partner[k] as usize;
+                        let hk = &mut hist[k - k0];
+                        let rho = pos[j] - pos[i];
+                        let (si, sj) = (radius[i], radius[j]);
+                        let rsum = si + sj;
+                        let d2 = rho.length_squared();
+                        if d2 >= rsum * rsum {
+                            if hk.age != 0 {
+                                hk.reset();
+                            }
+                            buf[k - k0] = (DVec3::ZERO, DVec3::ZERO);
+                            continue;
+                        }
+                        let dist = d2.sqrt();
+                        let overlap = rsum - dist;
+                        let ratio = overlap / si.min(sj);
+                        d.max_ratio = d.max_ratio.max(ratio);
+                        if ratio > warn {
+                            d.above += 1;
+                        }
+                        if ratio > fatal || dist == 0.0 {
+                            d.fatal.get_or_insert((i, ratio));
+                            buf[k - k0] = (DVec3::ZERO, DVec3::ZERO);
+                            continue;
+                        }
+                        let nrm = rho / dist;
+                        let lp = (si * si - sj * sj + d2) / (2.0 * dist);
+                        let ln = dist - lp;
+                        let (mi, mj) = (mass[i], mass[j]);
+                        let (rl_p, rl_n) = match opts.rolling_lever {
+                            RollingLever::Legacy => (lp, ln),
+                            RollingLever::ReducedRadius => {
+                                let r = si * sj / rsum;
+                                (r, r)
+                            }
+                        };
+                        let (ii, ij) = (0.4 * mi * si * si, 0.4 * mj * sj * sj);
+                        let geom = Geometry {
+                            n: nrm,
+                            overlap,
+                            lp,
+                            ln,
+                            roll_lp: rl_p,
+                            roll_ln: rl_n,
+                            rc: (si * si - lp * lp).max(0.0).sqrt(),
+                            reduced_mass: mi * mj / (mi + mj),
+                        };
+                        let (wi, wj) = (wpred[i], wpred[j]);
+                        let kin = Kinematics {
+                            u: vpred[j] - vpred[i] + ln * nrm.cross(wj) + lp * nrm.cross(wi),
+                            spin_sum: omega[i] + omega[j],
+                            v_rot: lp * wi.cross(nrm) - ln * wj.cross(nrm),
+                            roll_compliance: lp * rl_p / ii + ln * rl_n / ij,
+                            twist_rate: (wj - wi).dot(nrm),
+                            twist_compliance: 1.0 / ii + 1.0 / ij,
+                        };
+                        let law = mats.get(material[i], material[j]);
+                        let out = contact::evaluate(law, &opts, &geom, &kin, hk, h);
+                        fsum += out.f;
+                        tsum += out.tp;
+                        buf[k - k0] = (-out.f, out.tn);
+                    }
+                    fo[a] = fsum;
+                    to[a] = tsum;
+                }
+                d
+            })
+            .reduce(|| ChunkDiag::NONE, ChunkDiag::merge);
+
+        // Phase B: gather the partner side in pair order.
+        {
+            let (col_start, col_pair) = (&nl.col_start, &nl.col_pair);
+            let buf = &s.pair_buf;
+            p.force.par_chunks_mut(CHUNK).zip(p.torque.par_chunks_mut(CHUNK)).enumerate().for_each(|(c, (fo, to))| {
+                let base = c * CHUNK;
+                for a in 0..fo.len() {
+                    let j = base + a;
+                    let mut f = fo[a];
+                    let mut t = to[a];
+                    for &k in &col_pair[col_start[j] as usize..col_start[j + 1] as usize] {
+                        let (bf, bt) = buf[k as usize];
+                        f += bf;
+                        t += bt;
+                    }
+                    fo[a] = f;
+                    to[a] = t;
+                }
+            });
+        }
+        let t1 = Instant::now();
+        self.times.pairs += t1 - t0;
+
+        // Phase C: grain–wall contacts.
+        let wall_diag = self.wall_contacts();
+        self.times.walls += t1.elapsed();
+
+        let total = diag.merge(wall_diag);
+        self.overlaps.max_ratio = self.overlaps.max_ratio.max(total.max_ratio);
+        self.overlaps.above_warn += total.above;
+        if let Some((i, r)) = total.fatal {
+            return Err(self.diverged(
+                i,
+                format!("overlap {:.1} % of the smaller radius exceeds the fatal limit {:.0} %", r * 100.0, fatal * 100.0),
+            ));
+        }
+        Ok(())
+    }
+
+    fn wall_contacts(&mut self) -> ChunkDiag {
+        let h = self.cfg.h;
+        let opts = self.cfg.options;
+        let (warn, fatal) = (self.cfg.overlap_warn, self.cfg.overlap_fatal);
+        let nl = &mut self.nl;
+        let p = &mut self.particles;
+        let s = &mut self.scratch;
+        let bodies = &self.bodies;
+        let mats = &self.materials;
+        let m = nl.wall_particle.len();
+        s.wall_buf.resize(m, WallOut::default());
+        let (wpart, widx) = (&nl.wall_particle, &nl.wall_index);
+        let (pos, radius, mass, material) = (&p.pos, &p.radius, &p.mass, &p.material);
+        let (vpred, wpred, omega) = (&s.vpred, &s.wpred, &p.omega);
+        let (shapes, owners, bv, bw) = (&s.shapes, &s.owners, &s.body_vpred, &s.body_wpred);
+        let diag = nl
+            .wall_history
+            .par_chunks_mut(CHUNK)
+            .zip(s.wall_buf.par_chunks_mut(CHUNK))
+            .enumerate()
+            .map(|(c, (hist, out))| {
+                let mut d = ChunkDiag::NONE;
+                for k in 0..hist.len() {
+                    let e = c * CHUNK + k;
+                    let i = wpart[e] as usize;
+                    let w = widx[e] as usize;
+                    let (b, part) = owners[w];
+                    let body = &bodies[b as usize];
+                    let si = radius[i];
+                    let mi = mass[i];
+                    let ii = 0.4 * mi * si * si;
+                    let hk = &mut hist[k];
+                    let mu = match (body.is_dynamic(), body.reduced_mass) {
+                        (true, ReducedMass::True) => mi * body.mass / (mi + body.mass),
+                        _ => mi,
+                    };
+                    let (vb, wb) = (bv[b as usize], bw[b as usize]);
+                    let res: Option<(Geometry, Kinematics, DVec3, u16)> = match &body.geometry {
+                        BodyGeometry::Walls(parts) => {
+                            let bp = &parts[part as usize];
+                            shapes[w].closest_point(pos[i], si).map(|q| {
+                                let rel = q - pos[i];
+                                let dist = rel.length();
+                                let nrm = if dist > 0.0 { rel / dist } else { DVec3::Z };
+                                let axis_spin = if bp.spin != 0.0 {
+                                    let (o, ax) = super::body::spin_axis(&shapes[w]);
+                                    (bp.spin * ax, o)
+                                } else {
+                                    (DVec3::ZERO, DVec3::ZERO)
+                                };
+                                let wall_w = wb + axis_spin.0;
+                                let vq = vb + wb.cross(q - body.pos) + axis_spin.0.cross(q - axis_spin.1);
+                                let lp = dist;
+                                let rl = match opts.rolling_lever {
+                                    RollingLever::Legacy => lp,
+                                    RollingLever::ReducedRadius => si,
+                                };
+                                let wi = wpred[i];
+                                (
+                                    Geometry {
+                                        n: nrm,
+                                        overlap: si - dist,
+                                        lp,
+                                        ln: 0.0,
+                                        roll_lp: rl,
+                                        roll_ln: 0.0,
+                                        rc: (si * si - lp * lp).max(0.0).sqrt(),
+                                        reduced_mass: mu,
+                                    },
+                                    Kinematics {
+                                        u: vq - vpred[i] + lp * nrm.cross(wi),
+                                        spin_sum: omega[i] + wall_w,
+                                        v_rot: lp * wi.cross(nrm),
+                                        roll_compliance: lp * rl / ii,
+                                        twist_rate: (wall_w - wi).dot(nrm),
+                                        twist_compliance: 1.0 / ii,
+                                    },
+                                    q,
+                                    bp.material,
+                                )
+                            })
+                        }
+                        BodyGeometry::Sphere { radius: rb, material: mb } => {
+                            let rho = body.pos - pos[i];
+                            let d2 = rho.length_squared();
+                            let rsum = si + rb;
+                            if d2 < rsum * rsum && d2 > 0.0 {
+                                let dist = d2.sqrt();
+                                let nrm = rho / dist;
+                                let lp = (si * si - rb * rb + d2) / (2.0 * dist);
+                                let ln = dist - lp;
+                                let (rl_p, rl_n) = match opts.rolling_lever {
+                                    RollingLever::Legacy => (lp, ln),
+                                    RollingLever::ReducedRadius => {
+                                        let r = si * rb / rsum;
+                                        (r, r)
+                                    }
+                                };
+                                let ib_inv = nrm.dot(body.inv_inertia_world() * nrm);
+                                let wi = wpred[i];
+                                Some((
+                                    Geometry {
+                                        n: nrm,
+                                        overlap: rsum - dist,
+                                        lp,
+                                        ln,
+                                        roll_lp: rl_p,
+                                        roll_ln: rl_n,
+                                        rc: (si * si - lp * lp).max(0.0).sqrt(),
+                                        reduced_mass: mu,
+                                    },
+                                    Kinematics {
+                                        u: vb - vpred[i] + ln * nrm.cross(wb) + lp * nrm.cross(wi),
+                                        spin_sum: omega[i] + body.omega(),
+                                        v_rot: lp * wi.cross(nrm) - ln * wb.cross(nrm),
+                                        roll_compliance: lp * rl_p / ii + ln * rl_n * ib_inv,
+                                        twist_rate: (wb - wi).dot(nrm),
+                                        twist_compliance: 1.0 / ii + ib_inv,
+                                    },
+                                    pos[i] + lp * nrm,
+                                    *mb,
+                                ))
+                            } else {
+                                None
+                            }
+                        }
+                    };
+                    match res {
+                        None => {
+                            if hk.age != 0 {
+                                hk.reset();
+                            }
+                            out[k] = WallOut::default();
+                        }
+                        Some((geom, kin, q, mat)) => {
+                            let ratio = geom.overlap / si;
+                            d.max_ratio = d.max_ratio.max(ratio);
+                            if ratio > warn {
+                                d.above += 1;
+                            }
+                            if ratio > fatal {
+                                d.fatal.get_or_insert((i, ratio));
+                                out[k] = WallOut::default();
+                                continue;
+                            }
+                            let law = mats.get(material[i], mat);
+                            let o: Output = contact::evaluate(law, &opts, &geom, &kin, hk, h);
+                            let body_torque = match body.geometry {
+                                BodyGeometry::Walls(_) => (q - body.pos).cross(-o.f) + o.tn,
+                                BodyGeometry::Sphere { .. } => o.tn,
+                            };
+                            out[k] = WallOut { f: o.f, tp: o.tp, body_torque };
+                        }
+                    }
+                }
+                d
+            })
+            .reduce(|| ChunkDiag::NONE, ChunkDiag::merge);
+
+        for b in self.bodies.iter_mut() {
+            b.force = DVec3::ZERO;
+            b.torque = DVec3::ZERO;
+        }
+        for (e, o) in s.wall_buf.iter().enumerate() {
+            let i = nl.wall_particle[e] as usize;
+            p.force[i] += o.f;
+            p.torque[i] += o.tp;
+            let (b, _) = s.owners[nl.wall_index[e] as usize];
+            let body = &mut self.bodies[b as usize];
+            body.force -= o.f;
+            body.torque += o.body_torque;
+        }
+        diag
+    }
+
+    /// Energy budget at the current state (J). Spring energy counts contacts active last step.
+    pub fn energy(&self) -> Energy {
+        let p = &self.particles;
+        let g = self.cfg.gravity;
+        let mut e = Energy::default();
+        for i in 0..p.len() {
+            e.kinetic += 0.5 * p.mass[i] * p.vel[i].length_squared();
+            e.rotational += 0.5 * p.inertia(i) * p.omega[i].length_squared();
+            e.gravitational -= p.mass[i] * g.dot(p.pos[i]);
+        }
+        for i in 0..self.nl.row_start.len().saturating_sub(1) {
+            for k in self.nl.row(i) {
+                let j = self.nl.partner[k] as usize;
+                let x = p.radius[i] + p.radius[j] - p.pos[i].distance(p.pos[j]);
+                if x > 0.0 {
+                    let law = self.materials.get(p.material[i], p.material[j]);
+                    e.spring += contact::spring_energy(law, x, &self.nl.history[k]);
+                }
+            }
+        }
+        for (k, &i) in self.nl.wall_particle.iter().enumerate() {
+            let i = i as usize;
+            let w = self.nl.wall_index[k] as usize;
+            let (b, part) = self.scratch.owners[w];
+            let body = &self.bodies[b as usize];
+            let (x, mat) = match &body.geometry {
+                BodyGeometry::Walls(parts) => match self.scratch.shapes[w].closest_point(p.pos[i], p.radius[i]) {
+                    Some(q) => (p.radius[i] - q.distance(p.pos[i]), parts[part as usize].material),
+                    None => (0.0, 0),
+                },
+                BodyGeometry::Sphere { radius, material } => (p.radius[i] + radius - p.pos[i].distance(body.pos), *material),
+            };
+            if x > 0.0 {
+                let law = self.materials.get(p.material[i], mat);
+                e.spring += contact::spring_energy(law, x, &self.nl.wall_history[k]);
+            }
+        }
+        for b in &self.bodies {
+            e.bodies += b.kinetic_energy();
+            if b.is_dynamic() {
+                e.gravitational -= b.mass * g.dot(b.pos);
+            }
+        }
+        e
+    }
+
+    /// Translational plus rotational kinetic energy of the grains (J), summed in fixed chunks.
+    pub fn kinetic_energy(&self) -> f64 {
+        let p = &self.particles;
+        let parts: Vec<f64> = (0..p.len().div_ceil(CHUNK))
+            .into_par_iter()
+            .map(|c| {
+                (c * CHUNK..((c + 1) * CHUNK).min(p.len()))
+                    .map(|i| 0.5 * p.mass[i] * (p.vel[i].length_squared() + 0.4 * p.radius[i] * p.radius[i] * p.omega[i].length_squared()))
+                    .sum::<f64>()
+            })
+            .collect();
+        parts.iter().sum()
+    }
+
+    /// A hash of the complete particle and body state (positions, velocities, spins, forces),
+    /// in id order, for determinism checks.
+    pub fn state_hash(&self) -> String {
+        let mut hasher = crate::provenance::Hasher::new();
+        let p = &self.particles;
+        for i in p.order_by_id() {
+            hasher.update(p.id[i].to_le_bytes());
+            for v in [p.pos[i], p.vel[i], p.omega[i], p.force[i], p.torque[i]] {
+                for c in v.to_array() {
+                    hasher.update_f64(c);
+                }
+            }
+        }
+        for b in &self.bodies {
+            for v in [b.pos, b.vel, b.ang_mom, b.force] {
+                for c in v.to_array() {
+                    hasher.update_f64(c);
+                }
+            }
+        }
+        hasher.update(self.step.to_le_bytes());
+        hasher.hex()
+    }
+
+    /// Heap memory held by particles, lists and scratch buffers (bytes).
+    pub fn heap_bytes(&self) -> usize {
+        let s = &self.scratch;
+        self.particles.heap_bytes()
+            + self.nl.heap_bytes()
+            + (s.vpred.capacity() + s.wpred.capacity()) * 24
+            + s.pair_buf.capacity() * 48
+            + s.wall_buf.capacity() * std::mem::size_of::<WallOut>()
+    }
+
+    /// Ensures forces are evaluated for the current state (for inspection before the first step).
+    pub fn prime(&mut self) -> Result<(), Diverged> {
+        self.in_pool(|w| w.ensure_primed())
+    }
+}

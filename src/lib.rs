@@ -1,0 +1,16 @@
+//! # ejecta
+//!
+//! A validation harness for low-speed impacts into granular beds: a native soft-sphere DEM engine
+//! with pkdgrav's contact physics (Schwartz, Richardson & Michel 2012), the impact cases of
+//! Schwartz, Michel, Richardson & Yano (2014), and one metrics and comparison layer shared with
+//! LIGGGHTS and YADE runs of the same bed.
+//!
+//! Data flow: case file → [`case::Case`] (every constant resolved) → bed (prepared once, cached) →
+//! engine ([`engine::World`], or an external code) → one metrics layer → comparison → report.
+//!
+//! All quantities are SI (m, kg, s, N, rad) unless a name says otherwise (`_mm`, `_g`).
+
+pub mod engine;
+pub mod model;
+pub mod provenance;
+pub mod verify;
