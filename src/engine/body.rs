@@ -36,7 +36,8 @@ impl Prescribed {
         let mut d = self.velocity * t;
         if self.amplitude != 0.0 {
             let arg = self.angular_frequency * t + 2.0 * std::f64::consts::PI * self.phase;
-            d += self.amplitude * (arg.sin() - (2.0 * std::f64::consts::PI * self.phase).sin())
+            d += self.amplitude
+                * (arg.sin() - (2.0 * std::f64::consts::PI * self.phase).sin())
                 * self.direction.normalize_or_zero();
         }
         d
@@ -197,12 +198,9 @@ impl Body {
     pub fn world_shapes(&self) -> Vec<Shape> {
         match &self.geometry {
             BodyGeometry::Walls(parts) => parts.iter().map(|p| p.shape.transformed(self.orient, self.pos)).collect(),
-            BodyGeometry::Sphere { radius, .. } => vec![Shape::Shell(Shell {
-                centre: self.pos,
-                axis: DVec3::Z,
-                radius: *radius,
-                opening_angle: 0.0,
-            })],
+            BodyGeometry::Sphere { radius, .. } => {
+                vec![Shape::Shell(Shell { centre: self.pos, axis: DVec3::Z, radius: *radius, opening_angle: 0.0 })]
+            }
         }
     }
 

@@ -126,10 +126,12 @@ impl NeighborList {
         };
         let key = |(cx, cy, cz): (i64, i64, i64)| (cz * ny + cy) * nx + cx;
 
-        let mut keyed: Vec<(i64, u32)> = p.pos.par_iter().enumerate().map(|(i, x)| (key(coord(*x)), i as u32)).collect();
+        let mut keyed: Vec<(i64, u32)> =
+            p.pos.par_iter().enumerate().map(|(i, x)| (key(coord(*x)), i as u32)).collect();
         keyed.par_sort_unstable();
 
-        let perm: Vec<u32> = if self.sort_particles { keyed.iter().map(|k| k.1).collect() } else { (0..n as u32).collect() };
+        let perm: Vec<u32> =
+            if self.sort_particles { keyed.iter().map(|k| k.1).collect() } else { (0..n as u32).collect() };
         if self.sort_particles {
             p.permute(&perm);
             for (k, e) in keyed.iter_mut().enumerate() {

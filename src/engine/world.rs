@@ -388,19 +388,15 @@ impl World {
             let s = &mut self.scratch;
             s.vpred.resize(p.len(), DVec3::ZERO);
             s.wpred.resize(p.len(), DVec3::ZERO);
-            s.vpred
-                .par_chunks_mut(CHUNK)
-                .zip(s.wpred.par_chunks_mut(CHUNK))
-                .enumerate()
-                .for_each(|(c, (vp, wp))| {
-                    let base = c * CHUNK;
-                    for k in 0..vp.len() {
-                        let i = base + k;
-                        let inv_m = 1.0 / p.mass[i];
-                        vp[k] = p.vel[i] + 0.5 * h * (p.force[i] * inv_m + g);
-                        wp[k] = p.omega[i] + 0.5 * h * p.torque[i] * (2.5 * inv_m / (p.radius[i] * p.radius[i]));
-                    }
-                });
+            s.vpred.par_chunks_mut(CHUNK).zip(s.wpred.par_chunks_mut(CHUNK)).enumerate().for_each(|(c, (vp, wp))| {
+                let base = c * CHUNK;
+                for k in 0..vp.len() {
+                    let i = base + k;
+                    let inv_m = 1.0 / p.mass[i];
+                    vp[k] = p.vel[i] + 0.5 * h * (p.force[i] * inv_m + g);
+                    wp[k] = p.omega[i] + 0.5 * h * p.torque[i] * (2.5 * inv_m / (p.radius[i] * p.radius[i]));
+                }
+            });
             s.body_vpred.clear();
             s.body_wpred.clear();
             for b in &self.bodies {
@@ -444,10 +440,13 @@ impl World {
                     }
                     bad
                 })
-                .reduce(|| None, |a, b| match (a, b) {
-                    (Some(x), Some(y)) => Some(x.min(y)),
-                    (x, y) => x.or(y),
-                })
+                .reduce(
+                    || None,
+                    |a, b| match (a, b) {
+                        (Some(x), Some(y)) => Some(x.min(y)),
+                        (x, y) => x.or(y),
+                    },
+                )
         };
         for b in &mut self.bodies {
             match b.dynamics {
@@ -666,7 +665,11 @@ impl World {
         if let Some((i, r)) = total.fatal {
             return Err(self.diverged(
                 i,
-                format!("overlap {:.1} % of the smaller radius exceeds the fatal limit {:.0} %", r * 100.0, fatal * 100.0),
+                format!(
+                    "overlap {:.1} % of the smaller radius exceeds the fatal limit {:.0} %",
+                    r * 100.0,
+                    fatal * 100.0
+                ),
             ));
         }
         Ok(())
@@ -877,7 +880,9 @@ impl World {
                     Some(q) => (p.radius[i] - q.distance(p.pos[i]), parts[part as usize].material),
                     None => (0.0, 0),
                 },
-                BodyGeometry::Sphere { radius, material } => (p.radius[i] + radius - p.pos[i].distance(body.pos), *material),
+                BodyGeometry::Sphere { radius, material } => {
+                    (p.radius[i] + radius - p.pos[i].distance(body.pos), *material)
+                }
             };
             if x > 0.0 {
                 let law = self.materials.get(p.material[i], mat);
@@ -900,7 +905,11 @@ impl World {
             .into_par_iter()
             .map(|c| {
                 (c * CHUNK..((c + 1) * CHUNK).min(p.len()))
-                    .map(|i| 0.5 * p.mass[i] * (p.vel[i].length_squared() + 0.4 * p.radius[i] * p.radius[i] * p.omega[i].length_squared()))
+                    .map(|i| {
+                        0.5 * p.mass[i]
+                            * (p.vel[i].length_squared()
+                                + 0.4 * p.radius[i] * p.radius[i] * p.omega[i].length_squared())
+                    })
                     .sum::<f64>()
             })
             .collect();

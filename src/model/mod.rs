@@ -6,7 +6,5 @@
 mod damping;
 mod stiffness;
 
-pub use damping::{
-    damping_coefficient, damping_prefactor, damping_ratio, Oscillator,
-};
+pub use damping::{Oscillator, damping_coefficient, damping_prefactor, damping_ratio};
 pub use stiffness::{StiffnessInput, StiffnessReport, stiffness_utility};

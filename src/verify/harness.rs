@@ -48,7 +48,8 @@ impl Scenario {
 
     /// Adds a fixed infinite plane through `origin` with normal `normal`.
     pub fn plane(mut self, origin: DVec3, normal: DVec3) -> Self {
-        let part = BodyPart { shape: Shape::Plane(Plane { origin, normal: normal.normalize() }), material: 1, spin: 0.0 };
+        let part =
+            BodyPart { shape: Shape::Plane(Plane { origin, normal: normal.normalize() }), material: 1, spin: 0.0 };
         self.bodies.push(Body::walls("plane", vec![part], Prescribed::default()));
         self
     }

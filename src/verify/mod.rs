@@ -48,7 +48,14 @@ pub struct Row {
 
 impl Row {
     /// Builds a row and its verdict.
-    pub fn new(name: impl Into<String>, unit: &'static str, expected: f64, measured: f64, tolerance: Tolerance, source: &'static str) -> Self {
+    pub fn new(
+        name: impl Into<String>,
+        unit: &'static str,
+        expected: f64,
+        measured: f64,
+        tolerance: Tolerance,
+        source: &'static str,
+    ) -> Self {
         let err = (measured - expected).abs();
         let rel_error = if expected != 0.0 { err / expected.abs() } else { err };
         let passed = match tolerance {
@@ -77,9 +84,5 @@ pub fn registry() -> Vec<Check> {
 
 /// Runs every check whose name contains `filter` (all when `None`).
 pub fn run(filter: Option<&str>) -> Vec<Row> {
-    registry()
-        .into_iter()
-        .filter(|c| filter.is_none_or(|f| c.name.contains(f)))
-        .flat_map(|c| (c.run)())
-        .collect()
+    registry().into_iter().filter(|c| filter.is_none_or(|f| c.name.contains(f))).flat_map(|c| (c.run)()).collect()
 }

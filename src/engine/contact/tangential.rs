@@ -37,14 +37,7 @@ pub fn advance_spring(hist: &mut History, n: DVec3, spin_sum: DVec3, u_t: DVec3,
 /// Tangential force on p (N) after the Coulomb test; may reset or truncate `hist.s`.
 /// `ct` is the tangential dashpot (kg/s), `fn_mag` = |F_N| (N).
 #[inline]
-pub fn force(
-    law: &PairLaw,
-    opts: &ContactOptions,
-    hist: &mut History,
-    u_t: DVec3,
-    ct: f64,
-    fn_mag: f64,
-) -> DVec3 {
+pub fn force(law: &PairLaw, opts: &ContactOptions, hist: &mut History, u_t: DVec3, ct: f64, fn_mag: f64) -> DVec3 {
     let cap = law.mu_s * fn_mag;
     match opts.slip_rule {
         SlipRule::Pkdgrav => {
@@ -54,11 +47,7 @@ pub fn force(
             }
             hist.s = DVec3::ZERO;
             let ut = u_t.length();
-            if ut > 0.0 {
-                (cap.min(ct * ut) / ut) * u_t
-            } else {
-                DVec3::ZERO
-            }
+            if ut > 0.0 { (cap.min(ct * ut) / ut) * u_t } else { DVec3::ZERO }
         }
         SlipRule::Truncate => {
             let spring = law.kt * hist.s;

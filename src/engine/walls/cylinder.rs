@@ -109,29 +109,19 @@ impl Cylinder {
         super::check_non_negative("cylinder", "radius", self.radius)?;
         super::check_non_negative("cylinder", "length", self.length)?;
         if !(0.0..=1.0).contains(&self.taper) {
-            return Err(format!(
-                "cylinder taper must be in [0, 1], got {}",
-                self.taper
-            ));
+            return Err(format!("cylinder taper must be in [0, 1], got {}", self.taper));
         }
         Ok(())
     }
 
     /// The same cylinder with a unit axis.
     pub fn normalized(&self) -> Cylinder {
-        Cylinder {
-            axis: self.axis.normalize(),
-            ..self.clone()
-        }
+        Cylinder { axis: self.axis.normalize(), ..self.clone() }
     }
 
     /// The cylinder moved by x → `rotation` * x + `translation` (metres).
     pub fn transformed(&self, rotation: DQuat, translation: DVec3) -> Cylinder {
-        Cylinder {
-            origin: rotation * self.origin + translation,
-            axis: rotation * self.axis,
-            ..self.clone()
-        }
+        Cylinder { origin: rotation * self.origin + translation, axis: rotation * self.axis, ..self.clone() }
     }
 }
 
@@ -153,13 +143,7 @@ mod tests {
 
     /// Axis along +z through the origin, R = 1, L = 2.
     fn cyl(taper: f64) -> Cylinder {
-        Cylinder {
-            origin: DVec3::ZERO,
-            axis: DVec3::Z,
-            radius: 1.0,
-            length: 2.0,
-            taper,
-        }
+        Cylinder { origin: DVec3::ZERO, axis: DVec3::Z, radius: 1.0, length: 2.0, taper }
     }
 
     fn q(c: &Cylinder, p: DVec3) -> Option<DVec3> {
@@ -173,35 +157,20 @@ mod tests {
 
     #[test]
     fn plain_cylinder_face_from_inside_and_outside() {
-        assert_near(
-            q(&cyl(0.0), DVec3::new(0.5, 0.0, 0.3)),
-            DVec3::new(1.0, 0.0, 0.3),
-        );
-        assert_near(
-            q(&cyl(0.0), DVec3::new(0.0, -3.0, -0.4)),
-            DVec3::new(0.0, -1.0, -0.4),
-        );
+        assert_near(q(&cyl(0.0), DVec3::new(0.5, 0.0, 0.3)), DVec3::new(1.0, 0.0, 0.3));
+        assert_near(q(&cyl(0.0), DVec3::new(0.0, -3.0, -0.4)), DVec3::new(0.0, -1.0, -0.4));
     }
 
     #[test]
     fn plain_cylinder_beyond_end_gives_rim_point() {
-        assert_near(
-            q(&cyl(0.0), DVec3::new(2.0, 0.0, 3.0)),
-            DVec3::new(1.0, 0.0, 1.0),
-        );
-        assert_near(
-            q(&cyl(0.0), DVec3::new(0.0, 0.5, -1.5)),
-            DVec3::new(0.0, 1.0, -1.0),
-        );
+        assert_near(q(&cyl(0.0), DVec3::new(2.0, 0.0, 3.0)), DVec3::new(1.0, 0.0, 1.0));
+        assert_near(q(&cyl(0.0), DVec3::new(0.0, 0.5, -1.5)), DVec3::new(0.0, 1.0, -1.0));
     }
 
     #[test]
     fn cone_slant_point_is_foot_of_perpendicular() {
         // Meridian (−1, 1)–(1, 0); from (z, t) = (1, 1): c = 0.8, foot (0.6, 0.2).
-        assert_near(
-            q(&cyl(1.0), DVec3::new(1.0, 0.0, 1.0)),
-            DVec3::new(0.2, 0.0, 0.6),
-        );
+        assert_near(q(&cyl(1.0), DVec3::new(1.0, 0.0, 1.0)), DVec3::new(0.2, 0.0, 0.6));
     }
 
     #[test]
@@ -222,29 +191,16 @@ mod tests {
     fn plain_cylinder_on_axis_beyond_end_gives_rim_phantom_point() {
         // Rim at z = 1, radius 1, from (0, 0, 2): distance √2, on the −z side.
         let d = 2.0_f64.sqrt();
-        assert_near(
-            q(&cyl(0.0), DVec3::new(0.0, 0.0, 2.0)),
-            DVec3::new(0.0, 0.0, 2.0 - d),
-        );
-        assert_near(
-            q(&cyl(0.0), DVec3::new(0.0, 0.0, -2.0)),
-            DVec3::new(0.0, 0.0, -2.0 + d),
-        );
+        assert_near(q(&cyl(0.0), DVec3::new(0.0, 0.0, 2.0)), DVec3::new(0.0, 0.0, 2.0 - d));
+        assert_near(q(&cyl(0.0), DVec3::new(0.0, 0.0, -2.0)), DVec3::new(0.0, 0.0, -2.0 + d));
         assert_eq!(cyl(0.0).closest_point(DVec3::new(0.0, 0.0, 2.0), 1.4), None);
     }
 
     #[test]
     fn cone_on_axis_beyond_apex_gives_apex() {
-        assert_near(
-            q(&cyl(1.0), DVec3::new(0.0, 0.0, 1.5)),
-            DVec3::new(0.0, 0.0, 1.0),
-        );
+        assert_near(q(&cyl(1.0), DVec3::new(0.0, 0.0, 1.5)), DVec3::new(0.0, 0.0, 1.0));
         assert_eq!(cyl(1.0).closest_point(DVec3::new(0.0, 0.0, 1.5), 0.5), None);
-        assert!(
-            cyl(1.0)
-                .closest_point(DVec3::new(0.0, 0.0, 1.5), 0.5001)
-                .is_some()
-        );
+        assert!(cyl(1.0).closest_point(DVec3::new(0.0, 0.0, 1.5), 0.5001).is_some());
     }
 
     #[test]
@@ -264,10 +220,7 @@ mod tests {
     fn cone_on_axis_below_base_gives_wide_rim_phantom_point() {
         // Wide rim (−1, 1) from (−3, 0): distance √5, on the +z side.
         let d = 5.0_f64.sqrt();
-        assert_near(
-            q(&cyl(1.0), DVec3::new(0.0, 0.0, -3.0)),
-            DVec3::new(0.0, 0.0, -3.0 + d),
-        );
+        assert_near(q(&cyl(1.0), DVec3::new(0.0, 0.0, -3.0)), DVec3::new(0.0, 0.0, -3.0 + d));
     }
 
     #[test]
@@ -280,65 +233,32 @@ mod tests {
         // Spec: contact iff R_τ² + (ρ_N − L/2)² ≤ s² → distance √(0.25 + 1).
         let d = 1.25_f64.sqrt();
         let p = DVec3::new(0.0, 0.0, 2.0);
-        assert_near(
-            cyl(0.5).closest_point(p, d + 1e-9),
-            DVec3::new(0.0, 0.0, 2.0 - d),
-        );
+        assert_near(cyl(0.5).closest_point(p, d + 1e-9), DVec3::new(0.0, 0.0, 2.0 - d));
         assert_eq!(cyl(0.5).closest_point(p, d - 1e-9), None);
     }
 
     #[test]
     fn zero_length_cylinder_is_a_ring() {
-        let ring = Cylinder {
-            length: 0.0,
-            ..cyl(0.0)
-        };
-        assert_near(
-            q(&ring, DVec3::new(2.0, 0.0, 1.0)),
-            DVec3::new(1.0, 0.0, 0.0),
-        );
-        assert_near(
-            q(&ring, DVec3::new(0.3, 0.0, 0.0)),
-            DVec3::new(1.0, 0.0, 0.0),
-        );
+        let ring = Cylinder { length: 0.0, ..cyl(0.0) };
+        assert_near(q(&ring, DVec3::new(2.0, 0.0, 1.0)), DVec3::new(1.0, 0.0, 0.0));
+        assert_near(q(&ring, DVec3::new(0.3, 0.0, 0.0)), DVec3::new(1.0, 0.0, 0.0));
         let d = 2.0_f64.sqrt();
-        assert_near(
-            q(&ring, DVec3::new(0.0, 0.0, 1.0)),
-            DVec3::new(0.0, 0.0, 1.0 - d),
-        );
+        assert_near(q(&ring, DVec3::new(0.0, 0.0, 1.0)), DVec3::new(0.0, 0.0, 1.0 - d));
         assert_eq!(q(&ring, DVec3::ZERO), None);
     }
 
     #[test]
     fn zero_length_tapered_cylinder_is_an_annulus() {
-        let annulus = Cylinder {
-            length: 0.0,
-            ..cyl(0.5)
-        };
-        assert_near(
-            q(&annulus, DVec3::new(0.7, 0.0, 1.0)),
-            DVec3::new(0.7, 0.0, 0.0),
-        );
+        let annulus = Cylinder { length: 0.0, ..cyl(0.5) };
+        assert_near(q(&annulus, DVec3::new(0.7, 0.0, 1.0)), DVec3::new(0.7, 0.0, 0.0));
     }
 
     #[test]
     fn zero_radius_cylinder_is_a_segment() {
-        let seg = Cylinder {
-            radius: 0.0,
-            ..cyl(0.0)
-        };
-        assert_near(
-            q(&seg, DVec3::new(1.0, 0.0, 0.5)),
-            DVec3::new(0.0, 0.0, 0.5),
-        );
-        assert_near(
-            q(&seg, DVec3::new(1.0, 0.0, 3.0)),
-            DVec3::new(0.0, 0.0, 1.0),
-        );
-        assert_near(
-            q(&seg, DVec3::new(0.0, 0.0, -3.0)),
-            DVec3::new(0.0, 0.0, -1.0),
-        );
+        let seg = Cylinder { radius: 0.0, ..cyl(0.0) };
+        assert_near(q(&seg, DVec3::new(1.0, 0.0, 0.5)), DVec3::new(0.0, 0.0, 0.5));
+        assert_near(q(&seg, DVec3::new(1.0, 0.0, 3.0)), DVec3::new(0.0, 0.0, 1.0));
+        assert_near(q(&seg, DVec3::new(0.0, 0.0, -3.0)), DVec3::new(0.0, 0.0, -1.0));
     }
 
     #[test]
@@ -363,15 +283,8 @@ mod tests {
     }
 
     fn cyl_strategy() -> impl Strategy<Value = Cylinder> {
-        (
-            point(1.0),
-            unit(),
-            0.0..2.0f64,
-            0.0..3.0f64,
-            0.0..1.0f64,
-            0..4u8,
-        )
-            .prop_map(|(origin, axis, radius, length, taper, kind)| Cylinder {
+        (point(1.0), unit(), 0.0..2.0f64, 0.0..3.0f64, 0.0..1.0f64, 0..4u8).prop_map(
+            |(origin, axis, radius, length, taper, kind)| Cylinder {
                 origin,
                 axis,
                 radius,
@@ -382,7 +295,8 @@ mod tests {
                     1 => 1.0,
                     _ => taper,
                 },
-            })
+            },
+        )
     }
 
     fn samples(c: &Cylinder) -> Vec<DVec3> {

@@ -81,29 +81,19 @@ impl Disk {
         super::check_non_negative("disk", "radius", self.radius)?;
         super::check_non_negative("disk", "hole_radius", self.hole_radius)?;
         if self.hole_radius > self.radius {
-            return Err(format!(
-                "disk hole_radius must be <= radius ({}), got {}",
-                self.radius, self.hole_radius
-            ));
+            return Err(format!("disk hole_radius must be <= radius ({}), got {}", self.radius, self.hole_radius));
         }
         Ok(())
     }
 
     /// The same disk with a unit normal.
     pub fn normalized(&self) -> Disk {
-        Disk {
-            normal: self.normal.normalize(),
-            ..self.clone()
-        }
+        Disk { normal: self.normal.normalize(), ..self.clone() }
     }
 
     /// The disk moved by x → `rotation` * x + `translation` (metres).
     pub fn transformed(&self, rotation: DQuat, translation: DVec3) -> Disk {
-        Disk {
-            origin: rotation * self.origin + translation,
-            normal: rotation * self.normal,
-            ..self.clone()
-        }
+        Disk { origin: rotation * self.origin + translation, normal: rotation * self.normal, ..self.clone() }
     }
 }
 
@@ -121,12 +111,7 @@ mod tests {
     use proptest::prelude::*;
 
     fn annulus() -> Disk {
-        Disk {
-            origin: DVec3::new(0.0, 0.0, 1.0),
-            normal: DVec3::Z,
-            radius: 2.0,
-            hole_radius: 1.0,
-        }
+        Disk { origin: DVec3::new(0.0, 0.0, 1.0), normal: DVec3::Z, radius: 2.0, hole_radius: 1.0 }
     }
 
     fn assert_near(a: Option<DVec3>, b: DVec3) {
@@ -173,59 +158,36 @@ mod tests {
         // ρ_N = 0.5, R_in = 1: distance √1.25, Q = p − √1.25 ẑ.
         let p = DVec3::new(0.0, 0.0, 1.5);
         let d = 1.25_f64.sqrt();
-        assert_near(
-            annulus().closest_point(p, 1.2),
-            DVec3::new(0.0, 0.0, 1.5 - d),
-        );
+        assert_near(annulus().closest_point(p, 1.2), DVec3::new(0.0, 0.0, 1.5 - d));
         assert_eq!(annulus().closest_point(p, 1.1), None);
         let below = DVec3::new(0.0, 0.0, 0.5);
-        assert_near(
-            annulus().closest_point(below, 1.2),
-            DVec3::new(0.0, 0.0, 0.5 + d),
-        );
+        assert_near(annulus().closest_point(below, 1.2), DVec3::new(0.0, 0.0, 0.5 + d));
     }
 
     #[test]
     fn phantom_point_matches_spec_formula() {
         // Spec: Q = O + (ρ_N − sign(ρ_N) √(R_in² + ρ_N²)) N̂.
         let rho_n: f64 = -0.7;
-        let spec = DVec3::new(0.0, 0.0, 1.0)
-            + (rho_n - rho_n.signum() * (1.0 + rho_n * rho_n).sqrt()) * DVec3::Z;
+        let spec = DVec3::new(0.0, 0.0, 1.0) + (rho_n - rho_n.signum() * (1.0 + rho_n * rho_n).sqrt()) * DVec3::Z;
         let q = annulus().closest_point(DVec3::new(0.0, 0.0, 1.0 + rho_n), 2.0);
         assert_near(q, spec);
     }
 
     #[test]
     fn centre_of_hole_in_plane_has_no_net_contact() {
-        assert_eq!(
-            annulus().closest_point(DVec3::new(0.0, 0.0, 1.0), 5.0),
-            None
-        );
+        assert_eq!(annulus().closest_point(DVec3::new(0.0, 0.0, 1.0), 5.0), None);
     }
 
     #[test]
     fn on_axis_of_full_disk_projects_onto_centre() {
-        let disk = Disk {
-            hole_radius: 0.0,
-            ..annulus()
-        };
-        assert_near(
-            disk.closest_point(DVec3::new(0.0, 0.0, 1.5), 1.0),
-            DVec3::new(0.0, 0.0, 1.0),
-        );
+        let disk = Disk { hole_radius: 0.0, ..annulus() };
+        assert_near(disk.closest_point(DVec3::new(0.0, 0.0, 1.5), 1.0), DVec3::new(0.0, 0.0, 1.0));
     }
 
     #[test]
     fn zero_radius_disk_is_a_point() {
-        let disk = Disk {
-            radius: 0.0,
-            hole_radius: 0.0,
-            ..annulus()
-        };
-        assert_near(
-            disk.closest_point(DVec3::new(1.0, 1.0, 2.0), 2.0),
-            DVec3::new(0.0, 0.0, 1.0),
-        );
+        let disk = Disk { radius: 0.0, hole_radius: 0.0, ..annulus() };
+        assert_near(disk.closest_point(DVec3::new(1.0, 1.0, 2.0), 2.0), DVec3::new(0.0, 0.0, 1.0));
     }
 
     #[test]
@@ -243,25 +205,17 @@ mod tests {
 
     #[test]
     fn validate_rejects_hole_larger_than_disk() {
-        let disk = Disk {
-            hole_radius: 3.0,
-            ..annulus()
-        };
-        assert_eq!(
-            disk.validate(),
-            Err("disk hole_radius must be <= radius (2), got 3".to_string())
-        );
+        let disk = Disk { hole_radius: 3.0, ..annulus() };
+        assert_eq!(disk.validate(), Err("disk hole_radius must be <= radius (2), got 3".to_string()));
         assert_eq!(annulus().validate(), Ok(()));
     }
 
     fn disk_strategy() -> impl Strategy<Value = Disk> {
-        (point(1.0), unit(), 0.0..2.0f64, 0.0..1.0f64).prop_map(|(origin, normal, radius, f)| {
-            Disk {
-                origin,
-                normal,
-                radius,
-                hole_radius: f * radius,
-            }
+        (point(1.0), unit(), 0.0..2.0f64, 0.0..1.0f64).prop_map(|(origin, normal, radius, f)| Disk {
+            origin,
+            normal,
+            radius,
+            hole_radius: f * radius,
         })
     }
 

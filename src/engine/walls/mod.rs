@@ -202,14 +202,7 @@ fn closest_on_segment(q: DVec3, a: DVec3, b: DVec3) -> DVec3 {
 /// point), the axial phantom point at the same distance on the circle's side,
 /// or `None` if the circle lies in p's own plane (pulls cancel). `scale`
 /// (metres) sets the tolerance [`AXIS_REL_TOL`].
-fn axial_query(
-    p: DVec3,
-    axis: DVec3,
-    dz: f64,
-    radius: f64,
-    scale: f64,
-    reach: f64,
-) -> Option<DVec3> {
+fn axial_query(p: DVec3, axis: DVec3, dz: f64, radius: f64, scale: f64, reach: f64) -> Option<DVec3> {
     let tol = AXIS_REL_TOL * scale;
     if radius <= tol {
         return within(p, p + dz * axis, reach);
@@ -228,30 +221,18 @@ fn perpendicular(v: DVec3, axis: DVec3) -> DVec3 {
 
 /// Err unless every component of `v` is finite.
 fn check_finite(kind: &str, field: &str, v: DVec3) -> Result<(), String> {
-    if v.is_finite() {
-        Ok(())
-    } else {
-        Err(format!("{kind} {field} must be finite, got {v}"))
-    }
+    if v.is_finite() { Ok(()) } else { Err(format!("{kind} {field} must be finite, got {v}")) }
 }
 
 /// Err unless `v` is finite and non-zero.
 fn check_direction(kind: &str, field: &str, v: DVec3) -> Result<(), String> {
     check_finite(kind, field, v)?;
-    if v.length_squared() > 0.0 {
-        Ok(())
-    } else {
-        Err(format!("{kind} {field} must be non-zero, got {v}"))
-    }
+    if v.length_squared() > 0.0 { Ok(()) } else { Err(format!("{kind} {field} must be non-zero, got {v}")) }
 }
 
 /// Err unless `x` is finite and >= 0.
 fn check_non_negative(kind: &str, field: &str, x: f64) -> Result<(), String> {
-    if x.is_finite() && x >= 0.0 {
-        Ok(())
-    } else {
-        Err(format!("{kind} {field} must be finite and >= 0, got {x}"))
-    }
+    if x.is_finite() && x >= 0.0 { Ok(()) } else { Err(format!("{kind} {field} must be finite and >= 0, got {x}")) }
 }
 
 #[cfg(test)]
@@ -271,18 +252,12 @@ mod test_support {
 
     /// A unit vector, roughly uniform on the sphere.
     pub fn unit() -> impl Strategy<Value = DVec3> {
-        point(1.0)
-            .prop_filter("not too short", |v| v.length() > 0.1)
-            .prop_map(|v| v.normalize())
+        point(1.0).prop_filter("not too short", |v| v.length() > 0.1).prop_map(|v| v.normalize())
     }
 
     /// A rigid transform (unit quaternion, translation in metres).
     pub fn rigid() -> impl Strategy<Value = (DQuat, DVec3)> {
-        (
-            unit(),
-            -std::f64::consts::PI..std::f64::consts::PI,
-            point(3.0),
-        )
+        (unit(), -std::f64::consts::PI..std::f64::consts::PI, point(3.0))
             .prop_map(|(axis, angle, t)| (DQuat::from_axis_angle(axis, angle), t))
     }
 
@@ -315,22 +290,13 @@ mod test_support {
         let sphere = shape.bounding_sphere();
         for &x in samples {
             let dx = p.distance(x);
-            prop_assert!(
-                dx >= d - SLACK * scale,
-                "sample {x} at {dx} is closer to {p} than Q = {q} at {d}"
-            );
+            prop_assert!(dx >= d - SLACK * scale, "sample {x} at {dx} is closer to {p} than Q = {q} at {d}");
             best_support = best_support.max(x.dot(dir));
             if let Some((c, r)) = sphere {
-                prop_assert!(
-                    x.distance(c) <= r + SLACK * scale,
-                    "sample {x} outside bounding sphere ({c}, {r})"
-                );
+                prop_assert!(x.distance(c) <= r + SLACK * scale, "sample {x} outside bounding sphere ({c}, {r})");
             }
         }
-        prop_assert!(
-            support >= best_support - SLACK * scale,
-            "support {support} below sampled maximum {best_support}"
-        );
+        prop_assert!(support >= best_support - SLACK * scale, "support {support} below sampled maximum {best_support}");
         prop_assert!(
             support <= best_support + resolution,
             "support {support} not attained: sampled maximum {best_support}"
@@ -347,59 +313,27 @@ mod tests {
     use super::*;
 
     fn cylinder(taper: f64) -> Shape {
-        Shape::Cylinder(Cylinder {
-            origin: DVec3::ZERO,
-            axis: DVec3::Z,
-            radius: 1.0,
-            length: 2.0,
-            taper,
-        })
+        Shape::Cylinder(Cylinder { origin: DVec3::ZERO, axis: DVec3::Z, radius: 1.0, length: 2.0, taper })
     }
 
     #[test]
     fn validate_rejects_taper_above_one_with_field_and_value() {
-        assert_eq!(
-            cylinder(1.5).validate(),
-            Err("cylinder taper must be in [0, 1], got 1.5".to_string())
-        );
+        assert_eq!(cylinder(1.5).validate(), Err("cylinder taper must be in [0, 1], got 1.5".to_string()));
         assert_eq!(cylinder(1.0).validate(), Ok(()));
     }
 
     #[test]
     fn validate_rejects_zero_normal_and_nan_radius() {
-        let plane = Shape::Plane(Plane {
-            origin: DVec3::ZERO,
-            normal: DVec3::ZERO,
-        });
-        assert_eq!(
-            plane.validate(),
-            Err("plane normal must be non-zero, got [0, 0, 0]".to_string())
-        );
-        let shell = Shape::Shell(Shell {
-            centre: DVec3::ZERO,
-            axis: DVec3::Z,
-            radius: f64::NAN,
-            opening_angle: 0.0,
-        });
-        assert_eq!(
-            shell.validate(),
-            Err("shell radius must be finite and >= 0, got NaN".to_string())
-        );
+        let plane = Shape::Plane(Plane { origin: DVec3::ZERO, normal: DVec3::ZERO });
+        assert_eq!(plane.validate(), Err("plane normal must be non-zero, got [0, 0, 0]".to_string()));
+        let shell = Shape::Shell(Shell { centre: DVec3::ZERO, axis: DVec3::Z, radius: f64::NAN, opening_angle: 0.0 });
+        assert_eq!(shell.validate(), Err("shell radius must be finite and >= 0, got NaN".to_string()));
     }
 
     #[test]
     fn normalized_makes_directions_unit_and_keeps_rectangle_edges() {
-        let plane = Shape::Plane(Plane {
-            origin: DVec3::ONE,
-            normal: DVec3::new(0.0, 0.0, 5.0),
-        });
-        assert_eq!(
-            plane.normalized(),
-            Shape::Plane(Plane {
-                origin: DVec3::ONE,
-                normal: DVec3::Z
-            })
-        );
+        let plane = Shape::Plane(Plane { origin: DVec3::ONE, normal: DVec3::new(0.0, 0.0, 5.0) });
+        assert_eq!(plane.normalized(), Shape::Plane(Plane { origin: DVec3::ONE, normal: DVec3::Z }));
         let rect = Shape::Rectangle(Rectangle {
             corner: DVec3::ZERO,
             edge1: DVec3::new(2.0, 0.0, 0.0),
@@ -410,29 +344,17 @@ mod tests {
 
     #[test]
     fn reach_test_is_strict() {
-        let plane = Shape::Plane(Plane {
-            origin: DVec3::ZERO,
-            normal: DVec3::Z,
-        });
+        let plane = Shape::Plane(Plane { origin: DVec3::ZERO, normal: DVec3::Z });
         let p = DVec3::new(1.0, 2.0, 0.5);
         assert_eq!(plane.closest_point(p, 0.5), None);
-        assert_eq!(
-            plane.closest_point(p, 0.5000001),
-            Some(DVec3::new(1.0, 2.0, 0.0))
-        );
+        assert_eq!(plane.closest_point(p, 0.5000001), Some(DVec3::new(1.0, 2.0, 0.0)));
     }
 
     #[test]
     fn plane_is_unbounded_and_others_have_bounding_spheres() {
-        let plane = Shape::Plane(Plane {
-            origin: DVec3::ZERO,
-            normal: DVec3::Z,
-        });
+        let plane = Shape::Plane(Plane { origin: DVec3::ZERO, normal: DVec3::Z });
         assert_eq!(plane.bounding_sphere(), None);
         assert_eq!(plane.support(DVec3::X), f64::INFINITY);
-        assert_eq!(
-            cylinder(0.0).bounding_sphere(),
-            Some((DVec3::ZERO, 2.0_f64.sqrt()))
-        );
+        assert_eq!(cylinder(0.0).bounding_sphere(), Some((DVec3::ZERO, 2.0_f64.sqrt())));
     }
 }

@@ -49,18 +49,12 @@ impl Plane {
 
     /// The same plane with a unit normal.
     pub fn normalized(&self) -> Plane {
-        Plane {
-            origin: self.origin,
-            normal: self.normal.normalize(),
-        }
+        Plane { origin: self.origin, normal: self.normal.normalize() }
     }
 
     /// The plane moved by x → `rotation` * x + `translation` (metres).
     pub fn transformed(&self, rotation: DQuat, translation: DVec3) -> Plane {
-        Plane {
-            origin: rotation * self.origin + translation,
-            normal: rotation * self.normal,
-        }
+        Plane { origin: rotation * self.origin + translation, normal: rotation * self.normal }
     }
 }
 
@@ -77,10 +71,7 @@ mod tests {
     use proptest::prelude::*;
 
     fn xy_plane() -> Plane {
-        Plane {
-            origin: DVec3::new(0.0, 0.0, 1.0),
-            normal: DVec3::Z,
-        }
+        Plane { origin: DVec3::new(0.0, 0.0, 1.0), normal: DVec3::Z }
     }
 
     #[test]
@@ -97,19 +88,12 @@ mod tests {
 
     #[test]
     fn point_beyond_reach_gives_none() {
-        assert_eq!(
-            xy_plane().closest_point(DVec3::new(0.0, 0.0, 2.0), 0.9),
-            None
-        );
+        assert_eq!(xy_plane().closest_point(DVec3::new(0.0, 0.0, 2.0), 0.9), None);
     }
 
     #[test]
     fn tilted_plane_projection_is_hand_computed() {
-        let plane = Plane {
-            origin: DVec3::ZERO,
-            normal: DVec3::new(1.0, 1.0, 0.0),
-        }
-        .normalized();
+        let plane = Plane { origin: DVec3::ZERO, normal: DVec3::new(1.0, 1.0, 0.0) }.normalized();
         let q = plane.closest_point(DVec3::new(1.0, 1.0, 5.0), 2.0).unwrap();
         assert!(q.distance(DVec3::new(0.0, 0.0, 5.0)) < 1e-15);
     }

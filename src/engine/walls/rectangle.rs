@@ -109,11 +109,7 @@ mod tests {
 
     /// 2 m × 1 m in the plane z = 0 with a corner at the origin.
     fn rect() -> Rectangle {
-        Rectangle {
-            corner: DVec3::ZERO,
-            edge1: DVec3::new(2.0, 0.0, 0.0),
-            edge2: DVec3::new(0.0, 1.0, 0.0),
-        }
+        Rectangle { corner: DVec3::ZERO, edge1: DVec3::new(2.0, 0.0, 0.0), edge2: DVec3::new(0.0, 1.0, 0.0) }
     }
 
     fn q(p: DVec3) -> DVec3 {
@@ -157,40 +153,20 @@ mod tests {
 
     #[test]
     fn validate_rejects_oblique_and_zero_edges() {
-        let oblique = Rectangle {
-            edge2: DVec3::new(1.0, 1.0, 0.0),
-            ..rect()
-        };
-        assert!(
-            oblique
-                .validate()
-                .unwrap_err()
-                .starts_with("rectangle edge1 and edge2 must be perpendicular")
-        );
-        let zero = Rectangle {
-            edge1: DVec3::ZERO,
-            ..rect()
-        };
-        assert_eq!(
-            zero.validate(),
-            Err("rectangle edge1 must be non-zero, got [0, 0, 0]".to_string())
-        );
+        let oblique = Rectangle { edge2: DVec3::new(1.0, 1.0, 0.0), ..rect() };
+        assert!(oblique.validate().unwrap_err().starts_with("rectangle edge1 and edge2 must be perpendicular"));
+        let zero = Rectangle { edge1: DVec3::ZERO, ..rect() };
+        assert_eq!(zero.validate(), Err("rectangle edge1 must be non-zero, got [0, 0, 0]".to_string()));
         assert_eq!(rect().validate(), Ok(()));
     }
 
     fn rect_strategy() -> impl Strategy<Value = Rectangle> {
         (point(1.0), unit(), unit(), 0.01..2.0f64, 0.01..2.0f64)
-            .prop_filter("edge direction not along the normal", |(_, n, u, _, _)| {
-                n.cross(*u).length() > 0.1
-            })
+            .prop_filter("edge direction not along the normal", |(_, n, u, _, _)| n.cross(*u).length() > 0.1)
             .prop_map(|(corner, n, u, l1, l2)| {
                 let e1 = n.cross(u).normalize();
                 let e2 = n.cross(e1);
-                Rectangle {
-                    corner,
-                    edge1: l1 * e1,
-                    edge2: l2 * e2,
-                }
+                Rectangle { corner, edge1: l1 * e1, edge2: l2 * e2 }
             })
     }
 

@@ -94,29 +94,19 @@ impl Shell {
         super::check_direction("shell", "axis", self.axis)?;
         super::check_non_negative("shell", "radius", self.radius)?;
         if !(0.0..=std::f64::consts::PI).contains(&self.opening_angle) {
-            return Err(format!(
-                "shell opening_angle must be in [0, pi], got {}",
-                self.opening_angle
-            ));
+            return Err(format!("shell opening_angle must be in [0, pi], got {}", self.opening_angle));
         }
         Ok(())
     }
 
     /// The same shell with a unit axis.
     pub fn normalized(&self) -> Shell {
-        Shell {
-            axis: self.axis.normalize(),
-            ..self.clone()
-        }
+        Shell { axis: self.axis.normalize(), ..self.clone() }
     }
 
     /// The shell moved by x → `rotation` * x + `translation` (metres).
     pub fn transformed(&self, rotation: DQuat, translation: DVec3) -> Shell {
-        Shell {
-            centre: rotation * self.centre + translation,
-            axis: rotation * self.axis,
-            ..self.clone()
-        }
+        Shell { centre: rotation * self.centre + translation, axis: rotation * self.axis, ..self.clone() }
     }
 }
 
@@ -139,12 +129,7 @@ mod tests {
 
     /// Unit sphere at the origin, open towards +z with half-angle `opening`.
     fn shell(opening: f64) -> Shell {
-        Shell {
-            centre: DVec3::ZERO,
-            axis: DVec3::Z,
-            radius: 1.0,
-            opening_angle: opening,
-        }
+        Shell { centre: DVec3::ZERO, axis: DVec3::Z, radius: 1.0, opening_angle: opening }
     }
 
     fn q(s: &Shell, p: DVec3) -> Option<DVec3> {
@@ -159,14 +144,8 @@ mod tests {
     #[test]
     fn sphere_point_from_outside_and_inside_is_radial() {
         let h = shell(FRAC_PI_2);
-        assert_near(
-            q(&h, DVec3::new(0.0, 0.0, -2.0)),
-            DVec3::new(0.0, 0.0, -1.0),
-        );
-        assert_near(
-            q(&h, DVec3::new(0.3, 0.0, -0.4)),
-            DVec3::new(0.6, 0.0, -0.8),
-        );
+        assert_near(q(&h, DVec3::new(0.0, 0.0, -2.0)), DVec3::new(0.0, 0.0, -1.0));
+        assert_near(q(&h, DVec3::new(0.3, 0.0, -0.4)), DVec3::new(0.6, 0.0, -0.8));
     }
 
     #[test]
@@ -188,23 +167,14 @@ mod tests {
         // Hemisphere rim at z = 0, radius 1, from (0, 0, 0.5): √1.25, towards −z.
         let d = 1.25_f64.sqrt();
         let p = DVec3::new(0.0, 0.0, 0.5);
-        assert_near(
-            shell(FRAC_PI_2).closest_point(p, 1.2),
-            DVec3::new(0.0, 0.0, 0.5 - d),
-        );
+        assert_near(shell(FRAC_PI_2).closest_point(p, 1.2), DVec3::new(0.0, 0.0, 0.5 - d));
         assert_eq!(shell(FRAC_PI_2).closest_point(p, 1.1), None);
         // θ_open = π/3 from (0, 0, 2): rim at z = 1/2, radius √3/2 → √3.
         let d = 3.0_f64.sqrt();
-        assert_near(
-            q(&shell(FRAC_PI_3), DVec3::new(0.0, 0.0, 2.0)),
-            DVec3::new(0.0, 0.0, 2.0 - d),
-        );
+        assert_near(q(&shell(FRAC_PI_3), DVec3::new(0.0, 0.0, 2.0)), DVec3::new(0.0, 0.0, 2.0 - d));
         // From (0, 0, 0.2), below the rim: phantom towards +z.
         let d = (0.09_f64 + 0.75).sqrt();
-        assert_near(
-            q(&shell(FRAC_PI_3), DVec3::new(0.0, 0.0, 0.2)),
-            DVec3::new(0.0, 0.0, 0.2 + d),
-        );
+        assert_near(q(&shell(FRAC_PI_3), DVec3::new(0.0, 0.0, 0.2)), DVec3::new(0.0, 0.0, 0.2 + d));
     }
 
     #[test]
@@ -214,19 +184,13 @@ mod tests {
 
     #[test]
     fn on_axis_opposite_opening_gives_pole() {
-        assert_near(
-            q(&shell(FRAC_PI_3), DVec3::new(0.0, 0.0, -0.25)),
-            DVec3::new(0.0, 0.0, -1.0),
-        );
+        assert_near(q(&shell(FRAC_PI_3), DVec3::new(0.0, 0.0, -0.25)), DVec3::new(0.0, 0.0, -1.0));
     }
 
     #[test]
     fn centre_of_open_shell_gives_pole_opposite_opening() {
         let h = shell(FRAC_PI_2);
-        assert_near(
-            h.closest_point(DVec3::ZERO, 1.5),
-            DVec3::new(0.0, 0.0, -1.0),
-        );
+        assert_near(h.closest_point(DVec3::ZERO, 1.5), DVec3::new(0.0, 0.0, -1.0));
         assert_eq!(h.closest_point(DVec3::ZERO, 1.0), None);
     }
 
@@ -272,27 +236,22 @@ mod tests {
 
     #[test]
     fn validate_rejects_opening_beyond_pi() {
-        assert_eq!(
-            shell(4.0).validate(),
-            Err("shell opening_angle must be in [0, pi], got 4".to_string())
-        );
+        assert_eq!(shell(4.0).validate(), Err("shell opening_angle must be in [0, pi], got 4".to_string()));
         assert_eq!(shell(PI).validate(), Ok(()));
     }
 
     fn shell_strategy() -> impl Strategy<Value = Shell> {
-        (point(1.0), unit(), 0.0..2.0f64, 0.0..PI, 0..5u8).prop_map(
-            |(centre, axis, radius, opening, kind)| Shell {
-                centre,
-                axis,
-                radius,
-                opening_angle: match kind {
-                    0 => 0.0,
-                    1 => FRAC_PI_2,
-                    2 => PI,
-                    _ => opening,
-                },
+        (point(1.0), unit(), 0.0..2.0f64, 0.0..PI, 0..5u8).prop_map(|(centre, axis, radius, opening, kind)| Shell {
+            centre,
+            axis,
+            radius,
+            opening_angle: match kind {
+                0 => 0.0,
+                1 => FRAC_PI_2,
+                2 => PI,
+                _ => opening,
             },
-        )
+        })
     }
 
     fn samples(s: &Shell) -> Vec<DVec3> {
