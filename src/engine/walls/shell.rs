@@ -14,9 +14,9 @@
 //!   shell the pulls of the remaining surface add up to −N̂ (away from the
 //!   opening), so Q = p − R N̂ (the pole opposite the opening; the particle is
 //!   pushed out through the opening); contact iff R < reach. A closed shell
-//!   pulls equally in all directions and returns `None`. (The brief suggested
-//!   C + R N̂; that point is inside the opening when θ_open > 0 and would push
-//!   the particle away from the opening, so the opposite pole is used.)
+//!   pulls equally in all directions and returns `None`. (C + R N̂ would not
+//!   do: it lies inside the opening when θ_open > 0, and the force from it
+//!   would push the particle away from the opening.)
 
 use glam::{DQuat, DVec3};
 use serde::{Deserialize, Serialize};
