@@ -10,7 +10,13 @@
 //!
 //! All quantities are SI (m, kg, s, N, rad) unless a name says otherwise (`_mm`, `_g`).
 
+pub mod atomic;
+pub mod bed;
+pub mod case;
 pub mod engine;
+pub mod metrics;
 pub mod model;
+pub mod progress;
 pub mod provenance;
+pub mod runner;
 pub mod verify;

@@ -1,15 +1,8 @@
-use ejecta::verify;
-fn main() {
-    let rows = verify::run(std::env::args().nth(1).as_deref());
-    for r in &rows {
-        println!(
-            "{:50} {:>14.6e} {:>14.6e} {:>9.3e} {:?} {}",
-            r.name,
-            r.expected,
-            r.measured,
-            r.rel_error,
-            r.tolerance,
-            if r.passed { "ok" } else { "FAIL" }
-        );
-    }
+//! `ejecta` command-line front end: parses arguments, calls the library, prints, sets the exit
+//! code (0 success, 1 a physics gate or a run failed, 2 bad input or usage).
+
+mod cli;
+
+fn main() -> std::process::ExitCode {
+    cli::main()
 }

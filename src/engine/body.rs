@@ -12,9 +12,8 @@ use super::walls::{Shape, Shell};
 use glam::{DMat3, DQuat, DVec3};
 use serde::{Deserialize, Serialize};
 
-/// Prescribed kinematics of a wall body: X(t) = X₀ + v t + A [sin(ω t + 2π φ) − sin(2π φ)] ô, so
-/// that X(0) = X₀ is the placement given in the case
-/// (S12 Appendix; pkdgrav walls doc).
+/// Prescribed kinematics of a wall body: X(t) = X₀ + v t + A sin(ω t + 2π φ) ô, with t the
+/// simulation time (S12 Appendix; pkdgrav walls doc).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct Prescribed {

@@ -22,6 +22,13 @@ use serde::{Deserialize, Serialize};
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
+fn min_index(a: Option<usize>, b: Option<usize>) -> Option<usize> {
+    match (a, b) {
+        (Some(x), Some(y)) => Some(x.min(y)),
+        (x, y) => x.or(y),
+    }
+}
+
 /// Contact laws for every pair of materials, symmetric, indexed `a * n + b`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct MaterialTable {
@@ -314,7 +321,7 @@ impl World {
             self.scratch.body_vpred = self.bodies.iter().map(|b| b.vel).collect();
             self.scratch.body_wpred = self.bodies.iter().map(|b| b.omega()).collect();
             debug_assert_eq!(self.scratch.vpred.len(), n);
-            self.compute_forces()?;
+            self.compute_forces(false)?;
             self.primed = true;
         }
         Ok(())
@@ -325,25 +332,49 @@ impl World {
         let h = self.cfg.h;
         let g = self.cfg.gravity;
         let t0 = Instant::now();
-        // 1–2. opening kick and drift
-        {
+        // 1–2 and 4 for grains, fused: opening kick, drift, predicted velocity, displacement since
+        // the last rebuild, finiteness.
+        let (max_d2, bad) = {
             let p = &mut self.particles;
+            let s = &mut self.scratch;
+            let n = p.len();
+            s.vpred.resize(n, DVec3::ZERO);
+            s.wpred.resize(n, DVec3::ZERO);
+            let refs = (self.nl.ref_pos.len() == n).then_some(&self.nl.ref_pos);
             let (pos, vel, omega) = (&mut p.pos, &mut p.vel, &mut p.omega);
             let (force, torque, mass, radius) = (&p.force, &p.torque, &p.mass, &p.radius);
             pos.par_chunks_mut(CHUNK)
                 .zip(vel.par_chunks_mut(CHUNK))
                 .zip(omega.par_chunks_mut(CHUNK))
+                .zip(s.vpred.par_chunks_mut(CHUNK).zip(s.wpred.par_chunks_mut(CHUNK)))
                 .enumerate()
-                .for_each(|(c, ((x, v), w))| {
+                .map(|(c, (((x, v), w), (vp, wp)))| {
                     let base = c * CHUNK;
+                    let mut d2max = 0.0f64;
+                    let mut bad = None;
                     for k in 0..x.len() {
                         let i = base + k;
                         let inv_m = 1.0 / mass[i];
-                        v[k] += 0.5 * h * (force[i] * inv_m + g);
-                        w[k] += 0.5 * h * torque[i] * (2.5 * inv_m / (radius[i] * radius[i]));
+                        let dv = 0.5 * h * (force[i] * inv_m + g);
+                        let dw = 0.5 * h * torque[i] * (2.5 * inv_m / (radius[i] * radius[i]));
+                        v[k] += dv;
+                        w[k] += dw;
                         x[k] += h * v[k];
+                        vp[k] = v[k] + dv;
+                        wp[k] = w[k] + dw;
+                        if !x[k].is_finite() {
+                            bad.get_or_insert(i);
+                        }
+                        if let Some(r) = refs {
+                            d2max = d2max.max(x[k].distance_squared(r[i]));
+                        }
                     }
-                });
+                    (if refs.is_some() { d2max } else { f64::INFINITY }, bad)
+                })
+                .reduce(|| (0.0, None), |a, b| (a.0.max(b.0), min_index(a.1, b.1)))
+        };
+        if let Some(i) = bad {
+            return Err(self.diverged(i, "non-finite position".into()));
         }
         let t_next = self.time + h;
         for b in &mut self.bodies {
@@ -372,31 +403,12 @@ impl World {
 
         // 3. neighbour check
         self.refresh_shapes_fast();
-        let dp = self.nl.max_displacement(&self.particles);
-        if !dp.is_finite() || 2.0 * dp >= self.cfg.skin || dp + self.max_body_displacement() >= self.cfg.skin {
-            if let Some(i) = self.first_non_finite() {
-                return Err(self.diverged(i, "non-finite position".into()));
-            }
+        let dp = max_d2.sqrt();
+        if 2.0 * dp >= self.cfg.skin || dp + self.max_body_displacement() >= self.cfg.skin {
             self.rebuild();
         }
-        let t2 = Instant::now();
-        self.times.neighbors += t2 - t1;
-
-        // 4. predicted velocities
         {
-            let p = &self.particles;
             let s = &mut self.scratch;
-            s.vpred.resize(p.len(), DVec3::ZERO);
-            s.wpred.resize(p.len(), DVec3::ZERO);
-            s.vpred.par_chunks_mut(CHUNK).zip(s.wpred.par_chunks_mut(CHUNK)).enumerate().for_each(|(c, (vp, wp))| {
-                let base = c * CHUNK;
-                for k in 0..vp.len() {
-                    let i = base + k;
-                    let inv_m = 1.0 / p.mass[i];
-                    vp[k] = p.vel[i] + 0.5 * h * (p.force[i] * inv_m + g);
-                    wp[k] = p.omega[i] + 0.5 * h * p.torque[i] * (2.5 * inv_m / (p.radius[i] * p.radius[i]));
-                }
-            });
             s.body_vpred.clear();
             s.body_wpred.clear();
             for b in &self.bodies {
@@ -412,42 +424,10 @@ impl World {
                 }
             }
         }
-        self.times.integrate += t2.elapsed();
+        self.times.neighbors += t1.elapsed();
 
-        // 5. contacts
-        self.compute_forces()?;
-
-        // 6. closing kick
-        let t5 = Instant::now();
-        let bad = {
-            let p = &mut self.particles;
-            let (vel, omega) = (&mut p.vel, &mut p.omega);
-            let (force, torque, mass, radius) = (&p.force, &p.torque, &p.mass, &p.radius);
-            vel.par_chunks_mut(CHUNK)
-                .zip(omega.par_chunks_mut(CHUNK))
-                .enumerate()
-                .map(|(c, (v, w))| {
-                    let base = c * CHUNK;
-                    let mut bad = None;
-                    for k in 0..v.len() {
-                        let i = base + k;
-                        let inv_m = 1.0 / mass[i];
-                        v[k] += 0.5 * h * (force[i] * inv_m + g);
-                        w[k] += 0.5 * h * torque[i] * (2.5 * inv_m / (radius[i] * radius[i]));
-                        if bad.is_none() && !(v[k].is_finite() && w[k].is_finite()) {
-                            bad = Some(i);
-                        }
-                    }
-                    bad
-                })
-                .reduce(
-                    || None,
-                    |a, b| match (a, b) {
-                        (Some(x), Some(y)) => Some(x.min(y)),
-                        (x, y) => x.or(y),
-                    },
-                )
-        };
+        // 5–6. contacts, then the gather fused with the closing kick
+        self.compute_forces(true)?;
         for b in &mut self.bodies {
             match b.dynamics {
                 Dynamics::Prescribed(_) => {}
@@ -458,19 +438,11 @@ impl World {
                 }
             }
         }
-        self.times.integrate += t5.elapsed();
-        if let Some(i) = bad {
-            return Err(self.diverged(i, "non-finite velocity or spin".into()));
-        }
         Ok(())
     }
 
     fn diverged(&self, i: usize, reason: String) -> Diverged {
         Diverged { step: self.step, time: self.time, particle: self.particles.id[i], reason }
-    }
-
-    fn first_non_finite(&self) -> Option<usize> {
-        self.particles.pos.iter().position(|x| !x.is_finite())
     }
 
     /// Update world shapes of moving bodies (prescribed or dynamic) without reallocating.
@@ -514,8 +486,9 @@ impl World {
         self.body_ref = self.bodies.iter().map(|b| (b.pos, b.orient)).collect();
     }
 
-    /// Evaluates every contact force at the current positions and predicted velocities.
-    fn compute_forces(&mut self) -> Result<(), Diverged> {
+    /// Evaluates every contact force at the current positions and predicted velocities; with
+    /// `kick`, the closing half-kick of the grains is fused into the final gather.
+    fn compute_forces(&mut self, kick: bool) -> Result<(), Diverged> {
         let t0 = Instant::now();
         let h = self.cfg.h;
         let n = self.particles.len();
@@ -632,32 +605,58 @@ impl World {
             })
             .reduce(|| ChunkDiag::NONE, ChunkDiag::merge);
 
-        // Phase B: gather the partner side in pair order.
-        {
-            let (col_start, col_pair) = (&nl.col_start, &nl.col_pair);
-            let buf = &s.pair_buf;
-            p.force.par_chunks_mut(CHUNK).zip(p.torque.par_chunks_mut(CHUNK)).enumerate().for_each(|(c, (fo, to))| {
-                let base = c * CHUNK;
-                for a in 0..fo.len() {
-                    let j = base + a;
-                    let mut f = fo[a];
-                    let mut t = to[a];
-                    for &k in &col_pair[col_start[j] as usize..col_start[j + 1] as usize] {
-                        let (bf, bt) = buf[k as usize];
-                        f += bf;
-                        t += bt;
-                    }
-                    fo[a] = f;
-                    to[a] = t;
-                }
-            });
-        }
         let t1 = Instant::now();
         self.times.pairs += t1 - t0;
 
-        // Phase C: grain–wall contacts.
+        // Phase C: grain–wall contacts (added to the own-row sums in candidate order).
         let wall_diag = self.wall_contacts();
-        self.times.walls += t1.elapsed();
+        let t2 = Instant::now();
+        self.times.walls += t2 - t1;
+
+        // Phase B: gather the partner side in pair order, then the closing kick.
+        let bad = {
+            let p = &mut self.particles;
+            let nl = &self.nl;
+            let (col_start, col_pair) = (&nl.col_start, &nl.col_pair);
+            let buf = &self.scratch.pair_buf;
+            let g = self.cfg.gravity;
+            let (mass, radius) = (&p.mass, &p.radius);
+            p.force
+                .par_chunks_mut(CHUNK)
+                .zip(p.torque.par_chunks_mut(CHUNK))
+                .zip(p.vel.par_chunks_mut(CHUNK).zip(p.omega.par_chunks_mut(CHUNK)))
+                .enumerate()
+                .map(|(c, ((fo, to), (v, w)))| {
+                    let base = c * CHUNK;
+                    let mut bad = None;
+                    for a in 0..fo.len() {
+                        let j = base + a;
+                        let mut f = fo[a];
+                        let mut t = to[a];
+                        for &k in &col_pair[col_start[j] as usize..col_start[j + 1] as usize] {
+                            let (bf, bt) = buf[k as usize];
+                            f += bf;
+                            t += bt;
+                        }
+                        fo[a] = f;
+                        to[a] = t;
+                        if kick {
+                            let inv_m = 1.0 / mass[j];
+                            v[a] += 0.5 * h * (f * inv_m + g);
+                            w[a] += 0.5 * h * t * (2.5 * inv_m / (radius[j] * radius[j]));
+                            if bad.is_none() && !(v[a].is_finite() && w[a].is_finite()) {
+                                bad = Some(j);
+                            }
+                        }
+                    }
+                    bad
+                })
+                .reduce(|| None, min_index)
+        };
+        self.times.pairs += t2.elapsed();
+        if let Some(i) = bad {
+            return Err(self.diverged(i, "non-finite velocity or spin".into()));
+        }
 
         let total = diag.merge(wall_diag);
         self.overlaps.max_ratio = self.overlaps.max_ratio.max(total.max_ratio);
@@ -900,18 +899,23 @@ impl World {
 
     /// Translational plus rotational kinetic energy of the grains (J), summed in fixed chunks.
     pub fn kinetic_energy(&self) -> f64 {
+        self.chunked_sum(|p, i| {
+            0.5 * p.mass[i]
+                * (p.vel[i].length_squared() + 0.4 * p.radius[i] * p.radius[i] * p.omega[i].length_squared())
+        })
+    }
+
+    /// Translational kinetic energy of the grains (J). Spins about contact normals are undamped
+    /// when μ_t = 0 and persist in a bed at rest, so "at rest" tests use this one.
+    pub fn translational_ke(&self) -> f64 {
+        self.chunked_sum(|p, i| 0.5 * p.mass[i] * p.vel[i].length_squared())
+    }
+
+    fn chunked_sum(&self, f: impl Fn(&Particles, usize) -> f64 + Sync) -> f64 {
         let p = &self.particles;
         let parts: Vec<f64> = (0..p.len().div_ceil(CHUNK))
             .into_par_iter()
-            .map(|c| {
-                (c * CHUNK..((c + 1) * CHUNK).min(p.len()))
-                    .map(|i| {
-                        0.5 * p.mass[i]
-                            * (p.vel[i].length_squared()
-                                + 0.4 * p.radius[i] * p.radius[i] * p.omega[i].length_squared())
-                    })
-                    .sum::<f64>()
-            })
+            .map(|c| (c * CHUNK..((c + 1) * CHUNK).min(p.len())).map(|i| f(p, i)).sum::<f64>())
             .collect();
         parts.iter().sum()
     }

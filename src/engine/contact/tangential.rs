@@ -17,7 +17,7 @@ pub fn advance_spring(hist: &mut History, n: DVec3, spin_sum: DVec3, u_t: DVec3,
             let nm = mean / len;
             let angle = 0.5 * h * spin_sum.dot(nm);
             if angle != 0.0 {
-                let (sin, cos) = angle.sin_cos();
+                let (sin, cos) = small_sin_cos(angle);
                 hist.s = rotate(hist.s, nm, cos, sin);
             }
         }
@@ -32,6 +32,18 @@ pub fn advance_spring(hist: &mut History, n: DVec3, spin_sum: DVec3, u_t: DVec3,
     }
     hist.s += u_t * h;
     hist.n_old = n;
+}
+
+/// sin and cos of `a` (rad); a Taylor series for |a| < 1e-3 (error below 1e-17, which is what
+/// per-step contact rotations almost always are), libm otherwise.
+#[inline]
+fn small_sin_cos(a: f64) -> (f64, f64) {
+    if a.abs() < 1e-3 {
+        let a2 = a * a;
+        (a * (1.0 - a2 / 6.0 * (1.0 - a2 / 20.0)), 1.0 - a2 / 2.0 * (1.0 - a2 / 12.0))
+    } else {
+        a.sin_cos()
+    }
 }
 
 /// Tangential force on p (N) after the Coulomb test; may reset or truncate `hist.s`.
@@ -94,6 +106,15 @@ mod tests {
         let f = force(&l, &opts, &mut h, DVec3::ZERO, 0.0, 10.0);
         assert!((f.length() - 1.0).abs() < 1e-12);
         assert!((l.kt * h.s.length() - 1.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn small_angle_series_matches_libm() {
+        for a in [1e-9, 1e-6, 3e-4, 9.99e-4, -7e-4] {
+            let (s, c) = small_sin_cos(a);
+            assert!((s - a.sin()).abs() <= 1e-18 + 1e-16 * a.abs(), "{a}");
+            assert!((c - a.cos()).abs() <= 2e-16, "{a}");
+        }
     }
 
     #[test]

@@ -1,0 +1,168 @@
+//! Suites: a base case and axes of values for dotted keys, expanded as a Cartesian product, plus
+//! explicit extra cases. Used for the paper's 70-run matrix, Table 2, the impact scatter and the
+//! microgravity run.
+//!
+//! ```toml
+//! version = 1
+//! name = "paper-matrix"
+//! base = "base-5mm.toml"          # a case file, relative to the suite file
+//! [[axis]]
+//! key = "material.preset"
+//! values = ["PS1", "PS2", "PS3", "PS4", "PS5"]
+//! [[axis]]
+//! key = "projectile.preset"
+//! values = ["sphere15", "cone90"]
+//! [[case]]                        # extra single cases: overrides of the base
+//! name = "microgravity"
+//! set = { gravity = 9.81e-6, "run.max_time" = 15.0 }
+//! ```
+
+use super::{Case, CaseError};
+use serde::Deserialize;
+use std::path::{Path, PathBuf};
+
+/// A suite file.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SuiteFile {
+    /// Must be 1.
+    pub version: u32,
+    /// Suite name.
+    pub name: String,
+    /// Free text.
+    #[serde(default)]
+    pub description: String,
+    /// Base case file, relative to the suite file.
+    pub base: PathBuf,
+    /// Axes of the product.
+    #[serde(default)]
+    pub axis: Vec<Axis>,
+    /// Extra cases.
+    #[serde(default)]
+    pub case: Vec<Extra>,
+    /// Expand the product (default true); false keeps only the extra cases.
+    #[serde(default = "yes")]
+    pub product: bool,
+}
+
+fn yes() -> bool {
+    true
+}
+
+/// One axis: a dotted key and its values.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Axis {
+    /// Dotted key into the case file, e.g. `material.preset`.
+    pub key: String,
+    /// Values taken by the key.
+    pub values: Vec<toml::Value>,
+    /// Short labels for case names (default: the values).
+    #[serde(default)]
+    pub labels: Vec<String>,
+}
+
+/// One explicit case of the suite.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Extra {
+    /// Case name.
+    pub name: String,
+    /// Dotted keys and their values.
+    #[serde(default)]
+    pub set: toml::Table,
+}
+
+/// A suite expanded into resolved cases.
+#[derive(Clone, Debug)]
+pub struct Suite {
+    /// Suite name.
+    pub name: String,
+    /// Description.
+    pub description: String,
+    /// Cases in expansion order.
+    pub cases: Vec<Case>,
+}
+
+fn set_dotted(root: &mut toml::Table, key: &str, value: toml::Value) -> Result<(), String> {
+    let mut parts: Vec<&str> = key.split('.').collect();
+    let last = parts.pop().ok_or_else(|| "empty key".to_string())?;
+    let mut t = root;
+    for p in parts {
+        let entry = t.entry(p.to_string()).or_insert_with(|| toml::Value::Table(toml::Table::new()));
+        t = entry.as_table_mut().ok_or_else(|| format!("key {key}: {p} is not a table"))?;
+    }
+    t.insert(last.to_string(), value);
+    Ok(())
+}
+
+fn label(v: &toml::Value) -> String {
+    match v {
+        toml::Value::String(s) => s.clone(),
+        other => other.to_string(),
+    }
+}
+
+impl Suite {
+    /// Reads and expands a suite file.
+    pub fn from_file(path: &Path) -> Result<Suite, CaseError> {
+        let text = std::fs::read_to_string(path).map_err(|e| CaseError::Io { path: path.to_path_buf(), source: e })?;
+        let sf: SuiteFile = toml::from_str(&text)
+            .map_err(|e| CaseError::Parse { path: path.to_path_buf(), message: super::one_line(&e.to_string()) })?;
+        let invalid = |m: String| CaseError::Invalid { path: path.to_path_buf(), message: m };
+        if sf.version != 1 {
+            return Err(invalid(format!("version must be 1, got {}", sf.version)));
+        }
+        let base_path = path.parent().unwrap_or(Path::new(".")).join(&sf.base);
+        let base_text =
+            std::fs::read_to_string(&base_path).map_err(|e| CaseError::Io { path: base_path.clone(), source: e })?;
+        let base: toml::Table = toml::from_str(&base_text)
+            .map_err(|e| CaseError::Parse { path: base_path.clone(), message: super::one_line(&e.to_string()) })?;
+
+        let mut tables: Vec<(String, toml::Table)> = Vec::new();
+        if sf.product && !sf.axis.is_empty() {
+            let mut combos: Vec<(Vec<String>, toml::Table)> = vec![(vec![], base.clone())];
+            for ax in &sf.axis {
+                if !ax.labels.is_empty() && ax.labels.len() != ax.values.len() {
+                    return Err(invalid(format!(
+                        "axis {}: {} labels for {} values",
+                        ax.key,
+                        ax.labels.len(),
+                        ax.values.len()
+                    )));
+                }
+                let mut next = Vec::new();
+                for (names, t) in &combos {
+                    for (k, v) in ax.values.iter().enumerate() {
+                        let mut t2 = t.clone();
+                        set_dotted(&mut t2, &ax.key, v.clone()).map_err(invalid)?;
+                        let mut n2 = names.clone();
+                        n2.push(ax.labels.get(k).cloned().unwrap_or_else(|| label(v)));
+                        next.push((n2, t2));
+                    }
+                }
+                combos = next;
+            }
+            for (names, t) in combos {
+                tables.push((format!("{}-{}", sf.name, names.join("-")), t));
+            }
+        }
+        for e in &sf.case {
+            let mut t = base.clone();
+            for (k, v) in &e.set {
+                set_dotted(&mut t, k, v.clone()).map_err(invalid)?;
+            }
+            tables.push((e.name.clone(), t));
+        }
+        let mut cases = Vec::new();
+        for (name, mut t) in tables {
+            let name = name.replace(['/', ' '], "_");
+            t.insert("name".into(), toml::Value::String(name.clone()));
+            let text = toml::to_string(&t).map_err(|e| invalid(e.to_string()))?;
+            let case_path =
+                path.with_file_name(format!("{}#{}", path.file_name().unwrap_or_default().to_string_lossy(), name));
+            cases.push(Case::from_toml(&text, &case_path)?);
+        }
+        Ok(Suite { name: sf.name, description: sf.description, cases })
+    }
+}

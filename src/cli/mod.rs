@@ -1,0 +1,75 @@
+//! Subcommands. Each file holds one; this module parses and dispatches.
+
+mod bed;
+mod progress;
+mod run;
+mod stiffness;
+mod verify;
+
+use clap::{Parser, Subcommand};
+use std::process::ExitCode;
+
+/// Low-speed impacts into granular beds: a native SSDEM engine with pkdgrav's contact physics,
+/// the cases of Schwartz et al. (2014), and cross-code validation against LIGGGHTS and YADE.
+#[derive(Parser)]
+#[command(name = "ejecta", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Run the analytic verification suite; exits 1 if any check fails.
+    Verify(verify::Args),
+    /// pkdgrav's stiffness utility: k_n, k_t, contact duration and time step.
+    Stiffness(stiffness::Args),
+    /// Prepare (or fetch from the cache) the bed of a case and print its packing fraction.
+    Bed(bed::Args),
+    /// Run one impact case and write its run directory (result.json, series.csv, snapshots).
+    Run(run::Args),
+}
+
+/// Outcome of a subcommand, mapped to the exit code.
+pub enum Outcome {
+    /// Everything passed (exit 0).
+    Ok,
+    /// A check, gate or run failed (exit 1).
+    Failed,
+}
+
+/// An input or usage error (exit 2).
+pub struct InputError(pub anyhow::Error);
+
+impl<E: Into<anyhow::Error>> From<E> for InputError {
+    fn from(e: E) -> Self {
+        InputError(e.into())
+    }
+}
+
+/// Entry point.
+pub fn main() -> ExitCode {
+    let cli = match Cli::try_parse() {
+        Ok(c) => c,
+        Err(e) => {
+            let code = if e.use_stderr() { 2 } else { 0 };
+            let _ = e.print();
+            return ExitCode::from(code);
+        }
+    };
+    let _ = tracing_subscriber::fmt().with_writer(std::io::stderr).with_target(false).try_init();
+    let res = match cli.command {
+        Command::Verify(a) => verify::run(a),
+        Command::Stiffness(a) => stiffness::run(a),
+        Command::Bed(a) => bed::run(a),
+        Command::Run(a) => run::run(a),
+    };
+    match res {
+        Ok(Outcome::Ok) => ExitCode::SUCCESS,
+        Ok(Outcome::Failed) => ExitCode::from(1),
+        Err(InputError(e)) => {
+            eprintln!("error: {e:#}");
+            ExitCode::from(2)
+        }
+    }
+}

@@ -1,0 +1,147 @@
+//! `ejecta run CASE [--engine native] [--out DIR] [--threads N] [--json]` and `ejecta run --resume DIR`.
+
+use super::progress::Bar;
+use super::{InputError, Outcome};
+use anyhow::{Context, anyhow};
+use ejecta::bed::{self, Bed};
+use ejecta::case::Case;
+use ejecta::runner::{self, RunResult, Status, native};
+use std::path::{Path, PathBuf};
+use std::time::Duration;
+
+/// Arguments.
+#[derive(clap::Args)]
+pub struct Args {
+    /// Case file (TOML).
+    #[arg(required_unless_present = "resume")]
+    case: Option<PathBuf>,
+    /// Engine.
+    #[arg(long, default_value = "native", value_parser = ["native"])]
+    engine: String,
+    /// Run directory (default runs/<case>/<engine>).
+    #[arg(long)]
+    out: Option<PathBuf>,
+    /// Threads (0 = all cores).
+    #[arg(long, default_value_t = 0)]
+    threads: usize,
+    /// Print result.json to stdout.
+    #[arg(long)]
+    json: bool,
+    /// Write a checkpoint every this many wall-clock seconds (0 = at every series sample).
+    #[arg(long)]
+    checkpoint_every: Option<f64>,
+    /// Continue the run in this directory from its checkpoint.
+    #[arg(long, conflicts_with = "case")]
+    resume: Option<PathBuf>,
+    /// Stop after this many wall-clock seconds, leaving a checkpoint to resume from.
+    #[arg(long)]
+    wall_limit: Option<f64>,
+    /// Bed cache directory (default: $EJECTA_BED_DIR or ./beds).
+    #[arg(long)]
+    beds: Option<PathBuf>,
+    /// Use this bed file (CSV with its .json sidecar) instead of the cache.
+    #[arg(long)]
+    bed: Option<PathBuf>,
+    /// No progress output.
+    #[arg(long)]
+    quiet: bool,
+}
+
+fn secs(name: &str, v: Option<f64>) -> Result<Option<Duration>, InputError> {
+    match v {
+        None => Ok(None),
+        Some(s) if s.is_finite() && s >= 0.0 => Ok(Some(Duration::from_secs_f64(s))),
+        Some(s) => Err(anyhow!("{name} must be a non-negative number of seconds, got {s}").into()),
+    }
+}
+
+/// The bed for a case: an explicit file, or the cache (prepared on first use).
+pub fn load_bed(
+    case: &Case,
+    bed_file: Option<&Path>,
+    beds: Option<&Path>,
+    threads: usize,
+    quiet: bool,
+) -> Result<Bed, InputError> {
+    if let Some(f) = bed_file {
+        let json = f.with_extension("json");
+        return Ok(Bed::read(f, &json, Some(&case.bed.hash()))?);
+    }
+    let dir = beds.map(Path::to_path_buf).unwrap_or_else(bed::cache_dir);
+    if let Some(b) = Bed::load_cached(&dir, &case.bed)? {
+        return Ok(b);
+    }
+    let (csv, json) = bed::cache_paths(&dir, &case.bed);
+    eprintln!("bed not cached; preparing {} (once; later runs reuse it)", csv.display());
+    let mut bar = Bar::new(quiet);
+    let mut b = bed::prepare::prepare(&case.bed, threads, &mut bar).map_err(|e| anyhow!(e))?;
+    b.write(&csv, &json)?;
+    Ok(b)
+}
+
+pub fn run(a: Args) -> Result<Outcome, InputError> {
+    let opts = native::Options {
+        threads: a.threads,
+        checkpoint_every: secs("--checkpoint-every", a.checkpoint_every)?,
+        command: std::env::args().collect::<Vec<_>>().join(" "),
+        wall_limit: secs("--wall-limit", a.wall_limit)?,
+    };
+    let mut bar = Bar::new(a.quiet);
+    let result: RunResult = if let Some(dir) = &a.resume {
+        if !dir.join("checkpoint.bin").exists() {
+            return Err(anyhow!("{} has no checkpoint.bin to resume from", dir.display()).into());
+        }
+        native::resume(dir, &opts, &mut bar).map_err(|e| anyhow!(e))?
+    } else {
+        let path = a.case.as_ref().context("a case file is required")?;
+        let case = Case::from_file(path)?;
+        let bed = load_bed(&case, a.bed.as_deref(), a.beds.as_deref(), a.threads, a.quiet)?;
+        let dir = a.out.clone().unwrap_or_else(|| PathBuf::from("runs").join(&case.name).join(&a.engine));
+        native::run(&case, &bed, &dir, &opts, &mut bar).map_err(|e| anyhow!(e))?
+    };
+    if a.json {
+        println!("{}", serde_json::to_string_pretty(&result)?);
+    } else {
+        print_summary(&result);
+    }
+    Ok(match result.status {
+        Status::Ok => Outcome::Ok,
+        _ => Outcome::Failed,
+    })
+}
+
+fn print_summary(r: &RunResult) {
+    println!("case                  {}", r.case);
+    println!(
+        "status                {:?}{}",
+        r.status,
+        r.failure.as_deref().map(|f| format!(" ({f})")).unwrap_or_default()
+    );
+    println!("stop reason           {}", r.stop_reason);
+    println!("ejected mass          {:.3} g ({} grains)", r.ejected_mass_g, r.ejected_grains);
+    println!(
+        "penetration depth     {:.2} mm final, {:.2} mm max",
+        r.penetration_depth_mm_final, r.penetration_depth_mm_max
+    );
+    println!("packing fraction      {:.4} global, {:.4} core", r.packing_fraction_global, r.packing_fraction_core);
+    println!("grains                {}", r.n_grains);
+    println!("simulated             {:.4} s in {} steps", r.sim_time_s, r.steps);
+    println!(
+        "wall time             {:.1} s ({:.3e} particle-steps/s, {} threads)",
+        r.wall_time_s, r.particle_steps_per_s, r.provenance.threads
+    );
+    println!(
+        "max overlap           {:.2} % ({} contact-steps above 3 %)",
+        r.max_overlap_percent, r.overlaps_above_3_percent
+    );
+    println!(
+        "ejecta crossings      {} (median {:.3} m/s at {:.1}°)",
+        r.ejecta.n_crossings, r.ejecta.median_speed_m_s, r.ejecta.median_angle_deg
+    );
+}
+
+/// Reads a finished run's result (for other subcommands).
+#[allow(dead_code)]
+pub fn read(dir: &Path) -> Result<RunResult, InputError> {
+    Ok(runner::read_result(dir)?)
+}

@@ -1,0 +1,432 @@
+//! The native engine on an impact case: builds the world from the case and its bed, places the
+//! projectile just above the surface at the impact point, runs until the fate of every grain is
+//! decided (or the maximum time), samples the metrics, writes the run directory, and checkpoints
+//! so a killed run resumes to a bit-identical end state.
+//!
+//! Stop rule (S14 §2.4, made explicit): after `run.min_time`, the run ends when the projectile
+//! and every grain that could still cross the rim are at rest (speed < `run.rest_speed`). Grains
+//! that could still cross the rim are those inside or near the container (r ≤ R + b d) with
+//! H − b d ≤ z ≤ H + b d, b = `run.ballistic_height`; grains higher than H + b d fly on their
+//! collisionless parabola (their landing decides their fate), grains outside below the rim are
+//! ejected, grains deeper than H − b d cannot leave.
+
+use super::{
+    EjectaStats, Provenance, RunError, RunResult, SeriesRow, Status, median, write_file, write_result, write_series,
+    write_snapshot,
+};
+use crate::bed::{Bed, GRAIN_MATERIAL, PROJECTILE_MATERIAL, Packing, WALL_MATERIAL, container_body, packing};
+use crate::case::{Case, ProjectileModel};
+use crate::engine::body::{Body, BodyGeometry, BodyPart, Dynamics, Prescribed};
+use crate::engine::{MaterialTable, PairLaw, World, WorldConfig};
+use crate::metrics::{self, Container, CrossingTracker};
+use crate::progress::Progress;
+use glam::{DQuat, DVec3};
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+use std::time::{Duration, Instant};
+
+/// Options of a native run.
+#[derive(Clone, Debug, Default)]
+pub struct Options {
+    /// Threads (0 = all cores).
+    pub threads: usize,
+    /// Write a checkpoint when this much wall time has passed since the last one
+    /// (`Some(0)` = at every series sample).
+    pub checkpoint_every: Option<Duration>,
+    /// Command line, for the provenance.
+    pub command: String,
+    /// Stop (leaving a checkpoint, status unchanged) after this much wall time in this process.
+    pub wall_limit: Option<Duration>,
+}
+
+/// The material table of an impact world: 0 grain, 1 container, 2 projectile.
+pub fn materials(case: &Case) -> MaterialTable {
+    let mut t = MaterialTable::uniform(3, PairLaw::from(&case.materials.grain));
+    t.set(GRAIN_MATERIAL, WALL_MATERIAL, PairLaw::from(&case.materials.wall));
+    t.set(GRAIN_MATERIAL, PROJECTILE_MATERIAL, PairLaw::from(&case.materials.projectile));
+    t
+}
+
+/// The projectile body with its tip at `tip`, moving down at the impact speed.
+pub fn projectile_body(case: &Case, tip: DVec3) -> Body {
+    let p = &case.projectile;
+    let vel = DVec3::new(0.0, 0.0, -case.impact_speed);
+    let parts = |shift: DVec3| -> Vec<BodyPart> {
+        p.parts
+            .iter()
+            .map(|s| BodyPart {
+                shape: s.transformed(DQuat::IDENTITY, shift),
+                material: PROJECTILE_MATERIAL,
+                spin: 0.0,
+            })
+            .collect()
+    };
+    let (geometry, dynamics, pos) = match p.model {
+        ProjectileModel::Reactive1d => {
+            (BodyGeometry::Walls(parts(DVec3::ZERO)), Dynamics::Reactive1D { axis: DVec3::NEG_Z }, tip)
+        }
+        ProjectileModel::SixDof => {
+            let com = DVec3::new(0.0, 0.0, p.com_height);
+            (BodyGeometry::Walls(parts(-com)), Dynamics::SixDof, tip + com)
+        }
+        ProjectileModel::FreeSphere => {
+            let r = p.sphere_radius.expect("validated: free sphere has a radius");
+            (
+                BodyGeometry::Sphere { radius: r, material: PROJECTILE_MATERIAL },
+                Dynamics::SixDof,
+                tip + DVec3::new(0.0, 0.0, r),
+            )
+        }
+    };
+    Body {
+        name: "projectile".into(),
+        geometry,
+        dynamics,
+        mass: p.mass,
+        inertia: p.inertia,
+        reduced_mass: p.reduced_mass,
+        pos,
+        pos0: pos,
+        orient: DQuat::IDENTITY,
+        vel,
+        ang_mom: DVec3::ZERO,
+        force: DVec3::ZERO,
+        torque: DVec3::ZERO,
+    }
+}
+
+/// Height of the projectile's lowest point (m).
+pub fn tip_z(b: &Body) -> f64 {
+    -b.support(DVec3::NEG_Z)
+}
+
+/// The impact world: the bed's grains, the container, and the projectile placed `start_gap` above
+/// the highest grain under its footprint. Returns the world, the bed's packing (with the
+/// initial surface height) and the tip's initial height (m).
+pub fn build_world(case: &Case, bed: &Bed) -> (World, Packing, f64) {
+    let pk = packing(&bed.particles, &case.bed);
+    let s = case.bed.grain_diameter / 2.0;
+    let top = metrics::local_top(&bed.particles, case.impact_point, case.projectile.radius + s);
+    let top = if top.is_finite() { top } else { pk.surface_height };
+    let tip0 = top + case.start_gap;
+    let tip = DVec3::new(case.impact_point[0], case.impact_point[1], tip0);
+    let cfg = WorldConfig {
+        h: case.h,
+        gravity: DVec3::new(0.0, 0.0, -case.gravity),
+        skin: case.skin,
+        options: case.options,
+        ..WorldConfig::default()
+    };
+    let world = World::new(
+        bed.particles.clone(),
+        vec![container_body(&case.bed, Prescribed::default()), projectile_body(case, tip)],
+        materials(case),
+        cfg,
+    );
+    (world, pk, tip0)
+}
+
+/// The container as the metrics see it.
+pub fn container(case: &Case) -> Container {
+    Container { radius: case.bed.container_radius, height: case.bed.container_height, gravity: case.gravity }
+}
+
+/// Everything needed to continue a run: saved in checkpoint.bin.
+#[derive(Serialize, Deserialize)]
+struct RunState {
+    world: World,
+    series: Vec<SeriesRow>,
+    tracker: CrossingTracker,
+    next_snapshot: usize,
+    packing: Packing,
+    tip0: f64,
+    depth_max: f64,
+    wall_time: f64,
+    started_utc: String,
+    bed_recipe_hash: String,
+    bed_content_hash: String,
+    resumed: bool,
+    n_grains: usize,
+    initial: Vec<(u32, DVec3)>,
+}
+
+const PROJECTILE: usize = 1;
+
+fn projectile(w: &World) -> &Body {
+    &w.bodies[PROJECTILE]
+}
+
+fn decided(w: &World, case: &Case) -> bool {
+    if w.time < case.run.min_time {
+        return false;
+    }
+    let rest = case.run.rest_speed;
+    let pb = projectile(w);
+    if pb.vel.length() >= rest {
+        return false;
+    }
+    let bd = case.run.ballistic_height * case.bed.grain_diameter;
+    let (rc, hc) = (case.bed.container_radius, case.bed.container_height);
+    let p = &w.particles;
+    (0..p.len()).all(|i| {
+        let x = p.pos[i];
+        let r2 = x.x * x.x + x.y * x.y;
+        let near = x.z >= hc - bd && x.z <= hc + bd && r2 <= (rc + bd) * (rc + bd);
+        !near || p.vel[i].length() < rest
+    })
+}
+
+fn sample(st: &mut RunState, case: &Case, c: &Container) -> SeriesRow {
+    let w = &st.world;
+    let pb = projectile(w);
+    let tip = tip_z(pb);
+    let depth = st.packing.surface_height - tip;
+    st.depth_max = st.depth_max.max(depth);
+    st.tracker.update(&w.particles, c, w.time, case.impact_point);
+    SeriesRow {
+        t_s: w.time,
+        tip_z_m: tip,
+        vz_m_s: pb.vel.z,
+        fz_n: pb.force.z,
+        depth_mm: depth * 1e3,
+        ejected_g: metrics::ejected(&w.particles, c).mass * 1e3,
+        kinetic_j: w.kinetic_energy(),
+    }
+}
+
+/// Starts a native run of `case` on `bed`, writing into `dir`.
+pub fn run(
+    case: &Case,
+    bed: &Bed,
+    dir: &Path,
+    opts: &Options,
+    progress: &mut dyn Progress,
+) -> Result<RunResult, RunError> {
+    std::fs::create_dir_all(dir).map_err(|e| RunError::Io { path: dir.to_path_buf(), source: e })?;
+    write_file(&dir.join("case.json"), serde_json::to_string_pretty(case).expect("case serialises").as_bytes())?;
+    let _ = std::fs::remove_file(dir.join("result.json"));
+    let (world, packing, tip0) = build_world(case, bed);
+    let initial: Vec<(u32, DVec3)> =
+        (0..world.particles.len()).map(|i| (world.particles.id[i], world.particles.pos[i])).collect();
+    let mut st = RunState {
+        n_grains: world.particles.len(),
+        world,
+        series: Vec::new(),
+        tracker: CrossingTracker::default(),
+        next_snapshot: 0,
+        packing,
+        tip0,
+        depth_max: f64::NEG_INFINITY,
+        wall_time: 0.0,
+        started_utc: crate::provenance::utc_now(),
+        bed_recipe_hash: bed.meta.recipe_hash.clone(),
+        bed_content_hash: bed.meta.content_hash.clone(),
+        resumed: false,
+        initial,
+    };
+    let c = container(case);
+    let row = sample(&mut st, case, &c);
+    st.series.push(row);
+    {
+        let init = initial_lookup(&st.initial);
+        write_snapshot(dir, "initial", &st.world.particles, &init)?;
+    }
+    drive(case, st, dir, opts, progress)
+}
+
+/// Continues the run in `dir` from its last checkpoint.
+pub fn resume(dir: &Path, opts: &Options, progress: &mut dyn Progress) -> Result<RunResult, RunError> {
+    let case_path = dir.join("case.json");
+    let text = std::fs::read_to_string(&case_path).map_err(|e| RunError::Io { path: case_path.clone(), source: e })?;
+    let case: Case =
+        serde_json::from_str(&text).map_err(|e| RunError::Format { path: case_path, message: e.to_string() })?;
+    let cp = dir.join("checkpoint.bin");
+    let bytes = std::fs::read(&cp).map_err(|e| RunError::Io { path: cp.clone(), source: e })?;
+    let mut st: RunState = postcard::from_bytes(&bytes).map_err(|e| RunError::Format {
+        path: cp.clone(),
+        message: format!("not a checkpoint of this ejecta version: {e}"),
+    })?;
+    st.world.refresh_shapes();
+    st.resumed = true;
+    drive(&case, st, dir, opts, progress)
+}
+
+fn initial_lookup(initial: &[(u32, DVec3)]) -> impl Fn(u32) -> Option<DVec3> + '_ {
+    move |id| {
+        initial
+            .get(id as usize)
+            .filter(|e| e.0 == id)
+            .map(|e| e.1)
+            .or_else(|| initial.iter().find(|e| e.0 == id).map(|e| e.1))
+    }
+}
+
+fn checkpoint(dir: &Path, st: &RunState) -> Result<(), RunError> {
+    let bytes = postcard::to_stdvec(st)
+        .map_err(|e| RunError::Format { path: dir.join("checkpoint.bin"), message: e.to_string() })?;
+    write_file(&dir.join("checkpoint.bin"), &bytes)?;
+    write_series(&dir.join("series.csv"), &st.series)
+}
+
+fn drive(
+    case: &Case,
+    mut st: RunState,
+    dir: &Path,
+    opts: &Options,
+    progress: &mut dyn Progress,
+) -> Result<RunResult, RunError> {
+    st.world.set_threads(opts.threads);
+    let c = container(case);
+    let start = Instant::now();
+    let wall0 = st.wall_time;
+    let mut last_cp = Instant::now();
+    let every = ((case.run.series_interval / case.h).round() as u64).max(1);
+    let max_steps = (case.run.max_time / case.h).round() as u64;
+    let mut status = Status::Ok;
+    let mut failure = None;
+    let stop_reason;
+    loop {
+        if st.world.step >= max_steps {
+            stop_reason = "max_time".to_string();
+            break;
+        }
+        let n = every.min(max_steps - st.world.step);
+        if let Err(d) = st.world.run_steps(n) {
+            status = Status::Diverged;
+            failure = Some(d.to_string());
+            stop_reason = "diverged".to_string();
+            break;
+        }
+        let row = sample(&mut st, case, &c);
+        st.series.push(row);
+        let snaps = &case.run.snapshot_times;
+        while st.next_snapshot < snaps.len() && snaps[st.next_snapshot] <= st.world.time + 0.5 * case.h {
+            let label = format!("t{:.6}", snaps[st.next_snapshot]);
+            let init = initial_lookup(&st.initial);
+            write_snapshot(dir, &label, &st.world.particles, &init)?;
+            st.next_snapshot += 1;
+        }
+        progress.update(
+            "impact",
+            st.world.time,
+            case.run.max_time,
+            &format!("ejected {:.2} g, depth {:.1} mm, v {:.3} m/s", row.ejected_g, row.depth_mm, row.vz_m_s),
+        );
+        if decided(&st.world, case) {
+            stop_reason = "fate_decided".to_string();
+            break;
+        }
+        if let Some(every) = opts.checkpoint_every
+            && last_cp.elapsed() >= every
+        {
+            st.wall_time = wall0 + start.elapsed().as_secs_f64();
+            checkpoint(dir, &st)?;
+            last_cp = Instant::now();
+        }
+        if let Some(limit) = opts.wall_limit
+            && start.elapsed() >= limit
+        {
+            st.wall_time = wall0 + start.elapsed().as_secs_f64();
+            checkpoint(dir, &st)?;
+            progress.finish("impact", "wall-time limit reached; checkpoint written, resume with --resume");
+            return Ok(interim_result(case, &st, "interrupted (wall limit)", opts));
+        }
+    }
+    st.wall_time = wall0 + start.elapsed().as_secs_f64();
+    {
+        let init = initial_lookup(&st.initial);
+        write_snapshot(dir, "final", &st.world.particles, &init)?;
+    }
+    let result = finish(case, &st, status, failure, stop_reason, opts);
+    write_series(&dir.join("series.csv"), &st.series)?;
+    write_result(dir, &result)?;
+    let _ = std::fs::remove_file(dir.join("checkpoint.bin"));
+    progress.finish(
+        "impact",
+        &format!(
+            "{}: ejected {:.3} g, final depth {:.2} mm, {} steps in {:.0} s",
+            result.stop_reason,
+            result.ejected_mass_g,
+            result.penetration_depth_mm_final,
+            result.steps,
+            result.wall_time_s
+        ),
+    );
+    Ok(result)
+}
+
+fn interim_result(case: &Case, st: &RunState, why: &str, opts: &Options) -> RunResult {
+    finish(case, st, Status::Ok, None, why.to_string(), opts)
+}
+
+fn finish(
+    case: &Case,
+    st: &RunState,
+    status: Status,
+    failure: Option<String>,
+    stop_reason: String,
+    opts: &Options,
+) -> RunResult {
+    let w = &st.world;
+    let c = container(case);
+    let tally = metrics::ejected(&w.particles, &c);
+    let last = st.series.last().copied();
+    let d = case.bed.grain_diameter;
+    // Crater: change of the surface height against distance from the impact axis.
+    let before = {
+        let mut p0 = w.particles.clone();
+        for i in 0..p0.len() {
+            if let Some(x) = st.initial.iter().find(|e| e.0 == p0.id[i]).map(|e| e.1) {
+                p0.pos[i] = x;
+            }
+        }
+        metrics::crater_profile(&p0, case.impact_point, d, case.bed.container_radius)
+    };
+    let after = metrics::crater_profile(&w.particles, case.impact_point, d, case.bed.container_radius);
+    let crater: Vec<[f64; 2]> = before
+        .iter()
+        .filter_map(|b| after.iter().find(|a| (a.0 - b.0).abs() < 1e-12).map(|a| [b.0 * 1e3, (a.1 - b.1) * 1e3]))
+        .collect();
+    let cr = &st.tracker.crossings;
+    RunResult {
+        case: case.name.clone(),
+        status,
+        failure,
+        stop_reason,
+        ejected_mass_g: tally.mass * 1e3,
+        ejected_grains: tally.n_out + tally.n_flying,
+        penetration_depth_mm_final: last.map_or(f64::NAN, |r| r.depth_mm),
+        penetration_depth_mm_max: st.depth_max * 1e3,
+        packing_fraction_global: st.packing.global,
+        packing_fraction_core: st.packing.core,
+        surface_height_m: st.packing.surface_height,
+        n_grains: st.n_grains,
+        steps: w.step,
+        sim_time_s: w.time,
+        wall_time_s: st.wall_time,
+        particle_steps_per_s: st.n_grains as f64 * w.step as f64 / st.wall_time.max(1e-9),
+        max_overlap_percent: w.overlaps.max_ratio * 100.0,
+        overlaps_above_3_percent: w.overlaps.above_warn,
+        crater_profile_mm: crater,
+        final_state_hash: w.state_hash(),
+        ejecta: EjectaStats {
+            n_crossings: cr.len(),
+            median_speed_m_s: median(cr.iter().map(|k| k.speed).collect()),
+            median_angle_deg: median(cr.iter().map(|k| k.angle_deg).collect()),
+            crossings: cr.clone(),
+        },
+        provenance: Provenance {
+            engine: "native".into(),
+            engine_version: format!("ejecta {}", crate::provenance::VERSION),
+            ejecta_version: crate::provenance::VERSION.into(),
+            git_rev: crate::provenance::GIT_REV.into(),
+            case_hash: case.hash(),
+            bed_recipe_hash: st.bed_recipe_hash.clone(),
+            bed_content_hash: st.bed_content_hash.clone(),
+            threads: if opts.threads == 0 { rayon::current_num_threads() } else { opts.threads },
+            started_utc: st.started_utc.clone(),
+            command: opts.command.clone(),
+            resumed: st.resumed,
+        },
+    }
+}
