@@ -54,6 +54,13 @@ impl Scenario {
         self
     }
 
+    /// Adds a fixed wall of any primitive (world frame, lengths in m) with the wall material.
+    pub fn wall(mut self, shape: Shape) -> Self {
+        let part = BodyPart { shape: shape.normalized(), material: 1, spin: 0.0 };
+        self.bodies.push(Body::walls("wall", vec![part], Prescribed::default()));
+        self
+    }
+
     /// Adds an arbitrary body.
     pub fn body(mut self, b: Body) -> Self {
         self.bodies.push(b);
@@ -76,6 +83,18 @@ impl Scenario {
         let cfg = WorldConfig { h: self.h, gravity: self.gravity, skin, ..self.cfg };
         World::new(self.particles, self.bodies, mats, cfg)
     }
+}
+
+/// Index (into the particle arrays) of the grain with permanent id `id`; particles may be
+/// re-ordered by the neighbour list, ids are the order in which the scenario added them.
+pub fn index_of(w: &World, id: u32) -> usize {
+    w.particles.id.iter().position(|&i| i == id).expect("particle id present")
+}
+
+/// Summed contact reaction on body `b` (N) from the last force evaluation: minus the sum of the
+/// forces its contacts exert on the grains.
+pub fn body_reaction(w: &World, b: usize) -> DVec3 {
+    w.bodies[b].force
 }
 
 /// Overlap history of one contact sampled at every step, with sub-step estimates of when the

@@ -6,7 +6,10 @@
 //! tolerance, or is informational (no tolerance) when it only reports a measured number such as
 //! an energy drift or a documented deviation.
 
+mod chung_ooi;
 mod harness;
+mod objectivity;
+mod rest;
 mod restitution;
 
 pub use harness::Scenario;
@@ -79,10 +82,56 @@ pub struct Check {
 
 /// Every check of the suite, in the order `ejecta verify` prints them.
 pub fn registry() -> Vec<Check> {
-    vec![restitution::CHECK_PP, restitution::CHECK_PLANE]
+    vec![
+        restitution::CHECK_PP,
+        restitution::CHECK_PLANE,
+        rest::CHECK,
+        chung_ooi::CHECK_1,
+        chung_ooi::CHECK_2,
+        chung_ooi::CHECK_3,
+        chung_ooi::CHECK_4,
+        chung_ooi::CHECK_6,
+        chung_ooi::CHECK_7,
+        chung_ooi::CHECK_8,
+        objectivity::CHECK,
+    ]
 }
 
 /// Runs every check whose name contains `filter` (all when `None`).
 pub fn run(filter: Option<&str>) -> Vec<Row> {
     registry().into_iter().filter(|c| filter.is_none_or(|f| c.name.contains(f))).flat_map(|c| (c.run)()).collect()
+}
+
+impl Row {
+    /// One line of the verification table: name, expected, measured, error, tolerance, verdict.
+    pub fn line(&self) -> String {
+        format!(
+            "{:52} {:>14.6e} {:>14.6e} {:>9.3e} {:?} {}",
+            self.name,
+            self.expected,
+            self.measured,
+            self.rel_error,
+            self.tolerance,
+            if self.passed { "ok" } else { "FAIL" }
+        )
+    }
+}
+
+/// Runs `check`, prints its table and panics listing the failed rows, if any (for `cargo test`).
+#[cfg(test)]
+pub(crate) fn assert_check(check: &Check) {
+    let rows = (check.run)();
+    assert!(!rows.is_empty(), "check {} produced no rows", check.name);
+    for r in &rows {
+        println!("{}", r.line());
+    }
+    let failed: Vec<String> = rows.iter().filter(|r| !r.passed).map(Row::line).collect();
+    assert!(
+        failed.is_empty(),
+        "{} of {} rows of {} failed:\n{}",
+        failed.len(),
+        rows.len(),
+        check.name,
+        failed.join("\n")
+    );
 }
