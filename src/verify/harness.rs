@@ -141,3 +141,35 @@ impl ContactTrace {
         b - (a - c) * (a - c) / (8.0 * denom)
     }
 }
+
+/// A small deterministic pseudo-random generator (SplitMix64), so checks need no dependency and
+/// give the same numbers on every platform.
+#[derive(Clone, Debug)]
+pub struct Rng(u64);
+
+impl Rng {
+    /// A generator seeded with `seed`.
+    pub fn new(seed: u64) -> Self {
+        Self(seed)
+    }
+    /// Next 64 random bits.
+    pub fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        z ^ (z >> 31)
+    }
+    /// Uniform in [0, 1).
+    pub fn uniform(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
+    }
+    /// Uniform in [lo, hi).
+    pub fn range(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * self.uniform()
+    }
+    /// A vector with components uniform in [−a, a).
+    pub fn vec(&mut self, a: f64) -> DVec3 {
+        DVec3::new(self.range(-a, a), self.range(-a, a), self.range(-a, a))
+    }
+}

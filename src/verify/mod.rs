@@ -7,6 +7,7 @@
 //! an energy drift or a documented deviation.
 
 mod chung_ooi;
+mod energy;
 mod harness;
 mod objectivity;
 mod rest;
@@ -94,6 +95,7 @@ pub fn registry() -> Vec<Check> {
         chung_ooi::CHECK_7,
         chung_ooi::CHECK_8,
         objectivity::CHECK,
+        energy::CHECK,
     ]
 }
 
