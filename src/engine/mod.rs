@@ -8,6 +8,9 @@ pub mod particles;
 pub mod walls;
 pub mod world;
 
+#[cfg(test)]
+mod world_tests;
+
 pub use body::{Body, BodyGeometry, BodyPart, Dynamics, Prescribed, ReducedMass};
 pub use contact::{ContactOptions, PairLaw, PairMaterial, RollingLever, SlipRule};
 pub use particles::Particles;

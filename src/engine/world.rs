@@ -611,12 +611,15 @@ impl World {
                             reduced_mass: mi * mj / (mi + mj),
                         };
                         let (wi, wj) = (wpred[i], wpred[j]);
+                        // Rolling and twisting act on the half-step spins, for which the one-step
+                        // limiter is exact (see contact::rolling).
+                        let (hi, hj) = (omega[i], omega[j]);
                         let kin = Kinematics {
                             u: vpred[j] - vpred[i] + ln * nrm.cross(wj) + lp * nrm.cross(wi),
-                            spin_sum: omega[i] + omega[j],
-                            v_rot: lp * wi.cross(nrm) - ln * wj.cross(nrm),
+                            spin_sum: hi + hj,
+                            v_rot: lp * hi.cross(nrm) - ln * hj.cross(nrm),
                             roll_compliance: lp * rl_p / ii + ln * rl_n / ij,
-                            twist_rate: (wj - wi).dot(nrm),
+                            twist_rate: (hj - hi).dot(nrm),
                             twist_compliance: 1.0 / ii + 1.0 / ij,
                         };
                         let law = mats.get(material[i], material[j]);
@@ -747,9 +750,9 @@ impl World {
                                     Kinematics {
                                         u: vq - vpred[i] + lp * nrm.cross(wi),
                                         spin_sum: omega[i] + wall_w,
-                                        v_rot: lp * wi.cross(nrm),
+                                        v_rot: lp * omega[i].cross(nrm),
                                         roll_compliance: lp * rl / ii,
-                                        twist_rate: (wall_w - wi).dot(nrm),
+                                        twist_rate: (body.omega() + axis_spin.0 - omega[i]).dot(nrm),
                                         twist_compliance: 1.0 / ii,
                                     },
                                     q,
@@ -789,9 +792,9 @@ impl World {
                                     Kinematics {
                                         u: vb - vpred[i] + ln * nrm.cross(wb) + lp * nrm.cross(wi),
                                         spin_sum: omega[i] + body.omega(),
-                                        v_rot: lp * wi.cross(nrm) - ln * wb.cross(nrm),
+                                        v_rot: lp * omega[i].cross(nrm) - ln * body.omega().cross(nrm),
                                         roll_compliance: lp * rl_p / ii + ln * rl_n * ib_inv,
-                                        twist_rate: (wb - wi).dot(nrm),
+                                        twist_rate: (body.omega() - omega[i]).dot(nrm),
                                         twist_compliance: 1.0 / ii + ib_inv,
                                     },
                                     pos[i] + lp * nrm,

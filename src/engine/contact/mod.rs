@@ -166,11 +166,12 @@ pub struct Kinematics {
     pub u: DVec3,
     /// Sum of the two half-step spins ω_p + ω_n, for re-orienting S (rad/s).
     pub spin_sum: DVec3,
-    /// Rolling velocity l_p(ω_p × n̂) − l_n(ω_n × n̂) (m/s).
+    /// Rolling velocity l_p(ω_p × n̂) − l_n(ω_n × n̂) (m/s), from the half-step spins ω_{n+1/2}
+    /// (not the predicted ones: see [`rolling`]).
     pub v_rot: DVec3,
     /// Rotational compliance for rolling, l_p²/I_p + l_n²/I_n (1/kg).
     pub roll_compliance: f64,
-    /// Relative twisting rate (ω_n − ω_p)·n̂ (rad/s).
+    /// Relative twisting rate (ω_n − ω_p)·n̂ (rad/s), from the half-step spins.
     pub twist_rate: f64,
     /// Twisting compliance 1/I_p + 1/I_n (1/(kg m²)).
     pub twist_compliance: f64,

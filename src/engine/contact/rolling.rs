@@ -9,6 +9,14 @@
 //!
 //! Twisting: M_tw,p = μ_t|F_N| r_c sign((ω_n − ω_p)·n̂) n̂ (the code form of S12 Eq. 21), the
 //! partner receives −M_tw, limited the same way with compliance 1/I_p + 1/I_n.
+//!
+//! Both act on the half-step spins ω_{n+1/2} (the spins between the kicks), not on the predicted
+//! spins ω_n + h ω̇_n used by the dashpots. The new torque changes the spin by h ω̇_{n+1} between
+//! ω_{n+1/2} and ω_{n+3/2}, so the limited torque −ω_{n+1/2}/(h·compliance) stops the rotation
+//! (deadbeat, in two steps). The predicted spin already contains the previous step's whole
+//! torque, and the same limiter then answers a limited torque with an equal and opposite one:
+//! h ω̇_{n+1} = −ω_n − h ω̇_n, a period-2 chatter whose mean torque is zero, so that a slowly
+//! rolling sphere held by its tangential spring never stops (it crept at a constant speed).
 
 use super::{Geometry, Kinematics, PairLaw};
 use glam::DVec3;
