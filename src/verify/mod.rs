@@ -12,6 +12,7 @@ mod harness;
 mod objectivity;
 mod rest;
 mod restitution;
+mod rolling;
 
 pub use harness::Scenario;
 
@@ -96,6 +97,7 @@ pub fn registry() -> Vec<Check> {
         chung_ooi::CHECK_8,
         objectivity::CHECK,
         energy::CHECK,
+        rolling::CHECK,
     ]
 }
 
