@@ -13,6 +13,7 @@ mod objectivity;
 mod rest;
 mod restitution;
 mod rolling;
+mod walls;
 
 pub use harness::Scenario;
 
@@ -98,6 +99,12 @@ pub fn registry() -> Vec<Check> {
         objectivity::CHECK,
         energy::CHECK,
         rolling::CHECK,
+        walls::CHECK_PLANE,
+        walls::CHECK_DISK,
+        walls::CHECK_RECTANGLE,
+        walls::CHECK_CYLINDER,
+        walls::CHECK_CONE,
+        walls::CHECK_SHELL,
     ]
 }
 
