@@ -54,8 +54,10 @@ impl Prescribed {
 }
 
 /// How a body moves.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "model", rename_all = "snake_case", deny_unknown_fields)]
+///
+/// Serialised internally tagged (`model = "six_dof"`, …) in human-readable formats and externally
+/// tagged in binary ones (checkpoints), see `engine::serde_repr`.
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Dynamics {
     /// Moves as prescribed; feels no reaction (infinite mass).
     Prescribed(Prescribed),

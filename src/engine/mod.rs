@@ -5,6 +5,7 @@ pub mod body;
 pub mod contact;
 pub mod neighbors;
 pub mod particles;
+mod serde_repr;
 pub mod walls;
 pub mod world;
 

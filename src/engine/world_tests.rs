@@ -42,3 +42,28 @@ fn rolling_friction_stops_a_sphere_without_chatter() {
     let v = w.particles.vel[0].x;
     assert!(v.abs() < 1e-5 * v0, "sphere still moving at {v:e} m/s after the stop");
 }
+
+/// Regression: `World::from_bytes` failed (postcard `WontImplement`) for any world with a wall or
+/// a body, because `Shape` and `Dynamics` were internally tagged in every format. A checkpoint
+/// taken mid-run must restore and continue bit-identically.
+#[test]
+fn checkpoint_with_walls_and_a_dynamic_body_continues_identically() {
+    let (mut w, _) = rolling_sphere(0.1);
+    let mut ball = w.bodies[0].clone();
+    ball.name = "ball".into();
+    ball.geometry = super::BodyGeometry::Sphere { radius: 0.01, material: 1 };
+    ball.dynamics = super::Dynamics::SixDof;
+    ball.mass = 0.05;
+    ball.inertia = DVec3::splat(0.4 * 0.05 * 1e-4);
+    ball.pos = DVec3::new(0.05, 0.0, 0.03);
+    ball.pos0 = ball.pos;
+    ball.vel = DVec3::new(-0.5, 0.0, 0.0);
+    w.bodies.push(ball);
+    w.refresh_shapes();
+    w.run_steps(200).unwrap();
+    let bytes = w.to_bytes();
+    let mut restored = World::from_bytes(&bytes).expect("checkpoint with walls and bodies restores");
+    w.run_steps(300).unwrap();
+    restored.run_steps(300).unwrap();
+    assert_eq!(w.state_hash(), restored.state_hash());
+}

@@ -30,7 +30,6 @@
 //! the sampled surface, and that `transformed` commutes with the query.
 
 use glam::{DQuat, DVec3};
-use serde::{Deserialize, Serialize};
 
 mod cylinder;
 mod disk;
@@ -56,8 +55,11 @@ pub const PERPENDICULAR_TOL: f64 = 1e-9;
 /// One wall primitive's geometry, expressed in its owner's frame (world frame
 /// for fixed walls, body frame for a projectile part). Lengths in metres,
 /// angles in radians.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
+///
+/// Serialised internally tagged (`type = "plane"`, …) in human-readable formats
+/// (case files) and externally tagged in binary ones (checkpoints), see
+/// `engine::serde_repr`.
+#[derive(Clone, Debug, PartialEq)]
 pub enum Shape {
     /// Infinite plane (spec §8.2 item 1).
     Plane(Plane),
