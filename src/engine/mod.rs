@@ -5,8 +5,12 @@ pub mod body;
 pub mod contact;
 pub mod neighbors;
 pub mod particles;
+mod serde_repr;
 pub mod walls;
 pub mod world;
+
+#[cfg(test)]
+mod world_tests;
 
 pub use body::{Body, BodyGeometry, BodyPart, Dynamics, Prescribed, ReducedMass};
 pub use contact::{ContactOptions, PairLaw, PairMaterial, RollingLever, SlipRule};

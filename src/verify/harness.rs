@@ -54,6 +54,13 @@ impl Scenario {
         self
     }
 
+    /// Adds a fixed wall of any primitive (world frame, lengths in m) with the wall material.
+    pub fn wall(mut self, shape: Shape) -> Self {
+        let part = BodyPart { shape: shape.normalized(), material: 1, spin: 0.0 };
+        self.bodies.push(Body::walls("wall", vec![part], Prescribed::default()));
+        self
+    }
+
     /// Adds an arbitrary body.
     pub fn body(mut self, b: Body) -> Self {
         self.bodies.push(b);
@@ -76,6 +83,18 @@ impl Scenario {
         let cfg = WorldConfig { h: self.h, gravity: self.gravity, skin, ..self.cfg };
         World::new(self.particles, self.bodies, mats, cfg)
     }
+}
+
+/// Index (into the particle arrays) of the grain with permanent id `id`; particles may be
+/// re-ordered by the neighbour list, ids are the order in which the scenario added them.
+pub fn index_of(w: &World, id: u32) -> usize {
+    w.particles.id.iter().position(|&i| i == id).expect("particle id present")
+}
+
+/// Summed contact reaction on body `b` (N) from the last force evaluation: minus the sum of the
+/// forces its contacts exert on the grains.
+pub fn body_reaction(w: &World, b: usize) -> DVec3 {
+    w.bodies[b].force
 }
 
 /// Overlap history of one contact sampled at every step, with sub-step estimates of when the
@@ -120,5 +139,37 @@ impl ContactTrace {
             return b;
         }
         b - (a - c) * (a - c) / (8.0 * denom)
+    }
+}
+
+/// A small deterministic pseudo-random generator (SplitMix64), so checks need no dependency and
+/// give the same numbers on every platform.
+#[derive(Clone, Debug)]
+pub struct Rng(u64);
+
+impl Rng {
+    /// A generator seeded with `seed`.
+    pub fn new(seed: u64) -> Self {
+        Self(seed)
+    }
+    /// Next 64 random bits.
+    pub fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        z ^ (z >> 31)
+    }
+    /// Uniform in [0, 1).
+    pub fn uniform(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
+    }
+    /// Uniform in [lo, hi).
+    pub fn range(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * self.uniform()
+    }
+    /// A vector with components uniform in [−a, a).
+    pub fn vec(&mut self, a: f64) -> DVec3 {
+        DVec3::new(self.range(-a, a), self.range(-a, a), self.range(-a, a))
     }
 }
