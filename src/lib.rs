@@ -10,6 +10,8 @@
 //!
 //! All quantities are SI (m, kg, s, N, rad) unless a name says otherwise (`_mm`, `_g`).
 
+#![warn(missing_docs)]
+
 pub mod atomic;
 pub mod bed;
 pub mod case;

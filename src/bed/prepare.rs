@@ -21,6 +21,10 @@ use crate::progress::Progress;
 use glam::DVec3;
 use std::time::Instant;
 
+/// Version of this procedure, recorded in every recipe: 2 = pour, shake, settle, trim, settle,
+/// re-settle.
+pub const PROCEDURE_VERSION: u32 = 2;
+
 /// Steps per contact duration while pouring and shaking (pkdgrav's utility default).
 const PREP_STEPS_PER_CONTACT: f64 = 30.0;
 
@@ -97,24 +101,6 @@ fn hopper(r: &BedRecipe, z_bottom: f64, z_top: f64) -> Body {
     });
     let part = |shape| BodyPart { shape, material: WALL_MATERIAL, spin: 0.0 };
     Body::walls("hopper", vec![part(funnel), part(tube)], Prescribed::default())
-}
-
-/// The pouring world (grains, container and hopper) at the preparation stiffness, for
-/// diagnostics of the pour stage.
-pub fn debug_world(r: &BedRecipe, particles: Particles, z_funnel: f64) -> World {
-    let z_top = particles.pos.iter().map(|x| x.z).fold(0.0, f64::max) + r.grain_diameter;
-    let cfg = WorldConfig {
-        h: prep_time_step(r),
-        gravity: DVec3::new(0.0, 0.0, -r.gravity),
-        skin: 0.1 * r.grain_diameter,
-        ..WorldConfig::default()
-    };
-    World::new(
-        particles,
-        vec![container_body(r, Prescribed::default()), hopper(r, z_funnel, z_top)],
-        prep_materials(r, r.prep_kn),
-        cfg,
-    )
 }
 
 struct Stage<'a> {
@@ -212,8 +198,9 @@ pub fn prepare(recipe: &BedRecipe, threads: usize, progress: &mut dyn Progress) 
                 n += 1;
             }
         }
-        (all_below && ke < pour_done * n.max(1) as f64)
-            .then(|| format!("all grains below the funnel; KE/grain inside the container below {pour_done:e} J"))
+        (all_below && ke < pour_done * n.max(1) as f64).then(|| {
+            format!("all grains below the funnel; translational KE/grain inside the container below {pour_done:.1e} J")
+        })
     })?;
     st.world.bodies.truncate(1); // remove the hopper
     let spilled_before = st.world.particles.len();
@@ -236,9 +223,17 @@ pub fn prepare(recipe: &BedRecipe, threads: usize, progress: &mut dyn Progress) 
         st.world.bodies[0] = container_body(recipe, motion);
         st.world.invalidate();
         let duration = recipe.shake_cycles as f64 / recipe.shake_frequency;
-        st.run("shake", duration, duration / (20.0 * recipe.shake_cycles as f64), &|_, _| None)?;
+        let cycles = recipe.shake_cycles;
+        st.run("shake", 2.0 * duration, duration / (20.0 * cycles as f64), &|_, t| {
+            (t >= duration * (1.0 - 1e-9)).then(|| format!("{cycles} cycles completed"))
+        })?;
         st.world.bodies[0] = container_body(recipe, Prescribed::default());
         st.world.invalidate();
+        // Let the dilated bed come down before trimming, or it keeps compacting below the rim.
+        st.run("unshake", max_t, 0.005, &|w, _| {
+            let ke = w.translational_ke() / w.particles.len().max(1) as f64;
+            (ke < settle).then(|| format!("translational KE/grain below {settle:.1e} J"))
+        })?;
     }
 
     // 3. Trim at the rim and remove grains spilled outside.
@@ -252,7 +247,7 @@ pub fn prepare(recipe: &BedRecipe, threads: usize, progress: &mut dyn Progress) 
     // 4. Settle at the preparation stiffness.
     st.run("settle", max_t, 0.005, &|w, _| {
         let ke = w.translational_ke() / w.particles.len().max(1) as f64;
-        (ke < settle).then(|| format!("KE/grain below {settle:e} J"))
+        (ke < settle).then(|| format!("translational KE/grain below {settle:.1e} J"))
     })?;
 
     // 5. Re-settle at the impact stiffness.
@@ -274,7 +269,7 @@ pub fn prepare(recipe: &BedRecipe, threads: usize, progress: &mut dyn Progress) 
         st.world.invalidate();
         st.run("resettle", max_t.min(0.5), 0.002, &|w, _| {
             let ke = w.translational_ke() / w.particles.len().max(1) as f64;
-            (ke < settle).then(|| format!("KE/grain below {settle:e} J"))
+            (ke < settle).then(|| format!("translational KE/grain below {settle:.1e} J"))
         })?;
         notes.push(format!(
             "prepared at softer springs (k_n = {:e} N/m, h = {:e} s) and re-settled at the final k_n = {:e} N/m, h = {:e} s",

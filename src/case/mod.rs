@@ -52,6 +52,9 @@ pub struct BedRecipe {
     /// Preset the recipe started from, if any (informational; not part of the hash).
     #[serde(skip)]
     pub preset: Option<String>,
+    /// Version of the preparation procedure in `bed::prepare` (part of the hash, so a changed
+    /// procedure never reuses an old bed).
+    pub procedure: u32,
     /// Grain diameter (m).
     pub grain_diameter: f64,
     /// Grain mass (kg).
@@ -211,7 +214,7 @@ impl Case {
     /// Parses and resolves case text; `path` is used in messages.
     pub fn from_toml(text: &str, path: &Path) -> Result<Case, CaseError> {
         let file: CaseFile = toml::from_str(text)
-            .map_err(|e| CaseError::Parse { path: path.to_path_buf(), message: one_line(&e.to_string()) })?;
+            .map_err(|e| CaseError::Parse { path: path.to_path_buf(), message: toml_message(text, &e) })?;
         Case::resolve(file).map_err(|message| CaseError::Invalid { path: path.to_path_buf(), message })
     }
 
@@ -365,7 +368,7 @@ impl Case {
         positive("contact.time_step", h, "s", false)?;
         if h > tau_min / 10.0 {
             return Err(format!(
-                "contact.time_step {h:e} s is too large for the stiffness: the shortest contact lasts {tau_min:e} s (k_n = {kn:e} N/m, grain mass {mass:e} kg), so the time step must be at most {:e} s (10 steps per contact)",
+                "contact.time_step {h:e} s is too large for the stiffness: the shortest contact lasts {tau_min:.4e} s (k_n = {kn:e} N/m, grain mass {mass:e} kg), so the time step must be at most {:.4e} s (10 steps per contact)",
                 tau_min / 10.0
             ));
         }
@@ -509,6 +512,7 @@ impl Case {
         let n_default = (1.15 * 0.62 * PI * rc * rc * hc / vol).ceil() as usize;
         let recipe = BedRecipe {
             preset: f.bed.preset.clone(),
+            procedure: crate::bed::prepare::PROCEDURE_VERSION,
             grain_diameter: d,
             grain_mass: mass,
             container_radius: rc,
@@ -629,8 +633,18 @@ fn bed_preset(name: &str) -> Option<BedPreset> {
     })
 }
 
-fn one_line(s: &str) -> String {
-    s.lines().map(str::trim_end).filter(|l| !l.trim().is_empty()).collect::<Vec<_>>().join(" | ")
+/// "line L, column C: message" for a TOML error in `text`.
+pub(crate) fn toml_message(text: &str, e: &toml::de::Error) -> String {
+    let msg = e.message().trim().to_string();
+    match e.span() {
+        Some(span) => {
+            let before = &text[..span.start.min(text.len())];
+            let line = before.matches('\n').count() + 1;
+            let col = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
+            format!("line {line}, column {col}: {msg}")
+        }
+        None => msg,
+    }
 }
 
 fn positive(key: &str, v: f64, unit: &str, allow_zero: bool) -> Result<(), String> {

@@ -108,7 +108,7 @@ impl Suite {
     pub fn from_file(path: &Path) -> Result<Suite, CaseError> {
         let text = std::fs::read_to_string(path).map_err(|e| CaseError::Io { path: path.to_path_buf(), source: e })?;
         let sf: SuiteFile = toml::from_str(&text)
-            .map_err(|e| CaseError::Parse { path: path.to_path_buf(), message: super::one_line(&e.to_string()) })?;
+            .map_err(|e| CaseError::Parse { path: path.to_path_buf(), message: super::toml_message(&text, &e) })?;
         let invalid = |m: String| CaseError::Invalid { path: path.to_path_buf(), message: m };
         if sf.version != 1 {
             return Err(invalid(format!("version must be 1, got {}", sf.version)));
@@ -117,7 +117,7 @@ impl Suite {
         let base_text =
             std::fs::read_to_string(&base_path).map_err(|e| CaseError::Io { path: base_path.clone(), source: e })?;
         let base: toml::Table = toml::from_str(&base_text)
-            .map_err(|e| CaseError::Parse { path: base_path.clone(), message: super::one_line(&e.to_string()) })?;
+            .map_err(|e| CaseError::Parse { path: base_path.clone(), message: super::toml_message(&base_text, &e) })?;
 
         let mut tables: Vec<(String, toml::Table)> = Vec::new();
         if sf.product && !sf.axis.is_empty() {

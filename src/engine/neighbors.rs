@@ -189,9 +189,8 @@ impl NeighborList {
         let old_hist = std::mem::take(&mut self.history);
         let history: Vec<History> = chunked_collect(n, |range, out| {
             for a in range {
-                for k in row_start[a] as usize..row_start[a + 1] as usize {
-                    let b = partner[k] as usize;
-                    let (oa, ob) = (perm[a], perm[b]);
+                for &b in &partner[row_start[a] as usize..row_start[a + 1] as usize] {
+                    let (oa, ob) = (perm[a], perm[b as usize]);
                     let (i, j) = if oa < ob { (oa, ob) } else { (ob, oa) };
                     let mut h = History::default();
                     if (i as usize) + 1 < old_rows.len() {

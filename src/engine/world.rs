@@ -531,6 +531,7 @@ impl World {
                 let base = c * CHUNK;
                 let k0 = row_start[base] as usize;
                 let mut d = ChunkDiag::NONE;
+                let mut mu_cache = (f64::NAN, f64::NAN, f64::NAN);
                 for a in 0..fo.len() {
                     let i = base + a;
                     let mut fsum = DVec3::ZERO;
@@ -561,41 +562,55 @@ impl World {
                             buf[k - k0] = (DVec3::ZERO, DVec3::ZERO);
                             continue;
                         }
-                        let nrm = rho / dist;
-                        let lp = (si * si - sj * sj + d2) / (2.0 * dist);
+                        let inv_d = 1.0 / dist;
+                        let nrm = rho * inv_d;
+                        let lp = (si * si - sj * sj + d2) * (0.5 * inv_d);
                         let ln = dist - lp;
                         let (mi, mj) = (mass[i], mass[j]);
-                        let (rl_p, rl_n) = match opts.rolling_lever {
-                            RollingLever::Legacy => (lp, ln),
-                            RollingLever::ReducedRadius => {
-                                let r = si * sj / rsum;
-                                (r, r)
-                            }
-                        };
-                        let (ii, ij) = (0.4 * mi * si * si, 0.4 * mj * sj * sj);
-                        let geom = Geometry {
+                        // sqrt of the reduced mass, cached across equal-mass pairs.
+                        if mi != mu_cache.0 || mj != mu_cache.1 {
+                            mu_cache = (mi, mj, (mi * mj / (mi + mj)).sqrt());
+                        }
+                        let law = mats.get(material[i], material[j]);
+                        let (wi, wj) = (wpred[i], wpred[j]);
+                        // Rolling and twisting act on the half-step spins, for which the one-step
+                        // limiter is exact (see contact::rolling); computed only when used.
+                        let (hi, hj) = (omega[i], omega[j]);
+                        let mut geom = Geometry {
                             n: nrm,
                             overlap,
                             lp,
                             ln,
-                            roll_lp: rl_p,
-                            roll_ln: rl_n,
-                            rc: (si * si - lp * lp).max(0.0).sqrt(),
-                            reduced_mass: mi * mj / (mi + mj),
+                            roll_lp: 0.0,
+                            roll_ln: 0.0,
+                            rc: 0.0,
+                            sqrt_mu: mu_cache.2,
                         };
-                        let (wi, wj) = (wpred[i], wpred[j]);
-                        // Rolling and twisting act on the half-step spins, for which the one-step
-                        // limiter is exact (see contact::rolling).
-                        let (hi, hj) = (omega[i], omega[j]);
-                        let kin = Kinematics {
+                        let mut kin = Kinematics {
                             u: vpred[j] - vpred[i] + ln * nrm.cross(wj) + lp * nrm.cross(wi),
                             spin_sum: hi + hj,
-                            v_rot: lp * hi.cross(nrm) - ln * hj.cross(nrm),
-                            roll_compliance: lp * rl_p / ii + ln * rl_n / ij,
-                            twist_rate: (hj - hi).dot(nrm),
-                            twist_compliance: 1.0 / ii + 1.0 / ij,
+                            v_rot: DVec3::ZERO,
+                            roll_compliance: 0.0,
+                            twist_rate: 0.0,
+                            twist_compliance: 0.0,
                         };
-                        let law = mats.get(material[i], material[j]);
+                        if law.mu_r > 0.0 || law.mu_t > 0.0 {
+                            let (rl_p, rl_n) = match opts.rolling_lever {
+                                RollingLever::Legacy => (lp, ln),
+                                RollingLever::ReducedRadius => {
+                                    let r = si * sj / rsum;
+                                    (r, r)
+                                }
+                            };
+                            let (ii, ij) = (0.4 * mi * si * si, 0.4 * mj * sj * sj);
+                            geom.roll_lp = rl_p;
+                            geom.roll_ln = rl_n;
+                            geom.rc = (si * si - lp * lp).max(0.0).sqrt();
+                            kin.v_rot = lp * hi.cross(nrm) - ln * hj.cross(nrm);
+                            kin.roll_compliance = lp * rl_p / ii + ln * rl_n / ij;
+                            kin.twist_rate = (hj - hi).dot(nrm);
+                            kin.twist_compliance = 1.0 / ii + 1.0 / ij;
+                        }
                         let out = contact::evaluate(law, &opts, &geom, &kin, hk, h);
                         fsum += out.f;
                         tsum += out.tp;
@@ -744,7 +759,7 @@ impl World {
                                         roll_lp: rl,
                                         roll_ln: 0.0,
                                         rc: (si * si - lp * lp).max(0.0).sqrt(),
-                                        reduced_mass: mu,
+                                        sqrt_mu: mu.sqrt(),
                                     },
                                     Kinematics {
                                         u: vq - vpred[i] + lp * nrm.cross(wi),
@@ -786,7 +801,7 @@ impl World {
                                         roll_lp: rl_p,
                                         roll_ln: rl_n,
                                         rc: (si * si - lp * lp).max(0.0).sqrt(),
-                                        reduced_mass: mu,
+                                        sqrt_mu: mu.sqrt(),
                                     },
                                     Kinematics {
                                         u: vb - vpred[i] + ln * nrm.cross(wb) + lp * nrm.cross(wi),

@@ -153,10 +153,10 @@ pub struct Geometry {
     pub roll_lp: f64,
     /// Rolling lever L_n (m); 0 for a wall.
     pub roll_ln: f64,
-    /// Radius of the contact circle r_c (m), for twisting.
+    /// Radius of the contact circle r_c (m), for twisting (may be left 0 when μ_t = 0).
     pub rc: f64,
-    /// Reduced mass μ used for the dashpots (kg).
-    pub reduced_mass: f64,
+    /// Square root of the reduced mass μ used for the dashpots (sqrt(kg)).
+    pub sqrt_mu: f64,
 }
 
 /// Kinematics of one contact (predicted velocities, spec §2).
@@ -192,7 +192,7 @@ pub struct Output {
 }
 
 /// Evaluates one contact for a step of length `h` (s), updating `hist`.
-#[inline]
+#[inline(always)]
 pub fn evaluate(
     law: &PairLaw,
     opts: &ContactOptions,
@@ -201,12 +201,13 @@ pub fn evaluate(
     hist: &mut History,
     h: f64,
 ) -> Output {
-    let sqrt_mu = g.reduced_mass.sqrt();
+    let sqrt_mu = g.sqrt_mu;
     let un_mag = k.u.dot(g.n);
     let u_n = un_mag * g.n;
     let u_t = k.u - u_n;
-    let f_n = normal::force(law, opts, g, un_mag, sqrt_mu);
-    let fn_mag = f_n.length();
+    let along = normal::force_along(law, opts, g, un_mag, sqrt_mu);
+    let f_n = along * g.n;
+    let fn_mag = along.abs();
 
     tangential::advance_spring(hist, g.n, k.spin_sum, u_t, h);
     let ct = law.ct_factor * sqrt_mu;

@@ -5,12 +5,14 @@ use glam::DVec3;
 
 /// Normal force on p (N). `un` = u·n̂ (m/s, negative while approaching), `sqrt_mu` = sqrt of the
 /// contact's reduced mass (sqrt(kg)). With `clip_tensile` an attractive result is set to zero.
-#[inline]
+#[inline(always)]
 pub fn force(law: &PairLaw, opts: &ContactOptions, g: &Geometry, un: f64, sqrt_mu: f64) -> DVec3 {
-    // Component along n̂ of the force on p: repulsion is negative.
-    let mut along = -law.kn * g.overlap + law.cn_factor * sqrt_mu * un;
-    if opts.clip_tensile && along > 0.0 {
-        along = 0.0;
-    }
-    along * g.n
+    force_along(law, opts, g, un, sqrt_mu) * g.n
+}
+
+/// The component along n̂ of [`force`] (N): negative when repulsive.
+#[inline(always)]
+pub fn force_along(law: &PairLaw, opts: &ContactOptions, g: &Geometry, un: f64, sqrt_mu: f64) -> f64 {
+    let along = -law.kn * g.overlap + law.cn_factor * sqrt_mu * un;
+    if opts.clip_tensile && along > 0.0 { 0.0 } else { along }
 }

@@ -22,7 +22,7 @@ use super::{Geometry, Kinematics, PairLaw};
 use glam::DVec3;
 
 /// Rolling plus twisting torques (on p, on the partner) in N m.
-#[inline]
+#[inline(always)]
 pub fn torques(law: &PairLaw, g: &Geometry, k: &Kinematics, fn_mag: f64, h: f64) -> (DVec3, DVec3) {
     let mut tp = DVec3::ZERO;
     let mut tn = DVec3::ZERO;

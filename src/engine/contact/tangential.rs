@@ -8,24 +8,29 @@ use glam::DVec3;
 ///
 /// Stage 1 turns S about the mean normal n̂_m = normalize(n̂_old + n̂) by (h/2)(ω_p + ω_n)·n̂_m;
 /// stage 2 applies the rotation carrying n̂_old onto n̂. Both are skipped on a contact's first step.
-#[inline]
+#[inline(always)]
 pub fn advance_spring(hist: &mut History, n: DVec3, spin_sum: DVec3, u_t: DVec3, h: f64) {
     if hist.age > 0 {
-        let mean = hist.n_old + n;
-        let len = mean.length();
-        if len > 0.0 {
-            let nm = mean / len;
+        // Stage 1: about n̂_m = m/|m|, m = n̂_old + n̂, by θ = (h/2)(ω_p + ω_n)·n̂_m.
+        let m = hist.n_old + n;
+        let l2 = m.length_squared();
+        if l2 > 0.0 {
+            let inv_l = 1.0 / l2.sqrt();
+            let nm = m * inv_l;
             let angle = 0.5 * h * spin_sum.dot(nm);
             if angle != 0.0 {
                 let (sin, cos) = small_sin_cos(angle);
                 hist.s = rotate(hist.s, nm, cos, sin);
             }
         }
+        // Stage 2: the rotation carrying n̂_old onto n̂, axis c/|c| with c = n̂_old × n̂,
+        // sin θ = |c|, cos θ = n̂·n̂_old. Written without normalising c:
+        // v' = v cos θ + c × v + c (c·v)/(1 + cos θ).
         let c = hist.n_old.cross(n);
-        let sin = c.length();
-        if sin > 0.0 {
+        if c != DVec3::ZERO {
             let cos = n.dot(hist.n_old);
-            hist.s = rotate(hist.s, c / sin, cos, sin);
+            let v = hist.s;
+            hist.s = v * cos + c.cross(v) + c * (c.dot(v) / (1.0 + cos));
         }
     } else {
         hist.s = DVec3::ZERO;
@@ -48,7 +53,7 @@ fn small_sin_cos(a: f64) -> (f64, f64) {
 
 /// Tangential force on p (N) after the Coulomb test; may reset or truncate `hist.s`.
 /// `ct` is the tangential dashpot (kg/s), `fn_mag` = |F_N| (N).
-#[inline]
+#[inline(always)]
 pub fn force(law: &PairLaw, opts: &ContactOptions, hist: &mut History, u_t: DVec3, ct: f64, fn_mag: f64) -> DVec3 {
     let cap = law.mu_s * fn_mag;
     match opts.slip_rule {

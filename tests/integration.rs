@@ -1,0 +1,10 @@
+//! The one integration-test binary of ejecta (it links once, which matters on a 2-core machine).
+//! Each module under tests/integration/ holds one family of tests.
+
+mod integration {
+    mod bad_input;
+    mod cli;
+    pub mod common;
+    mod runs;
+    mod verify;
+}
