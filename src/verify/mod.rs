@@ -10,6 +10,7 @@ mod chung_ooi;
 mod energy;
 mod harness;
 mod objectivity;
+mod projectile_check;
 mod rest;
 mod restitution;
 mod rolling;
@@ -105,6 +106,7 @@ pub fn registry() -> Vec<Check> {
         walls::CHECK_CYLINDER,
         walls::CHECK_CONE,
         walls::CHECK_SHELL,
+        projectile_check::CHECK,
     ]
 }
 
