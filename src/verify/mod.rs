@@ -7,6 +7,7 @@
 //! an energy drift or a documented deviation.
 
 mod chung_ooi;
+mod determinism;
 mod energy;
 mod harness;
 mod objectivity;
@@ -107,6 +108,7 @@ pub fn registry() -> Vec<Check> {
         walls::CHECK_CONE,
         walls::CHECK_SHELL,
         projectile_check::CHECK,
+        determinism::CHECK,
     ]
 }
 
