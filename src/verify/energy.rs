@@ -25,7 +25,7 @@
 //!   A first-order integrator, or a force depending on the predicted velocities, gives order ≈ 1.
 //! * A secular (systematic) drift D gives increments ≈ D/K, i.e. |D| = √K · (√K rms): the gate
 //!   |drift| ≤ 3 √K rms at h/4 holds for a random walk and fails for a systematic leak.
-//! * Bound on the drift at h/4: |ΔE|/E < 1e-4 over the ten free times (measured ≈ 5e-6).
+//! * Bound on the drift at h/4: |ΔE|/E < 1e-4 over the ten free times (measured ≈ 9e-6).
 //!
 //! The drift values, their fitted order (for information) and the RMS increments are reported.
 

@@ -197,7 +197,7 @@ impl Rng {
 /// this is the verification suite's own small bed.
 #[derive(Clone, Debug)]
 pub struct BedSpec {
-    /// Grain radius (m) and mass (kg).
+    /// Grain radius (m).
     pub grain_radius: f64,
     /// Grain mass (kg).
     pub grain_mass: f64,

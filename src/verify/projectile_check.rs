@@ -18,7 +18,7 @@
 //! as diverged above 50 %).
 //!
 //! The projectile starts 1 mm above the highest grain on the container axis. In this soft, shallow
-//! bed the penetration ends within ≈ 1.5 ms at ≈ 6 mm (the whole bed takes up the momentum); the
+//! bed the penetration ends within ≈ 1.3 ms at ≈ 6 mm (the whole bed takes up the momentum); the
 //! bed's elastic recovery then lifts the projectile with a few tenths of m/s (≈ 0.2 % of its
 //! energy), after which the free sphere rolls off the crater's rim while the one-dimensional shell
 //! cannot. The depth at the end of a short run therefore compares two rebound trajectories, not the
@@ -81,11 +81,22 @@ fn bed_top(w: &World) -> f64 {
     w.particles.pos.iter().zip(&w.particles.radius).map(|(p, r)| p.z + r).fold(0.0, f64::max)
 }
 
-/// Releases body `b` with `dynamics` above the bed and returns (deepest tip depth (m), its time
-/// after release (s), tip depth at the end (m), lateral drift at the end (m)).
-fn impact(snapshot: &[u8], b: usize, dynamics: Dynamics, h: f64) -> (f64, f64, f64, f64) {
+/// What [`impact`] measures: the deepest tip depth below the bed's top (m) and its time after
+/// release (s), the tip depth at the end of the run (m), the lateral drift at the end (m) and the
+/// largest overlap during the impact (fraction of the smaller radius).
+struct Impact {
+    deepest: f64,
+    t_deepest: f64,
+    end_depth: f64,
+    drift: f64,
+    max_overlap: f64,
+}
+
+/// Releases body `b` with `dynamics` above the bed and runs for [`IMPACT_TIME`].
+fn impact(snapshot: &[u8], b: usize, dynamics: Dynamics, h: f64) -> Impact {
     let mut w = World::from_bytes(snapshot).expect("bed checkpoint restores");
     w.set_threads(THREADS);
+    w.overlaps = Default::default();
     let top = bed_top(&w);
     let start = DVec3::new(0.0, 0.0, top + RP + 1e-3);
     let t0 = w.time;
@@ -106,7 +117,13 @@ fn impact(snapshot: &[u8], b: usize, dynamics: Dynamics, h: f64) -> (f64, f64, f
         }
     }
     let p = &w.bodies[b];
-    (deepest, t_deepest, top - (p.pos.z - RP), p.pos.truncate().length())
+    Impact {
+        deepest,
+        t_deepest,
+        end_depth: top - (p.pos.z - RP),
+        drift: p.pos.truncate().length(),
+        max_overlap: w.overlaps.max_ratio,
+    }
 }
 
 fn run() -> Vec<Row> {
@@ -140,14 +157,29 @@ fn run() -> Vec<Row> {
     let ke_grain = w.kinetic_energy() / w.particles.len() as f64;
     let snapshot = w.to_bytes();
 
-    let (d_sphere, t_sphere, end_sphere, drift) = impact(&snapshot, sphere_idx, Dynamics::SixDof, h);
-    let (d_shell, t_shell, end_shell, _) = impact(&snapshot, shell_idx, Dynamics::Reactive1D { axis: -DVec3::Z }, h);
+    let sphere = impact(&snapshot, sphere_idx, Dynamics::SixDof, h);
+    let shell = impact(&snapshot, shell_idx, Dynamics::Reactive1D { axis: -DVec3::Z }, h);
     vec![
-        Row::new("projectile_check/penetration_depth", "m", d_shell, d_sphere, Tolerance::Absolute(RG), SOURCE),
-        Row::new("projectile_check/shell/penetration_depth", "m", 0.0, d_shell, Tolerance::Info, SOURCE),
-        Row::new("projectile_check/sphere/time_to_stop", "s", t_shell, t_sphere, Tolerance::Info, SOURCE),
-        Row::new("projectile_check/end_of_run_depth", "m", end_shell, end_sphere, Tolerance::Info, SOURCE),
-        Row::new("projectile_check/sphere/lateral_drift", "m", 0.0, drift, Tolerance::Info, SOURCE),
+        Row::new(
+            "projectile_check/penetration_depth",
+            "m",
+            shell.deepest,
+            sphere.deepest,
+            Tolerance::Absolute(RG),
+            SOURCE,
+        ),
+        Row::new("projectile_check/shell/penetration_depth", "m", 0.0, shell.deepest, Tolerance::Info, SOURCE),
+        Row::new("projectile_check/time_to_stop", "s", shell.t_deepest, sphere.t_deepest, Tolerance::Info, SOURCE),
+        Row::new("projectile_check/end_of_run_depth", "m", shell.end_depth, sphere.end_depth, Tolerance::Info, SOURCE),
+        Row::new("projectile_check/sphere/lateral_drift", "m", 0.0, sphere.drift, Tolerance::Info, SOURCE),
+        Row::new(
+            "projectile_check/max_overlap_ratio",
+            "1",
+            shell.max_overlap,
+            sphere.max_overlap,
+            Tolerance::Info,
+            SOURCE,
+        ),
         Row::new("projectile_check/bed/residual_ke_per_grain", "J", 0.0, ke_grain, Tolerance::Info, SOURCE),
     ]
 }

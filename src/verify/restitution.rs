@@ -98,3 +98,15 @@ fn measure(eps: f64, plane: bool, phase: f64) -> Vec<Row> {
     }
     rows
 }
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn restitution_pp_passes() {
+        super::super::assert_check(&super::CHECK_PP);
+    }
+    #[test]
+    fn restitution_plane_passes() {
+        super::super::assert_check(&super::CHECK_PLANE);
+    }
+}
