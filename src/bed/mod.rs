@@ -27,7 +27,7 @@ pub const PROJECTILE_MATERIAL: u16 = 2;
 #[derive(Debug, thiserror::Error)]
 pub enum BedError {
     /// A file could not be read or written.
-    #[error("bed file {path}: {source}")]
+    #[error("bed file {path}")]
     Io {
         /// File.
         path: PathBuf,
@@ -67,7 +67,7 @@ pub enum BedError {
         expected: String,
     },
     /// A preparation stage diverged.
-    #[error("bed preparation failed in stage {stage}: {source}")]
+    #[error("bed preparation failed in stage {stage}")]
     Diverged {
         /// Stage name.
         stage: String,

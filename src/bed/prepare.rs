@@ -21,12 +21,12 @@ use crate::progress::Progress;
 use glam::DVec3;
 use std::time::Instant;
 
-/// Version of this procedure, recorded in every recipe: 2 = pour, shake, settle, trim, settle,
-/// re-settle.
-pub const PROCEDURE_VERSION: u32 = 2;
+/// Version of this procedure, recorded in every recipe: 3 = pour, remove spill, shake, remove spill,
+/// settle, trim, settle, re-settle.
+pub const PROCEDURE_VERSION: u32 = 4;
 
-/// Steps per contact duration while pouring and shaking (pkdgrav's utility default).
-const PREP_STEPS_PER_CONTACT: f64 = 30.0;
+/// Steps per contact duration while pouring and shaking (S12 Eq. 39 allows 10–20 as a minimum).
+const PREP_STEPS_PER_CONTACT: f64 = 20.0;
 
 fn prep_materials(r: &BedRecipe, kn: f64) -> MaterialTable {
     let m = PairMaterial {
@@ -41,9 +41,16 @@ fn prep_materials(r: &BedRecipe, kn: f64) -> MaterialTable {
     MaterialTable::uniform(3, PairLaw::from(&m))
 }
 
-/// Time step of the soft preparation stages (s): the grain–grain contact duration / 30.
+/// Time step of the soft preparation stages (s): the grain–grain contact duration / 20.
 pub fn prep_time_step(r: &BedRecipe) -> f64 {
     Oscillator::from_restitution(r.prep_kn, r.grain_mass / 2.0, r.prep_eps_n).duration() / PREP_STEPS_PER_CONTACT
+}
+
+/// Time step of the final re-settle at the impact stiffness (s): grain–grain contact duration at
+/// `final_kn` with the preparation restitution / 50. It depends on the recipe only, so one bed
+/// serves every parameter set, as in the paper.
+pub fn final_time_step(r: &BedRecipe) -> f64 {
+    Oscillator::from_restitution(r.final_kn, r.grain_mass / 2.0, r.prep_eps_n).duration() / 50.0
 }
 
 /// The lattice of grains above the funnel, with seeded jitter.
@@ -206,7 +213,7 @@ pub fn prepare(recipe: &BedRecipe, threads: usize, progress: &mut dyn Progress) 
     let spilled_before = st.world.particles.len();
     let keep: Vec<bool> = st.world.particles.pos.iter().map(|x| x.x * x.x + x.y * x.y <= rc * rc || x.z > hc).collect();
     st.world.particles.retain(&keep);
-    let spilled = spilled_before - st.world.particles.len();
+    let mut spilled = spilled_before - st.world.particles.len();
     st.world.invalidate();
 
     // 2. Shake the container vertically.
@@ -228,6 +235,11 @@ pub fn prepare(recipe: &BedRecipe, threads: usize, progress: &mut dyn Progress) 
             (t >= duration * (1.0 - 1e-9)).then(|| format!("{cycles} cycles completed"))
         })?;
         st.world.bodies[0] = container_body(recipe, Prescribed::default());
+        // Grains thrown over the rim roll on the lab floor for ever (μ_r = 0): remove them.
+        let before = st.world.particles.len();
+        let keep: Vec<bool> = st.world.particles.pos.iter().map(|x| x.x * x.x + x.y * x.y <= rc * rc || x.z > hc).collect();
+        st.world.particles.retain(&keep);
+        spilled += before - st.world.particles.len();
         st.world.invalidate();
         // Let the dilated bed come down before trimming, or it keeps compacting below the rim.
         st.run("unshake", max_t, 0.005, &|w, _| {
@@ -252,7 +264,7 @@ pub fn prepare(recipe: &BedRecipe, threads: usize, progress: &mut dyn Progress) 
 
     // 5. Re-settle at the impact stiffness.
     let mut notes = vec![format!(
-        "poured {} grains from a lattice (spacing {} d, jitter {} d, seed {}) through a 45° funnel with outlet radius {} m; removed {} grains spilled over the rim during the pour and trimmed {} grains above the rim or outside the container after shaking",
+        "poured {} grains from a lattice (spacing {} d, jitter {} d, seed {}) through a 45° funnel with outlet radius {} m; removed {} grains spilled over the rim while pouring and shaking, and trimmed {} grains above the rim or outside the container after shaking",
         recipe.n_poured,
         recipe.lattice_spacing,
         recipe.jitter,
@@ -263,7 +275,7 @@ pub fn prepare(recipe: &BedRecipe, threads: usize, progress: &mut dyn Progress) 
     )];
     if recipe.final_kn != recipe.prep_kn {
         st.world.materials = prep_materials(recipe, recipe.final_kn);
-        st.world.cfg.h = recipe.final_h;
+        st.world.cfg.h = final_time_step(recipe);
         st.world.cfg.skin = 0.05 * d;
         st.world.nl.skin = 0.05 * d;
         st.world.invalidate();
@@ -273,7 +285,7 @@ pub fn prepare(recipe: &BedRecipe, threads: usize, progress: &mut dyn Progress) 
         })?;
         notes.push(format!(
             "prepared at softer springs (k_n = {:e} N/m, h = {:e} s) and re-settled at the final k_n = {:e} N/m, h = {:e} s",
-            recipe.prep_kn, h_prep, recipe.final_kn, recipe.final_h
+            recipe.prep_kn, h_prep, recipe.final_kn, final_time_step(recipe)
         ));
     }
     let logs = std::mem::take(&mut st.logs);

@@ -20,7 +20,7 @@ use std::path::{Path, PathBuf};
 #[derive(Debug, thiserror::Error)]
 pub enum CaseError {
     /// The file could not be read.
-    #[error("cannot read case file {path}: {source}")]
+    #[error("cannot read case file {path}")]
     Io {
         /// Path given.
         path: PathBuf,
@@ -75,8 +75,6 @@ pub struct BedRecipe {
     pub prep_mu_r: f64,
     /// Stiffness of the final re-settle, the impact case's k_n (N/m).
     pub final_kn: f64,
-    /// Time step of the final re-settle (s).
-    pub final_h: f64,
     /// Lattice spacing of the initial arrays (grain diameters).
     pub lattice_spacing: f64,
     /// Lattice jitter (grain diameters).
@@ -518,12 +516,11 @@ impl Case {
             container_radius: rc,
             container_height: hc,
             n_poured: pp.n_poured.or(bp.and_then(|b| b.n_poured)).unwrap_or(n_default),
-            prep_kn: get(pp.kn, bp.map(|b| b.prep_kn), 1e5),
+            prep_kn: get(pp.kn, bp.map(|b| b.prep_kn), 5e4),
             prep_mu_s: get(pp.mu_s, None, 0.1),
             prep_eps_n: get(pp.eps_n, None, 0.5),
             prep_mu_r: get(pp.mu_r, None, 0.0),
             final_kn: kn,
-            final_h: h,
             lattice_spacing: get(pp.lattice_spacing, None, 1.1),
             jitter: get(pp.jitter, None, 0.04),
             seed: pp.seed.unwrap_or(1),
@@ -608,7 +605,7 @@ fn bed_preset(name: &str) -> Option<BedPreset> {
             grain_mass: 0.163e-3,
             container_radius: 0.1,
             container_height: 0.15,
-            prep_kn: 1e5,
+            prep_kn: 5e4,
             n_poured: None,
         },
         // 3 mm beads of 0.0353 g (≈2.1e5 at 63 %).
@@ -617,7 +614,7 @@ fn bed_preset(name: &str) -> Option<BedPreset> {
             grain_mass: 0.0353e-3,
             container_radius: 0.1,
             container_height: 0.15,
-            prep_kn: 1e5,
+            prep_kn: 5e4,
             n_poured: None,
         },
         // Small CI bed: 80 mm × 100 mm container, ≈4,700 5-mm beads.
@@ -626,7 +623,7 @@ fn bed_preset(name: &str) -> Option<BedPreset> {
             grain_mass: 0.163e-3,
             container_radius: 0.04,
             container_height: 0.1,
-            prep_kn: 1e5,
+            prep_kn: 5e4,
             n_poured: None,
         },
         _ => return None,

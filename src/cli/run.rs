@@ -74,7 +74,7 @@ pub fn load_bed(
     let (csv, json) = bed::cache_paths(&dir, &case.bed);
     eprintln!("bed not cached; preparing {} (once; later runs reuse it)", csv.display());
     let mut bar = Bar::new(quiet);
-    let mut b = bed::prepare::prepare(&case.bed, threads, &mut bar).map_err(|e| anyhow!(e))?;
+    let mut b = bed::prepare::prepare(&case.bed, threads, &mut bar)?;
     b.write(&csv, &json)?;
     Ok(b)
 }
@@ -91,13 +91,13 @@ pub fn run(a: Args) -> Result<Outcome, InputError> {
         if !dir.join("checkpoint.bin").exists() {
             return Err(anyhow!("{} has no checkpoint.bin to resume from", dir.display()).into());
         }
-        native::resume(dir, &opts, &mut bar).map_err(|e| anyhow!(e))?
+        native::resume(dir, &opts, &mut bar)?
     } else {
         let path = a.case.as_ref().context("a case file is required")?;
         let case = Case::from_file(path)?;
         let bed = load_bed(&case, a.bed.as_deref(), a.beds.as_deref(), a.threads, a.quiet)?;
         let dir = a.out.clone().unwrap_or_else(|| PathBuf::from("runs").join(&case.name).join(&a.engine));
-        native::run(&case, &bed, &dir, &opts, &mut bar).map_err(|e| anyhow!(e))?
+        native::run(&case, &bed, &dir, &opts, &mut bar)?
     };
     if a.json {
         println!("{}", serde_json::to_string_pretty(&result)?);

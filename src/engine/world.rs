@@ -180,6 +180,7 @@ struct Scratch {
     vpred: Vec<DVec3>,
     wpred: Vec<DVec3>,
     pair_buf: Vec<(DVec3, DVec3)>,
+    pair_active: Vec<u8>,
     wall_buf: Vec<WallOut>,
     shapes: Vec<Shape>,
     owners: Vec<(u16, u16)>,
@@ -499,22 +500,27 @@ impl World {
         let s = &mut self.scratch;
         let mats = &self.materials;
         s.pair_buf.resize(nl.partner.len(), (DVec3::ZERO, DVec3::ZERO));
+        s.pair_active.resize(nl.partner.len(), 0);
 
-        // Phase A: rows in parallel. Split histories and buffers at chunk boundaries.
+        // Phase A: rows in parallel. Split histories and buffers at chunk boundaries. Only pairs in
+        // contact write their partner-side force into the buffer; `pair_active` flags them.
         let mut hist_parts: Vec<&mut [History]> = Vec::new();
-        let mut buf_parts: Vec<&mut [(DVec3, DVec3)]> = Vec::new();
+        let mut buf_parts: Vec<(&mut [(DVec3, DVec3)], &mut [u8])> = Vec::new();
         {
             let mut hrest: &mut [History] = &mut nl.history;
             let mut brest: &mut [(DVec3, DVec3)] = &mut s.pair_buf;
+            let mut arest: &mut [u8] = &mut s.pair_active;
             let mut start = 0usize;
             for c in 0..n.div_ceil(CHUNK) {
                 let end = nl.row_start[((c + 1) * CHUNK).min(n)] as usize;
                 let (h1, h2) = std::mem::take(&mut hrest).split_at_mut(end - start);
                 let (b1, b2) = std::mem::take(&mut brest).split_at_mut(end - start);
+                let (a1, a2) = std::mem::take(&mut arest).split_at_mut(end - start);
                 hist_parts.push(h1);
-                buf_parts.push(b1);
+                buf_parts.push((b1, a1));
                 hrest = h2;
                 brest = b2;
+                arest = a2;
                 start = end;
             }
         }
@@ -527,7 +533,7 @@ impl World {
             .zip(p.torque.par_chunks_mut(CHUNK))
             .zip(hist_parts.into_par_iter().zip(buf_parts.into_par_iter()))
             .enumerate()
-            .map(|(c, ((fo, to), (hist, buf)))| {
+            .map(|(c, ((fo, to), (hist, (buf, act))))| {
                 let base = c * CHUNK;
                 let k0 = row_start[base] as usize;
                 let mut d = ChunkDiag::NONE;
@@ -547,7 +553,7 @@ impl World {
                             if hk.age != 0 {
                                 hk.reset();
                             }
-                            buf[k - k0] = (DVec3::ZERO, DVec3::ZERO);
+                            act[k - k0] = 0;
                             continue;
                         }
                         let dist = d2.sqrt();
@@ -559,7 +565,7 @@ impl World {
                         }
                         if ratio > fatal || dist == 0.0 {
                             d.fatal.get_or_insert((i, ratio));
-                            buf[k - k0] = (DVec3::ZERO, DVec3::ZERO);
+                            act[k - k0] = 0;
                             continue;
                         }
                         let inv_d = 1.0 / dist;
@@ -615,6 +621,7 @@ impl World {
                         fsum += out.f;
                         tsum += out.tp;
                         buf[k - k0] = (-out.f, out.tn);
+                        act[k - k0] = 1;
                     }
                     fo[a] = fsum;
                     to[a] = tsum;
@@ -637,6 +644,7 @@ impl World {
             let nl = &self.nl;
             let (col_start, col_pair) = (&nl.col_start, &nl.col_pair);
             let buf = &self.scratch.pair_buf;
+            let active = &self.scratch.pair_active;
             let g = self.cfg.gravity;
             let (mass, radius) = (&p.mass, &p.radius);
             p.force
@@ -652,9 +660,11 @@ impl World {
                         let mut f = fo[a];
                         let mut t = to[a];
                         for &k in &col_pair[col_start[j] as usize..col_start[j + 1] as usize] {
-                            let (bf, bt) = buf[k as usize];
-                            f += bf;
-                            t += bt;
+                            if active[k as usize] != 0 {
+                                let (bf, bt) = buf[k as usize];
+                                f += bf;
+                                t += bt;
+                            }
                         }
                         fo[a] = f;
                         to[a] = t;
@@ -969,6 +979,7 @@ impl World {
             + self.nl.heap_bytes()
             + (s.vpred.capacity() + s.wpred.capacity()) * 24
             + s.pair_buf.capacity() * 48
+            + s.pair_active.capacity()
             + s.wall_buf.capacity() * std::mem::size_of::<WallOut>()
     }
 
