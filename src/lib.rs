@@ -14,6 +14,7 @@
 
 pub mod atomic;
 pub mod bed;
+pub mod bench;
 pub mod case;
 pub mod engine;
 pub mod metrics;

@@ -93,7 +93,7 @@ pub struct StageLog {
     pub wall_s: f64,
     /// Grains at the end of the stage.
     pub n_grains: usize,
-    /// Mean translational kinetic energy per grain at the end (J).
+    /// Mean translational kinetic energy per grain inside the container at the end (J).
     pub ke_per_grain: f64,
     /// Why the stage ended.
     pub ended_by: String,

@@ -23,7 +23,7 @@ use std::time::Instant;
 
 /// Version of this procedure, recorded in every recipe: 3 = pour, remove spill, shake, remove spill,
 /// settle, trim, settle, re-settle.
-pub const PROCEDURE_VERSION: u32 = 4;
+pub const PROCEDURE_VERSION: u32 = 5;
 
 /// Steps per contact duration while pouring and shaking (S12 Eq. 39 allows 10–20 as a minimum).
 const PREP_STEPS_PER_CONTACT: f64 = 20.0;
@@ -110,7 +110,23 @@ fn hopper(r: &BedRecipe, z_bottom: f64, z_top: f64) -> Body {
     Body::walls("hopper", vec![part(funnel), part(tube)], Prescribed::default())
 }
 
+/// Mean translational kinetic energy per grain (J) of the grains inside the container radius `rc`
+/// (m): grains spilled onto the lab floor roll without dissipation (μ_r = 0) and are ignored.
+fn inside_ke(w: &World, rc: f64) -> f64 {
+    let p = &w.particles;
+    let (mut ke, mut n) = (0.0, 0usize);
+    for i in 0..p.len() {
+        let x = p.pos[i];
+        if x.x * x.x + x.y * x.y <= rc * rc {
+            ke += 0.5 * p.mass[i] * p.vel[i].length_squared();
+            n += 1;
+        }
+    }
+    ke / n.max(1) as f64
+}
+
 struct Stage<'a> {
+    rc: f64,
     world: &'a mut World,
     progress: &'a mut dyn Progress,
     logs: Vec<StageLog>,
@@ -134,7 +150,7 @@ impl Stage<'_> {
         loop {
             w.run_steps(every).map_err(|e| BedError::Diverged { stage: name.to_string(), source: e })?;
             let elapsed = w.time - t0;
-            let ke = w.translational_ke() / w.particles.len().max(1) as f64;
+            let ke = inside_ke(w, self.rc);
             self.progress.update(
                 name,
                 elapsed,
@@ -158,7 +174,7 @@ impl Stage<'_> {
             kn: w.materials.laws[0].kn,
             wall_s: start.elapsed().as_secs_f64(),
             n_grains: w.particles.len(),
-            ke_per_grain: w.translational_ke() / w.particles.len().max(1) as f64,
+            ke_per_grain: inside_ke(w, self.rc),
             ended_by,
         };
         self.progress
@@ -189,23 +205,14 @@ pub fn prepare(recipe: &BedRecipe, threads: usize, progress: &mut dyn Progress) 
     world.set_threads(threads);
     let settle = recipe.settle_ke_per_grain;
     let max_t = recipe.max_stage_time;
-    let mut st = Stage { world: &mut world, progress, logs: Vec::new() };
+    let mut st = Stage { rc, world: &mut world, progress, logs: Vec::new() };
 
     // 1. Pour through the funnel. Grains that spill over the rim roll on the lab floor without
     //    dissipation (μ_r = 0), so only grains inside the container count for the end test.
     let pour_done = 1000.0 * settle;
     st.run("pour", max_t, 0.01, &|w, _| {
-        let p = &w.particles;
-        let all_below = p.pos.iter().all(|x| x.z < z_funnel);
-        let (mut ke, mut n) = (0.0, 0usize);
-        for i in 0..p.len() {
-            let x = p.pos[i];
-            if x.x * x.x + x.y * x.y <= rc * rc {
-                ke += 0.5 * p.mass[i] * p.vel[i].length_squared();
-                n += 1;
-            }
-        }
-        (all_below && ke < pour_done * n.max(1) as f64).then(|| {
+        let all_below = w.particles.pos.iter().all(|x| x.z < z_funnel);
+        (all_below && inside_ke(w, rc) < pour_done).then(|| {
             format!("all grains below the funnel; translational KE/grain inside the container below {pour_done:.1e} J")
         })
     })?;
@@ -237,13 +244,14 @@ pub fn prepare(recipe: &BedRecipe, threads: usize, progress: &mut dyn Progress) 
         st.world.bodies[0] = container_body(recipe, Prescribed::default());
         // Grains thrown over the rim roll on the lab floor for ever (μ_r = 0): remove them.
         let before = st.world.particles.len();
-        let keep: Vec<bool> = st.world.particles.pos.iter().map(|x| x.x * x.x + x.y * x.y <= rc * rc || x.z > hc).collect();
+        let keep: Vec<bool> =
+            st.world.particles.pos.iter().map(|x| x.x * x.x + x.y * x.y <= rc * rc || x.z > hc).collect();
         st.world.particles.retain(&keep);
         spilled += before - st.world.particles.len();
         st.world.invalidate();
         // Let the dilated bed come down before trimming, or it keeps compacting below the rim.
         st.run("unshake", max_t, 0.005, &|w, _| {
-            let ke = w.translational_ke() / w.particles.len().max(1) as f64;
+            let ke = inside_ke(w, rc);
             (ke < settle).then(|| format!("translational KE/grain below {settle:.1e} J"))
         })?;
     }
@@ -258,7 +266,7 @@ pub fn prepare(recipe: &BedRecipe, threads: usize, progress: &mut dyn Progress) 
 
     // 4. Settle at the preparation stiffness.
     st.run("settle", max_t, 0.005, &|w, _| {
-        let ke = w.translational_ke() / w.particles.len().max(1) as f64;
+        let ke = inside_ke(w, rc);
         (ke < settle).then(|| format!("translational KE/grain below {settle:.1e} J"))
     })?;
 
@@ -280,7 +288,7 @@ pub fn prepare(recipe: &BedRecipe, threads: usize, progress: &mut dyn Progress) 
         st.world.nl.skin = 0.05 * d;
         st.world.invalidate();
         st.run("resettle", max_t.min(0.5), 0.002, &|w, _| {
-            let ke = w.translational_ke() / w.particles.len().max(1) as f64;
+            let ke = inside_ke(w, rc);
             (ke < settle).then(|| format!("translational KE/grain below {settle:.1e} J"))
         })?;
         notes.push(format!(

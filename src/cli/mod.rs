@@ -1,6 +1,7 @@
 //! Subcommands. Each file holds one; this module parses and dispatches.
 
 mod bed;
+mod bench;
 mod progress;
 mod run;
 mod stiffness;
@@ -28,6 +29,8 @@ enum Command {
     Bed(bed::Args),
     /// Run one impact case and write its run directory (result.json, series.csv, snapshots).
     Run(run::Args),
+    /// Throughput of the native engine on the standard beds (static and impact phases).
+    Bench(bench::Args),
 }
 
 /// Outcome of a subcommand, mapped to the exit code.
@@ -63,6 +66,7 @@ pub fn main() -> ExitCode {
         Command::Stiffness(a) => stiffness::run(a),
         Command::Bed(a) => bed::run(a),
         Command::Run(a) => run::run(a),
+        Command::Bench(a) => bench::run(a),
     };
     match res {
         Ok(Outcome::Ok) => ExitCode::SUCCESS,

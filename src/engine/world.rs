@@ -558,13 +558,16 @@ impl World {
                         }
                         let dist = d2.sqrt();
                         let overlap = rsum - dist;
-                        let ratio = overlap / si.min(sj);
-                        d.max_ratio = d.max_ratio.max(ratio);
-                        if ratio > warn {
+                        // Overlap bookkeeping without a division on the common path.
+                        let smin = si.min(sj);
+                        if overlap > d.max_ratio * smin {
+                            d.max_ratio = overlap / smin;
+                        }
+                        if overlap > warn * smin {
                             d.above += 1;
                         }
-                        if ratio > fatal || dist == 0.0 {
-                            d.fatal.get_or_insert((i, ratio));
+                        if overlap > fatal * smin || dist == 0.0 {
+                            d.fatal.get_or_insert((i, overlap / smin));
                             act[k - k0] = 0;
                             continue;
                         }

@@ -1,0 +1,140 @@
+//! `ejecta bench [--case CASE ...] [--threads 1,2] [--static-steps N] [--impact-ms T] [--json]`.
+
+use super::{InputError, Outcome};
+use anyhow::anyhow;
+use ejecta::bed::{self, Bed};
+use ejecta::bench::{self, PhaseResult};
+use ejecta::case::Case;
+use std::path::PathBuf;
+
+/// Arguments.
+#[derive(clap::Args)]
+pub struct Args {
+    /// Case files whose beds are measured (default: the CI cone case and, if their beds are cached,
+    /// the paper's 5-mm and 3-mm baselines).
+    #[arg(long = "case")]
+    cases: Vec<PathBuf>,
+    /// Thread counts to measure, comma separated.
+    #[arg(long, default_value = "1,2", value_delimiter = ',')]
+    threads: Vec<usize>,
+    /// Timed steps of the static phase.
+    #[arg(long, default_value_t = 2000)]
+    static_steps: u64,
+    /// Simulated milliseconds of the impact phase (the issue asks for the first 20 ms).
+    #[arg(long, default_value_t = 20.0)]
+    impact_ms: f64,
+    /// Skip the impact phase.
+    #[arg(long)]
+    no_impact: bool,
+    /// Bed cache directory.
+    #[arg(long)]
+    beds: Option<PathBuf>,
+    /// Print JSON.
+    #[arg(long)]
+    json: bool,
+}
+
+pub fn run(a: Args) -> Result<Outcome, InputError> {
+    let dir = a.beds.clone().unwrap_or_else(bed::cache_dir);
+    let explicit = !a.cases.is_empty();
+    let cases = if explicit {
+        a.cases.clone()
+    } else {
+        vec![
+            PathBuf::from("cases/ci/cone90-ps2.toml"),
+            PathBuf::from("cases/paper/baseline-5mm-ps2-cone90.toml"),
+            PathBuf::from("cases/paper/baseline-3mm-ps2-cone90.toml"),
+        ]
+    };
+    if a.threads.is_empty() || a.threads.contains(&0) {
+        return Err(anyhow!("--threads takes positive thread counts, e.g. 1,2").into());
+    }
+    let mut results: Vec<PhaseResult> = Vec::new();
+    for path in &cases {
+        if !path.exists() && !explicit {
+            continue;
+        }
+        let case = Case::from_file(path)?;
+        let bed = match Bed::load_cached(&dir, &case.bed)? {
+            Some(b) => b,
+            None if explicit => {
+                return Err(anyhow!(
+                    "the bed of {} is not prepared; run `ejecta bed {}` first",
+                    path.display(),
+                    path.display()
+                )
+                .into());
+            }
+            None => {
+                eprintln!("skipping {}: its bed is not prepared (`ejecta bed {}`)", case.name, path.display());
+                continue;
+            }
+        };
+        let label = case.bed.preset.clone().unwrap_or_else(|| case.name.clone());
+        for &t in &a.threads {
+            eprintln!("bench {label}: static, {t} thread(s), {} steps", a.static_steps);
+            let r = bench::static_phase(&label, &case, &bed, t, 200, a.static_steps)
+                .map_err(|e| anyhow!("static phase diverged: {e}"))?;
+            print_row(&r, a.json);
+            results.push(r);
+            if !a.no_impact {
+                let steps = (a.impact_ms * 1e-3 / case.h).round() as u64;
+                eprintln!("bench {label}: impact, {t} thread(s), {steps} steps ({} ms)", a.impact_ms);
+                let r = bench::impact_phase(&label, &case, &bed, t, steps)
+                    .map_err(|e| anyhow!("impact phase diverged: {e}"))?;
+                print_row(&r, a.json);
+                results.push(r);
+            }
+        }
+    }
+    if results.is_empty() {
+        return Err(anyhow!("no bed to measure: prepare one with `ejecta bed cases/ci/cone90-ps2.toml`").into());
+    }
+    // Thread counts must agree bit for bit.
+    let mut ok = true;
+    for r in &results {
+        for q in &results {
+            if r.bed == q.bed && r.phase == q.phase && r.state_hash != q.state_hash {
+                eprintln!("MISMATCH: {} {} differs between {} and {} threads", r.bed, r.phase, r.threads, q.threads);
+                ok = false;
+            }
+        }
+    }
+    if a.json {
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&serde_json::json!({
+                "results": results,
+                "peak_rss_bytes": bench::peak_rss_bytes(),
+                "ejecta": ejecta::provenance::GIT_REV,
+            }))?
+        );
+    } else if let Some(rss) = bench::peak_rss_bytes() {
+        println!("peak resident memory {:.1} MB", rss as f64 / 1e6);
+    }
+    Ok(if ok { Outcome::Ok } else { Outcome::Failed })
+}
+
+fn print_row(r: &PhaseResult, json: bool) {
+    if json {
+        return;
+    }
+    let total = r.wall_s.max(1e-12);
+    println!(
+        "{:10} {:7} {} thr  N {:6}  {:7} steps  {:.3e} p-steps/s  {:6.1} ns/p-step  [nbr {:4.1}% pairs {:4.1}% walls {:4.1}% integ {:4.1}%]  rebuilds {:5}  pairs/grain {:.2}  heap {:.0} B/grain",
+        r.bed,
+        r.phase,
+        r.threads,
+        r.n_grains,
+        r.steps,
+        r.particle_steps_per_s,
+        r.ns_per_particle_step,
+        100.0 * r.neighbors_s / total,
+        100.0 * r.pairs_s / total,
+        100.0 * r.walls_s / total,
+        100.0 * r.integrate_s / total,
+        r.rebuilds,
+        r.pairs_per_grain,
+        r.heap_bytes_per_grain
+    );
+}
