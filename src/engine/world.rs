@@ -147,6 +147,9 @@ impl Energy {
     }
 }
 
+/// Partner-side (force, torque) of one pair contact, gathered per particle in pair order.
+type PairOut = (DVec3, DVec3);
+
 #[derive(Clone, Copy, Default)]
 struct WallOut {
     f: DVec3,
@@ -179,7 +182,7 @@ impl ChunkDiag {
 struct Scratch {
     vpred: Vec<DVec3>,
     wpred: Vec<DVec3>,
-    pair_buf: Vec<(DVec3, DVec3)>,
+    pair_buf: Vec<PairOut>,
     pair_active: Vec<u8>,
     wall_buf: Vec<WallOut>,
     shapes: Vec<Shape>,
@@ -505,10 +508,10 @@ impl World {
         // Phase A: rows in parallel. Split histories and buffers at chunk boundaries. Only pairs in
         // contact write their partner-side force into the buffer; `pair_active` flags them.
         let mut hist_parts: Vec<&mut [History]> = Vec::new();
-        let mut buf_parts: Vec<(&mut [(DVec3, DVec3)], &mut [u8])> = Vec::new();
+        let mut buf_parts: Vec<(&mut [PairOut], &mut [u8])> = Vec::new();
         {
             let mut hrest: &mut [History] = &mut nl.history;
-            let mut brest: &mut [(DVec3, DVec3)] = &mut s.pair_buf;
+            let mut brest: &mut [PairOut] = &mut s.pair_buf;
             let mut arest: &mut [u8] = &mut s.pair_active;
             let mut start = 0usize;
             for c in 0..n.div_ceil(CHUNK) {
