@@ -16,6 +16,7 @@ pub mod atomic;
 pub mod bed;
 pub mod case;
 pub mod engine;
+pub mod external;
 pub mod metrics;
 pub mod model;
 pub mod progress;

@@ -13,8 +13,11 @@
 pub mod native;
 pub mod vtk;
 
+use crate::bed::Packing;
+use crate::case::Case;
 use crate::engine::Particles;
-use crate::metrics::Crossing;
+use crate::metrics::{self, Container, Crossing};
+use glam::DVec3;
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
@@ -40,6 +43,9 @@ pub enum RunError {
     /// The bed could not be loaded.
     #[error(transparent)]
     Bed(#[from] crate::bed::BedError),
+    /// An external engine could not be driven (missing binary, unsupported case, bad output).
+    #[error(transparent)]
+    External(#[from] crate::external::ExternalError),
 }
 
 /// Outcome of a run.
@@ -150,8 +156,13 @@ pub struct RunResult {
     pub particle_steps_per_s: f64,
     /// Largest overlap seen, percent of the smaller radius.
     pub max_overlap_percent: f64,
-    /// Contact-steps with overlap above 3 % of the smaller radius.
+    /// Contact-steps with overlap above 3 % of the smaller radius (external engines: grain–grain
+    /// contacts above 3 %, counted over the dumped frames only).
     pub overlaps_above_3_percent: u64,
+    /// Grains the engine deleted because they left its simulation box (LIGGGHTS); they are counted
+    /// as ejected (they can only leave the box far outside the container).
+    #[serde(default)]
+    pub lost_grains: usize,
     /// Crater profile after impact: (r mm, surface height change mm).
     pub crater_profile_mm: Vec<[f64; 2]>,
     /// Ejecta launch statistics.
@@ -220,4 +231,141 @@ pub fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(f64::total_cmp);
     let n = v.len();
     if n % 2 == 1 { v[n / 2] } else { 0.5 * (v[n / 2 - 1] + v[n / 2]) }
+}
+
+/// The container of a case as the metrics see it.
+pub fn container(case: &Case) -> Container {
+    Container { radius: case.bed.container_radius, height: case.bed.container_height, gravity: case.gravity }
+}
+
+/// What any engine hands to the metrics layer at the end of a run; [`build_result`] turns it into
+/// result.json, so native and external runs report the same numbers computed the same way.
+pub struct RunRecord<'a> {
+    /// The case.
+    pub case: &'a Case,
+    /// Initial position (m) of a grain by id, for the crater profile.
+    pub initial: &'a dyn Fn(u32) -> Option<DVec3>,
+    /// Grain states at the end of the run.
+    pub final_state: &'a Particles,
+    /// The series, in time order.
+    pub series: &'a [SeriesRow],
+    /// Rim crossings seen (by the tracker, at every state the engine exposed).
+    pub crossings: &'a [Crossing],
+    /// Packing and initial surface of the bed.
+    pub packing: Packing,
+    /// Largest penetration depth (m).
+    pub depth_max: f64,
+    /// Grains in the bed at t = 0.
+    pub n_grains: usize,
+    /// Steps taken.
+    pub steps: u64,
+    /// Simulated time (s).
+    pub sim_time: f64,
+    /// Wall-clock time (s).
+    pub wall_time: f64,
+    /// Largest overlap seen, fraction of the smaller radius.
+    pub max_overlap_ratio: f64,
+    /// Overlaps above 3 % (see [`RunResult::overlaps_above_3_percent`]).
+    pub overlaps_above_warn: u64,
+    /// Grains that left the engine's box: count and total mass (kg); counted as ejected.
+    pub lost: (usize, f64),
+    /// Final-state hash (empty for external engines).
+    pub final_state_hash: String,
+    /// ok | failed | diverged.
+    pub status: Status,
+    /// Failure detail.
+    pub failure: Option<String>,
+    /// Why the run stopped.
+    pub stop_reason: String,
+    /// Provenance.
+    pub provenance: Provenance,
+}
+
+/// result.json from a run record: ejected mass by the paper criterion (plus lost grains), depths
+/// from the series, the crater profile (surface change against distance from the impact axis),
+/// ejecta launch statistics and throughput.
+pub fn build_result(r: &RunRecord) -> RunResult {
+    let case = r.case;
+    let c = container(case);
+    let w = r.final_state;
+    let tally = metrics::ejected(w, &c);
+    let last = r.series.last().copied();
+    let d = case.bed.grain_diameter;
+    // Crater: change of the surface height against distance from the impact axis, over the grains
+    // present at the end.
+    let before = {
+        let mut p0 = w.clone();
+        for i in 0..p0.len() {
+            if let Some(x) = (r.initial)(p0.id[i]) {
+                p0.pos[i] = x;
+            }
+        }
+        metrics::crater_profile(&p0, case.impact_point, d, case.bed.container_radius)
+    };
+    let after = metrics::crater_profile(w, case.impact_point, d, case.bed.container_radius);
+    let crater: Vec<[f64; 2]> = before
+        .iter()
+        .filter_map(|b| after.iter().find(|a| (a.0 - b.0).abs() < 1e-12).map(|a| [b.0 * 1e3, (a.1 - b.1) * 1e3]))
+        .collect();
+    let cr = r.crossings;
+    RunResult {
+        case: case.name.clone(),
+        status: r.status,
+        failure: r.failure.clone(),
+        stop_reason: r.stop_reason.clone(),
+        ejected_mass_g: (tally.mass + r.lost.1) * 1e3,
+        ejected_grains: tally.n_out + tally.n_flying + r.lost.0,
+        penetration_depth_mm_final: last.map_or(f64::NAN, |x| x.depth_mm),
+        penetration_depth_mm_max: r.depth_max * 1e3,
+        packing_fraction_global: r.packing.global,
+        packing_fraction_core: r.packing.core,
+        surface_height_m: r.packing.surface_height,
+        n_grains: r.n_grains,
+        steps: r.steps,
+        sim_time_s: r.sim_time,
+        wall_time_s: r.wall_time,
+        particle_steps_per_s: r.n_grains as f64 * r.steps as f64 / r.wall_time.max(1e-9),
+        max_overlap_percent: r.max_overlap_ratio * 100.0,
+        overlaps_above_3_percent: r.overlaps_above_warn,
+        lost_grains: r.lost.0,
+        crater_profile_mm: crater,
+        final_state_hash: r.final_state_hash.clone(),
+        ejecta: EjectaStats {
+            n_crossings: cr.len(),
+            median_speed_m_s: median(cr.iter().map(|k| k.speed).collect()),
+            median_angle_deg: median(cr.iter().map(|k| k.angle_deg).collect()),
+            crossings: cr.to_vec(),
+        },
+        provenance: r.provenance.clone(),
+    }
+}
+
+/// A result with status `failed`: no metrics (NaN/zero), the reason and the log's tail in
+/// `failure`. Never a pass.
+pub fn failed_result(case: &Case, reason: &str, provenance: Provenance, wall_time: f64) -> RunResult {
+    RunResult {
+        case: case.name.clone(),
+        status: Status::Failed,
+        failure: Some(reason.to_string()),
+        stop_reason: "failed".into(),
+        ejected_mass_g: 0.0,
+        ejected_grains: 0,
+        penetration_depth_mm_final: 0.0,
+        penetration_depth_mm_max: 0.0,
+        packing_fraction_global: 0.0,
+        packing_fraction_core: 0.0,
+        surface_height_m: 0.0,
+        n_grains: 0,
+        steps: 0,
+        sim_time_s: 0.0,
+        wall_time_s: wall_time,
+        particle_steps_per_s: 0.0,
+        max_overlap_percent: 0.0,
+        overlaps_above_3_percent: 0,
+        lost_grains: 0,
+        crater_profile_mm: Vec::new(),
+        ejecta: EjectaStats::default(),
+        final_state_hash: String::new(),
+        provenance,
+    }
 }

@@ -10,9 +10,10 @@
 //! collisionless parabola (their landing decides their fate), grains outside below the rim are
 //! ejected, grains deeper than H − b d cannot leave.
 
+pub use super::container;
 use super::{
-    EjectaStats, Provenance, RunError, RunResult, SeriesRow, Status, median, write_file, write_result, write_series,
-    write_snapshot,
+    Provenance, RunError, RunRecord, RunResult, SeriesRow, Status, build_result, write_file, write_result,
+    write_series, write_snapshot,
 };
 use crate::bed::{Bed, GRAIN_MATERIAL, PROJECTILE_MATERIAL, Packing, WALL_MATERIAL, container_body, packing};
 use crate::case::{Case, ProjectileModel};
@@ -100,15 +101,23 @@ pub fn tip_z(b: &Body) -> f64 {
     -b.support(DVec3::NEG_Z)
 }
 
+/// The bed's packing (with its initial surface height) and the projectile tip's initial height
+/// (m): `start_gap` above the highest grain top under the footprint (within the projectile radius
+/// plus a grain radius of the impact axis), or above the mean surface if no grain is there. Every
+/// engine places the projectile with this.
+pub fn initial_tip(case: &Case, grains: &crate::engine::Particles) -> (Packing, f64) {
+    let pk = packing(grains, &case.bed);
+    let s = case.bed.grain_diameter / 2.0;
+    let top = metrics::local_top(grains, case.impact_point, case.projectile.radius + s);
+    let top = if top.is_finite() { top } else { pk.surface_height };
+    (pk, top + case.start_gap)
+}
+
 /// The impact world: the bed's grains, the container, and the projectile placed `start_gap` above
 /// the highest grain under its footprint. Returns the world, the bed's packing (with the
 /// initial surface height) and the tip's initial height (m).
 pub fn build_world(case: &Case, bed: &Bed) -> (World, Packing, f64) {
-    let pk = packing(&bed.particles, &case.bed);
-    let s = case.bed.grain_diameter / 2.0;
-    let top = metrics::local_top(&bed.particles, case.impact_point, case.projectile.radius + s);
-    let top = if top.is_finite() { top } else { pk.surface_height };
-    let tip0 = top + case.start_gap;
+    let (pk, tip0) = initial_tip(case, &bed.particles);
     let tip = DVec3::new(case.impact_point[0], case.impact_point[1], tip0);
     let cfg = WorldConfig {
         h: case.h,
@@ -124,11 +133,6 @@ pub fn build_world(case: &Case, bed: &Bed) -> (World, Packing, f64) {
         cfg,
     );
     (world, pk, tip0)
-}
-
-/// The container as the metrics see it.
-pub fn container(case: &Case) -> Container {
-    Container { radius: case.bed.container_radius, height: case.bed.container_height, gravity: case.gravity }
 }
 
 /// Everything needed to continue a run: saved in checkpoint.bin.
@@ -368,53 +372,26 @@ fn finish(
     opts: &Options,
 ) -> RunResult {
     let w = &st.world;
-    let c = container(case);
-    let tally = metrics::ejected(&w.particles, &c);
-    let last = st.series.last().copied();
-    let d = case.bed.grain_diameter;
-    // Crater: change of the surface height against distance from the impact axis.
-    let before = {
-        let mut p0 = w.particles.clone();
-        for i in 0..p0.len() {
-            if let Some(x) = st.initial.iter().find(|e| e.0 == p0.id[i]).map(|e| e.1) {
-                p0.pos[i] = x;
-            }
-        }
-        metrics::crater_profile(&p0, case.impact_point, d, case.bed.container_radius)
-    };
-    let after = metrics::crater_profile(&w.particles, case.impact_point, d, case.bed.container_radius);
-    let crater: Vec<[f64; 2]> = before
-        .iter()
-        .filter_map(|b| after.iter().find(|a| (a.0 - b.0).abs() < 1e-12).map(|a| [b.0 * 1e3, (a.1 - b.1) * 1e3]))
-        .collect();
-    let cr = &st.tracker.crossings;
-    RunResult {
-        case: case.name.clone(),
+    let init = initial_lookup(&st.initial);
+    build_result(&RunRecord {
+        case,
+        initial: &init,
+        final_state: &w.particles,
+        series: &st.series,
+        crossings: &st.tracker.crossings,
+        packing: st.packing,
+        depth_max: st.depth_max,
+        n_grains: st.n_grains,
+        steps: w.step,
+        sim_time: w.time,
+        wall_time: st.wall_time,
+        max_overlap_ratio: w.overlaps.max_ratio,
+        overlaps_above_warn: w.overlaps.above_warn,
+        lost: (0, 0.0),
+        final_state_hash: w.state_hash(),
         status,
         failure,
         stop_reason,
-        ejected_mass_g: tally.mass * 1e3,
-        ejected_grains: tally.n_out + tally.n_flying,
-        penetration_depth_mm_final: last.map_or(f64::NAN, |r| r.depth_mm),
-        penetration_depth_mm_max: st.depth_max * 1e3,
-        packing_fraction_global: st.packing.global,
-        packing_fraction_core: st.packing.core,
-        surface_height_m: st.packing.surface_height,
-        n_grains: st.n_grains,
-        steps: w.step,
-        sim_time_s: w.time,
-        wall_time_s: st.wall_time,
-        particle_steps_per_s: st.n_grains as f64 * w.step as f64 / st.wall_time.max(1e-9),
-        max_overlap_percent: w.overlaps.max_ratio * 100.0,
-        overlaps_above_3_percent: w.overlaps.above_warn,
-        crater_profile_mm: crater,
-        final_state_hash: w.state_hash(),
-        ejecta: EjectaStats {
-            n_crossings: cr.len(),
-            median_speed_m_s: median(cr.iter().map(|k| k.speed).collect()),
-            median_angle_deg: median(cr.iter().map(|k| k.angle_deg).collect()),
-            crossings: cr.clone(),
-        },
         provenance: Provenance {
             engine: "native".into(),
             engine_version: format!("ejecta {}", crate::provenance::VERSION),
@@ -428,5 +405,5 @@ fn finish(
             command: opts.command.clone(),
             resumed: st.resumed,
         },
-    }
+    })
 }

@@ -1,0 +1,64 @@
+//! Reading a finished LIGGGHTS run: the version from the log header, ERROR lines, the trajectory
+//! written by `fix print` and the `write_dump` frames.
+
+use super::deck::{DONE, TRAJ, TRAJ_LAST, frame_file};
+use crate::external::{ExternalError, Manifest, Outputs, parse_frame, parse_trajectory};
+use std::path::Path;
+
+/// The version in the banner, e.g. "LIGGGHTS-PUBLIC 3.8.0" from
+/// `LIGGGHTS (Version LIGGGHTS-PUBLIC 3.8.0, compiled ...)`.
+pub fn version(log: &str) -> Option<String> {
+    let l = log.lines().find(|l| l.starts_with("LIGGGHTS (Version "))?;
+    let rest = &l["LIGGGHTS (Version ".len()..];
+    Some(rest.split([',', ')']).next()?.trim().to_string())
+}
+
+/// The first ERROR line of the log, or a note that the deck did not reach its end marker.
+pub fn log_error(log: &str) -> Option<String> {
+    if let Some(l) = log.lines().find(|l| l.contains("ERROR")) {
+        return Some(format!("LIGGGHTS reported: {}", l.trim()));
+    }
+    if !log.lines().any(|l| l.trim() == DONE) {
+        return Some(format!("the log does not end with {DONE}: the deck did not finish"));
+    }
+    None
+}
+
+fn read(path: &Path) -> Result<String, ExternalError> {
+    std::fs::read_to_string(path).map_err(|e| ExternalError::Io { path: path.to_path_buf(), source: e })
+}
+
+/// Trajectory and frames of the run in `deck_dir`.
+pub fn outputs(deck_dir: &Path, m: &Manifest) -> Result<Outputs, ExternalError> {
+    let tp = deck_dir.join(TRAJ);
+    let mut trajectory = parse_trajectory(&read(&tp)?, &tp)?;
+    if !m.schedule.max_steps.is_multiple_of(m.schedule.every) {
+        let lp = deck_dir.join(TRAJ_LAST);
+        trajectory.extend(parse_trajectory(&read(&lp)?, &lp)?);
+    }
+    let mut frames = Vec::new();
+    for f in &m.schedule.frames {
+        let p = deck_dir.join(frame_file(f.step));
+        frames.push((f.clone(), parse_frame(&read(&p)?, &p, 1)?));
+    }
+    Ok(Outputs { trajectory, frames, version: String::new() })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn version_from_banner() {
+        let log =
+            "LIGGGHTS (Version LIGGGHTS-PUBLIC 3.8.0, compiled 2022-01-26-19:42:32 by buildd, git commit unknown)\n";
+        assert_eq!(version(log).as_deref(), Some("LIGGGHTS-PUBLIC 3.8.0"));
+    }
+
+    #[test]
+    fn error_line_fails_the_run() {
+        assert!(log_error("ERROR: Could not locate a fix/property storing value(s) for kn\n").is_some());
+        assert!(log_error("Loop time ...\n").is_some(), "no end marker");
+        assert!(log_error("Loop time ...\nEJECTA_DONE\n").is_none());
+    }
+}

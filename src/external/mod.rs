@@ -1,0 +1,875 @@
+//! External DEM codes on the same case and the same bed: LIGGGHTS 3.8.0 ([`liggghts`]) and YADE
+//! 2023.02a ([`yade`]).
+//!
+//! Rust computes every constant (per-pair k_n, k_t, damping from ε and the pair's reduced mass
+//! under each code's own convention, the time step) and writes plain numbers into the deck, with
+//! STL meshes ([`stl`]) and the bed in the code's format. A deck only dumps particle states at
+//! fixed steps and the projectile trajectory; [`finish_run`] turns those into the same
+//! result.json / series.csv as the native engine through the one metrics layer.
+//!
+//! Run directory of an external run:
+//! ```text
+//! runs/<case>/<engine>/
+//!   deck/          the generated input (cwd of the code); deck/out/ holds its raw outputs
+//!   log            the code's stdout and stderr
+//!   case.json, result.json, series.csv, snapshots/
+//! ```
+
+pub mod calibration;
+pub mod liggghts;
+pub mod stl;
+pub mod yade;
+
+use crate::bed::Bed;
+use crate::case::Case;
+use crate::engine::{Particles, ReducedMass};
+use crate::metrics::CrossingTracker;
+use crate::model::damping_coefficient;
+use crate::runner::{self, Provenance, RunRecord, RunResult, SeriesRow, Status};
+use serde::{Deserialize, Serialize};
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::time::{Duration, Instant};
+
+/// Errors of deck generation and external runs. A code that runs but fails is not an error: it
+/// gives a result with status `failed` (see [`run`]).
+#[derive(Debug, thiserror::Error)]
+pub enum ExternalError {
+    /// The code's executable is not on PATH.
+    #[error("{engine}: `{binary}` was not found on PATH (install it, e.g. `apt-get install -y {package}`)")]
+    MissingBinary {
+        /// Engine name.
+        engine: String,
+        /// Executable looked for.
+        binary: String,
+        /// Debian package that provides it.
+        package: String,
+    },
+    /// The case uses something this deck generator cannot express in that code.
+    #[error("{engine} cannot run case {case}: {what}")]
+    Unsupported {
+        /// Engine name.
+        engine: String,
+        /// Case name.
+        case: String,
+        /// What is unsupported and why.
+        what: String,
+    },
+    /// A file could not be written or read.
+    #[error("{path}: {source}")]
+    Io {
+        /// File.
+        path: PathBuf,
+        /// Cause.
+        source: std::io::Error,
+    },
+    /// An output file of the code is malformed.
+    #[error("{path}: {message}")]
+    Parse {
+        /// File.
+        path: PathBuf,
+        /// What is wrong.
+        message: String,
+    },
+}
+
+fn io_err(path: &Path) -> impl FnOnce(std::io::Error) -> ExternalError + '_ {
+    move |e| ExternalError::Io { path: path.to_path_buf(), source: e }
+}
+
+/// An external code.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Engine {
+    /// LIGGGHTS-PUBLIC 3.8.0 (`liggghts`).
+    Liggghts,
+    /// YADE 2023.02a (`yade`).
+    Yade,
+}
+
+impl Engine {
+    /// Engine name as used on the command line and in run directories.
+    pub fn name(self) -> &'static str {
+        match self {
+            Engine::Liggghts => "liggghts",
+            Engine::Yade => "yade",
+        }
+    }
+    /// The executable looked for on PATH.
+    pub fn binary(self) -> &'static str {
+        self.name()
+    }
+    /// Parses "liggghts" or "yade".
+    pub fn from_name(s: &str) -> Option<Engine> {
+        match s {
+            "liggghts" => Some(Engine::Liggghts),
+            "yade" => Some(Engine::Yade),
+            _ => None,
+        }
+    }
+    /// Finds the executable on PATH, or [`ExternalError::MissingBinary`].
+    pub fn locate(self) -> Result<PathBuf, ExternalError> {
+        find_binary(self.binary()).ok_or_else(|| ExternalError::MissingBinary {
+            engine: self.name().into(),
+            binary: self.binary().into(),
+            package: self.name().into(),
+        })
+    }
+    fn unsupported(self, case: &Case, what: impl Into<String>) -> ExternalError {
+        ExternalError::Unsupported { engine: self.name().into(), case: case.name.clone(), what: what.into() }
+    }
+}
+
+/// The first executable file called `name` in a directory of `$PATH`.
+pub fn find_binary(name: &str) -> Option<PathBuf> {
+    use std::os::unix::fs::PermissionsExt;
+    let path = std::env::var_os("PATH")?;
+    std::env::split_paths(&path)
+        .map(|d| d.join(name))
+        .find(|p| p.metadata().map(|m| m.is_file() && m.permissions().mode() & 0o111 != 0).unwrap_or(false))
+}
+
+/// Which surfaces a contact joins.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Pair {
+    /// Grain–grain.
+    GrainGrain,
+    /// Grain–container (side wall and floor).
+    GrainWall,
+    /// Grain–projectile.
+    GrainProjectile,
+}
+
+impl Pair {
+    /// All three pairs.
+    pub const ALL: [Pair; 3] = [Pair::GrainGrain, Pair::GrainWall, Pair::GrainProjectile];
+    /// Short label ("grain-grain", ...).
+    pub fn label(self) -> &'static str {
+        match self {
+            Pair::GrainGrain => "grain-grain",
+            Pair::GrainWall => "grain-wall",
+            Pair::GrainProjectile => "grain-projectile",
+        }
+    }
+}
+
+/// Contact constants of one pair under the case's (native) convention: the dashpots are the ones
+/// that give ε_n and ε_t for the pair's physical reduced mass as the native engine defines it
+/// (grain–grain m/2, grain–wall m, grain–projectile m or mM/(m + M) per the case's
+/// `reduced_mass`). Each deck maps these onto its code's own parameters.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PairConstants {
+    /// Which pair.
+    pub pair: Pair,
+    /// Normal stiffness (N/m).
+    pub kn: f64,
+    /// Tangential stiffness (N/m).
+    pub kt: f64,
+    /// Reduced mass used for the dashpots (kg).
+    pub mu: f64,
+    /// Normal dashpot C_n (kg/s): ε_n exact for the unclipped linear oscillator on μ.
+    pub gamma_n: f64,
+    /// Tangential dashpot C_t (kg/s) from ε_t, k_t and μ (S12 Eq. 15 with k_t).
+    pub gamma_t: f64,
+    /// Normal restitution ε_n (dimensionless).
+    pub eps_n: f64,
+    /// Tangential restitution parameter ε_t (dimensionless).
+    pub eps_t: f64,
+    /// Static friction μ_s (dimensionless).
+    pub mu_s: f64,
+    /// Rolling friction μ_r (dimensionless).
+    pub mu_r: f64,
+    /// Twisting friction μ_t (dimensionless).
+    pub mu_t: f64,
+}
+
+/// The grain–projectile reduced mass of a case (kg): the grain mass under the paper's convention,
+/// mM/(m + M) under `reduced_mass = "true"`.
+pub fn projectile_reduced_mass(case: &Case) -> f64 {
+    let m = case.bed.grain_mass;
+    match case.projectile.reduced_mass {
+        ReducedMass::Grain => m,
+        ReducedMass::True => m * case.projectile.mass / (m + case.projectile.mass),
+    }
+}
+
+/// The constants of `pair` in `case` (see [`PairConstants`]).
+pub fn pair_constants(case: &Case, pair: Pair) -> PairConstants {
+    let m = case.bed.grain_mass;
+    let (mat, mu) = match pair {
+        Pair::GrainGrain => (&case.materials.grain, m / 2.0),
+        Pair::GrainWall => (&case.materials.wall, m),
+        Pair::GrainProjectile => (&case.materials.projectile, projectile_reduced_mass(case)),
+    };
+    PairConstants {
+        pair,
+        kn: mat.kn,
+        kt: mat.kt,
+        mu,
+        gamma_n: damping_coefficient(mat.eps_n, mat.kn, mu),
+        gamma_t: damping_coefficient(mat.eps_t, mat.kt, mu),
+        eps_n: mat.eps_n,
+        eps_t: mat.eps_t,
+        mu_s: mat.mu_s,
+        mu_r: mat.mu_r,
+        mu_t: mat.mu_t,
+    }
+}
+
+/// A number as a deck writes it: the shortest decimal that reads back to the same f64.
+pub fn num(x: f64) -> String {
+    debug_assert!(x.is_finite(), "non-finite constant {x} in a deck");
+    format!("{x:?}")
+}
+
+/// Options of deck generation.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct DeckOptions {
+    /// Evenly spaced particle dumps during the run, besides the case's snapshot times and the end.
+    pub frames: usize,
+    /// Flat sides of the container's cylindrical wall.
+    pub container_segments: usize,
+    /// Segments around the projectile's curved edges.
+    pub projectile_segments: usize,
+    /// Horizontal margin of the simulation box (and of the lab floor mesh) beyond the container
+    /// radius (m); LIGGGHTS deletes grains that leave the box, and they count as ejected.
+    pub box_margin: f64,
+    /// Height of the box above the rim (m).
+    pub box_headroom: f64,
+    /// MPI ranks (LIGGGHTS) or OpenMP threads (YADE); 1 = serial.
+    pub threads: usize,
+}
+
+impl Default for DeckOptions {
+    fn default() -> Self {
+        Self {
+            frames: 10,
+            container_segments: 128,
+            projectile_segments: 64,
+            box_margin: 0.25,
+            box_headroom: 0.4,
+            threads: 1,
+        }
+    }
+}
+
+/// One particle dump of a run: the step it is written at and the snapshot labels it stands for.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Frame {
+    /// Step at which the grains are dumped (a multiple of the series stride, or the last step).
+    pub step: u64,
+    /// Snapshot labels (`t0.010000`, `final`, or `f<step>` for the evenly spaced frames).
+    pub labels: Vec<String>,
+}
+
+/// When a run samples: the series stride, the last step and the particle dumps, chosen as the
+/// native runner does (series every round(interval/h) steps; a snapshot at the first sample at or
+/// after its time).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Schedule {
+    /// Steps between series rows.
+    pub every: u64,
+    /// Last step (round(max_time/h)).
+    pub max_steps: u64,
+    /// Dumps in step order; the last is at `max_steps` and labelled `final`.
+    pub frames: Vec<Frame>,
+}
+
+impl Schedule {
+    /// The schedule of `case` with `n_even` evenly spaced frames.
+    pub fn of(case: &Case, n_even: usize) -> Schedule {
+        let h = case.h;
+        let every = ((case.run.series_interval / h).round() as u64).max(1);
+        let max_steps = ((case.run.max_time / h).round() as u64).max(1);
+        let on_stride = |s: u64| (s.div_ceil(every) * every).min(max_steps);
+        let mut frames: Vec<Frame> = Vec::new();
+        let mut add = |step: u64, label: String| match frames.iter_mut().find(|f| f.step == step) {
+            Some(f) => f.labels.push(label),
+            None => frames.push(Frame { step, labels: vec![label] }),
+        };
+        for t in &case.run.snapshot_times {
+            let s = ((t / h) - 0.5).ceil().max(0.0) as u64;
+            add(on_stride(s.max(1)), format!("t{t:.6}"));
+        }
+        for k in 1..n_even {
+            let s = on_stride(max_steps * k as u64 / n_even as u64);
+            add(s, format!("f{s}"));
+        }
+        add(max_steps, "final".into());
+        frames.sort_by_key(|f| f.step);
+        Schedule { every, max_steps, frames }
+    }
+}
+
+/// How the projectile is represented in an external code.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ProjectileForm {
+    /// STL mesh (LIGGGHTS `mesh/surface/stress` driven by a dummy atom; YADE clump of facets),
+    /// 1 DOF along z.
+    Mesh,
+    /// One large particle; 1 DOF along z for `reactive1d`, free for `free_sphere`.
+    Sphere,
+}
+
+/// What a generated deck contains and expects, written as deck.json next to it.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Manifest {
+    /// Engine.
+    pub engine: Engine,
+    /// Case name.
+    pub case: String,
+    /// Hash of the resolved case.
+    pub case_hash: String,
+    /// Recipe hash of the bed.
+    pub bed_recipe_hash: String,
+    /// Content hash of the bed.
+    pub bed_content_hash: String,
+    /// Input file to run (relative to the deck directory).
+    pub input: String,
+    /// Time step (s).
+    pub h: f64,
+    /// Sampling.
+    pub schedule: Schedule,
+    /// Projectile form.
+    pub projectile: ProjectileForm,
+    /// Initial tip height (m).
+    pub tip0: f64,
+    /// Initial surface height of the bed (m).
+    pub surface_height: f64,
+    /// Grains in the bed.
+    pub n_grains: usize,
+    /// The case's pair constants (native convention).
+    pub pairs: Vec<PairConstants>,
+    /// What each pair becomes in this code, and every convention difference, in words.
+    pub notes: Vec<String>,
+}
+
+/// A generated deck: file names (relative to the deck directory) with their contents, and the
+/// manifest.
+#[derive(Clone, Debug)]
+pub struct Deck {
+    /// Files of the deck.
+    pub files: Vec<(String, String)>,
+    /// The manifest (also in `files` as deck.json).
+    pub manifest: Manifest,
+}
+
+impl Deck {
+    /// Writes every file into `dir` (created), plus the empty output directory `out/`.
+    pub fn write(&self, dir: &Path) -> Result<(), ExternalError> {
+        std::fs::create_dir_all(dir.join("out")).map_err(io_err(dir))?;
+        for (name, text) in &self.files {
+            let p = dir.join(name);
+            crate::atomic::write(&p, text.as_bytes()).map_err(io_err(&p))?;
+        }
+        Ok(())
+    }
+}
+
+/// The deck of `engine` for `case` on `bed`.
+pub fn deck(engine: Engine, case: &Case, bed: &Bed, opts: &DeckOptions) -> Result<Deck, ExternalError> {
+    match engine {
+        Engine::Liggghts => liggghts::deck::generate(case, bed, opts),
+        Engine::Yade => yade::deck::generate(case, bed, opts),
+    }
+}
+
+/// Checks shared by both deck generators; returns the projectile form.
+fn check_case(engine: Engine, case: &Case, bed: &Bed) -> Result<ProjectileForm, ExternalError> {
+    if bed.particles.is_empty() {
+        return Err(engine.unsupported(case, "the bed has no grains"));
+    }
+    check_case_form(engine, case)
+}
+
+/// The projectile form of `case` in `engine`, or why the case cannot be expressed there.
+fn check_case_form(engine: Engine, case: &Case) -> Result<ProjectileForm, ExternalError> {
+    use crate::case::ProjectileModel;
+    if case.materials.grain.mu_t > 0.0 || case.materials.wall.mu_t > 0.0 || case.materials.projectile.mu_t > 0.0 {
+        return Err(engine.unsupported(case, "twisting friction (mu_t > 0) has no counterpart in this code"));
+    }
+    match case.projectile.model {
+        ProjectileModel::SixDof => {
+            Err(engine.unsupported(case, "the 6-DOF projectile model is not generated yet (use reactive1d)"))
+        }
+        ProjectileModel::FreeSphere => Ok(ProjectileForm::Sphere),
+        ProjectileModel::Reactive1d if case.projectile.sphere_radius.is_some() => Ok(ProjectileForm::Sphere),
+        ProjectileModel::Reactive1d => Ok(ProjectileForm::Mesh),
+    }
+}
+
+/// Meshes: container side (circumscribed prism of radius R, 0..H), for LIGGGHTS the lab floor
+/// (square of half-width R + margin − 1 mm at z = 0; YADE uses an infinite `utils.wall`) and, for
+/// a mesh projectile, its parts in the body frame (tip at the origin).
+fn meshes(
+    case: &Case,
+    opts: &DeckOptions,
+    form: ProjectileForm,
+    engine: Engine,
+) -> Result<Vec<(String, String)>, ExternalError> {
+    let (r, h) = (case.bed.container_radius, case.bed.container_height);
+    let mut files = vec![(
+        "container_side.stl".to_string(),
+        stl::ascii("container_side", &stl::open_cylinder(r, 0.0, h, opts.container_segments)),
+    )];
+    if engine == Engine::Liggghts {
+        files.push(("floor.stl".to_string(), stl::ascii("floor", &stl::square(r + opts.box_margin - 1e-3, 0.0))));
+    }
+    if form == ProjectileForm::Mesh {
+        let mut tris = Vec::new();
+        for s in &case.projectile.parts {
+            tris.extend(stl::shape_triangles(s, opts.projectile_segments).map_err(|e| engine.unsupported(case, e))?);
+        }
+        files.push(("projectile.stl".to_string(), stl::ascii("projectile", &tris)));
+    }
+    Ok(files)
+}
+
+/// Options of an external run.
+#[derive(Clone, Debug)]
+pub struct RunOptions {
+    /// Deck options (threads = MPI ranks / OpenMP threads).
+    pub deck: DeckOptions,
+    /// Hard wall-clock limit; the code is killed and the run fails when it is exceeded.
+    pub wall_limit: Duration,
+    /// Command line, for the provenance.
+    pub command: String,
+}
+
+impl Default for RunOptions {
+    fn default() -> Self {
+        Self { deck: DeckOptions::default(), wall_limit: Duration::from_secs(6 * 3600), command: String::new() }
+    }
+}
+
+/// How a child process ended.
+#[derive(Clone, Debug)]
+pub struct ProcessEnd {
+    /// Exit code (None if killed by a signal).
+    pub code: Option<i32>,
+    /// True if the wall-clock limit killed it.
+    pub timed_out: bool,
+    /// Wall-clock time (s).
+    pub wall_s: f64,
+}
+
+/// Runs `cmd` in its own process group with stdout and stderr appended to `log`, killing the
+/// whole group when `limit` passes.
+pub fn run_process(cmd: &mut Command, log: &Path, limit: Duration) -> Result<ProcessEnd, ExternalError> {
+    use std::os::unix::process::CommandExt;
+    let f = std::fs::File::create(log).map_err(io_err(log))?;
+    let f2 = f.try_clone().map_err(io_err(log))?;
+    cmd.stdout(f).stderr(f2).stdin(std::process::Stdio::null()).process_group(0);
+    let t0 = Instant::now();
+    let mut child = cmd.spawn().map_err(io_err(log))?;
+    loop {
+        if let Some(st) = child.try_wait().map_err(io_err(log))? {
+            return Ok(ProcessEnd { code: st.code(), timed_out: false, wall_s: t0.elapsed().as_secs_f64() });
+        }
+        if t0.elapsed() >= limit {
+            let pgid = child.id();
+            let _ = Command::new("kill").args(["-KILL", "--", &format!("-{pgid}")]).status();
+            let _ = child.kill();
+            let _ = child.wait();
+            return Ok(ProcessEnd { code: None, timed_out: true, wall_s: t0.elapsed().as_secs_f64() });
+        }
+        std::thread::sleep(Duration::from_millis(50));
+    }
+}
+
+/// The last `n` lines of a text file (empty if unreadable).
+pub fn log_tail(path: &Path, n: usize) -> String {
+    let text = std::fs::read(path).map(|b| String::from_utf8_lossy(&b).into_owned()).unwrap_or_default();
+    let lines: Vec<&str> = text.lines().collect();
+    lines[lines.len().saturating_sub(n)..].join("\n")
+}
+
+/// True if the process runs as root (mpirun then needs `--allow-run-as-root`).
+fn running_as_root() -> bool {
+    std::fs::read_to_string("/proc/self/status")
+        .ok()
+        .and_then(|s| s.lines().find(|l| l.starts_with("Uid:")).map(|l| l.split_whitespace().nth(1) == Some("0")))
+        .unwrap_or(false)
+}
+
+/// The projectile trajectory as an external code reports it: rows of (t s, tip z m, v_z m/s,
+/// contact force F_z N).
+pub type Trajectory = Vec<[f64; 4]>;
+
+/// Parses whitespace-separated rows of four numbers; `#` lines are comments.
+pub fn parse_trajectory(text: &str, path: &Path) -> Result<Trajectory, ExternalError> {
+    let mut out = Vec::new();
+    for (k, line) in text.lines().enumerate() {
+        let line = line.trim();
+        if line.is_empty() || line.starts_with('#') {
+            continue;
+        }
+        let v: Result<Vec<f64>, _> = line.split_whitespace().map(str::parse::<f64>).collect();
+        match v {
+            Ok(v) if v.len() == 4 && v.iter().all(|x| x.is_finite()) => out.push([v[0], v[1], v[2], v[3]]),
+            _ => {
+                return Err(ExternalError::Parse {
+                    path: path.to_path_buf(),
+                    message: format!("line {}: expected four finite numbers, got {line:?}", k + 1),
+                });
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// Parses a particle dump with a header naming its columns (LIGGGHTS `ITEM: ATOMS id type x ...`
+/// or the YADE deck's `# columns: id x ...`); rows whose `type` column is present and not 1 are
+/// skipped (walls, projectile, dummy). Ids are converted with `id_offset` subtracted (LIGGGHTS
+/// ids start at 1, bed ids at 0).
+pub fn parse_frame(text: &str, path: &Path, id_offset: u32) -> Result<Particles, ExternalError> {
+    let err = |m: String| ExternalError::Parse { path: path.to_path_buf(), message: m };
+    let mut lines = text.lines().enumerate();
+    let cols: Vec<String> = loop {
+        match lines.next() {
+            Some((_, l)) if l.starts_with("ITEM: ATOMS") => {
+                break l["ITEM: ATOMS".len()..].split_whitespace().map(String::from).collect();
+            }
+            Some((_, l)) if l.starts_with("# columns:") => {
+                break l["# columns:".len()..].split_whitespace().map(String::from).collect();
+            }
+            Some(_) => continue,
+            None => return Err(err("no column header (ITEM: ATOMS or # columns:)".into())),
+        }
+    };
+    let col = |name: &str| cols.iter().position(|c| c == name);
+    let need = |name: &str| col(name).ok_or_else(|| err(format!("column {name} missing")));
+    let (ci, cx, cv, cr, cm) = (need("id")?, need("x")?, need("vx")?, need("radius")?, need("mass")?);
+    let cw = col("omegax").or(col("wx"));
+    let ct = col("type");
+    let mut p = Particles::default();
+    for (k, line) in lines {
+        if line.trim().is_empty() {
+            continue;
+        }
+        let f: Vec<&str> = line.split_whitespace().collect();
+        if f.len() < cols.len() {
+            return Err(err(format!("line {}: {} columns, expected {}", k + 1, f.len(), cols.len())));
+        }
+        if let Some(t) = ct
+            && f[t] != "1"
+        {
+            continue;
+        }
+        let x = |j: usize| -> Result<f64, ExternalError> {
+            let v: f64 = f[j].parse().map_err(|e| err(format!("line {}, column {}: {e}", k + 1, j + 1)))?;
+            if v.is_finite() { Ok(v) } else { Err(err(format!("line {}: non-finite value {v}", k + 1))) }
+        };
+        let v3 = |j: usize| -> Result<glam::DVec3, ExternalError> { Ok(glam::DVec3::new(x(j)?, x(j + 1)?, x(j + 2)?)) };
+        let id: u32 = f[ci].parse().map_err(|e| err(format!("line {}: bad id: {e}", k + 1)))?;
+        let id = id.checked_sub(id_offset).ok_or_else(|| err(format!("line {}: id {id} below {id_offset}", k + 1)))?;
+        p.push(v3(cx)?, v3(cv)?, x(cr)?, x(cm)?, crate::bed::GRAIN_MATERIAL);
+        if let Some(w) = cw {
+            *p.omega.last_mut().expect("pushed") = v3(w)?;
+        }
+        *p.id.last_mut().expect("pushed") = id;
+        p.next_id = p.next_id.max(id + 1);
+    }
+    Ok(p)
+}
+
+/// Kinetic energy of grains, translational plus rotational with I = (2/5) m s² (J), as the
+/// native engine reports it.
+pub fn kinetic_energy(p: &Particles) -> f64 {
+    (0..p.len())
+        .map(|i| {
+            0.5 * p.mass[i] * (p.vel[i].length_squared() + 0.4 * p.radius[i].powi(2) * p.omega[i].length_squared())
+        })
+        .sum()
+}
+
+/// Largest grain–grain overlap as a fraction of the smaller radius, and the number of grain–grain
+/// contacts above `warn` (fraction), in one state.
+pub fn grain_overlaps(p: &Particles, warn: f64) -> (f64, u64) {
+    use std::collections::HashMap;
+    let cell = 2.0 * p.max_radius();
+    if p.is_empty() || cell <= 0.0 {
+        return (0.0, 0);
+    }
+    let key = |x: glam::DVec3| ((x.x / cell).floor() as i64, (x.y / cell).floor() as i64, (x.z / cell).floor() as i64);
+    let mut grid: HashMap<(i64, i64, i64), Vec<usize>> = HashMap::new();
+    for i in 0..p.len() {
+        grid.entry(key(p.pos[i])).or_default().push(i);
+    }
+    let (mut max, mut n) = (0.0f64, 0u64);
+    for i in 0..p.len() {
+        let (a, b, c) = key(p.pos[i]);
+        for dx in -1..=1 {
+            for dy in -1..=1 {
+                for dz in -1..=1 {
+                    for &j in grid.get(&(a + dx, b + dy, c + dz)).map(Vec::as_slice).unwrap_or(&[]) {
+                        if j <= i {
+                            continue;
+                        }
+                        let ov = p.radius[i] + p.radius[j] - p.pos[i].distance(p.pos[j]);
+                        if ov > 0.0 {
+                            let r = ov / p.radius[i].min(p.radius[j]);
+                            max = max.max(r);
+                            if r > warn {
+                                n += 1;
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+    (max, n)
+}
+
+/// A parsed external run: trajectory and the dumped frames (step, labels, grains).
+pub struct Outputs {
+    /// Trajectory rows after t = 0.
+    pub trajectory: Trajectory,
+    /// Frames in step order.
+    pub frames: Vec<(Frame, Particles)>,
+    /// The code's version string.
+    pub version: String,
+}
+
+/// Builds and writes result.json, series.csv and snapshots/ from a parsed external run, through
+/// the same metrics functions as the native engine ([`runner::build_result`]).
+///
+/// Series rows come from the trajectory (every `schedule.every` steps); the grain metrics of a row
+/// (ejected mass, kinetic energy) are computed from the frame dumped at that step and are NaN in
+/// rows without a frame. Rim crossings are tracked over the frames only, so external runs see far
+/// fewer of them than the native engine, which tracks every row.
+pub fn finish_run(
+    case: &Case,
+    bed: &Bed,
+    manifest: &Manifest,
+    out: Outputs,
+    dir: &Path,
+    provenance: Provenance,
+    wall_s: f64,
+) -> Result<RunResult, ExternalError> {
+    let c = runner::container(case);
+    let h = manifest.h;
+    let surface = manifest.surface_height;
+    let initial = &bed.particles;
+    let run_err = |e: runner::RunError| ExternalError::Parse { path: dir.to_path_buf(), message: e.to_string() };
+    let lookup = |id: u32| {
+        initial
+            .id
+            .get(id as usize)
+            .filter(|&&k| k == id)
+            .map(|_| initial.pos[id as usize])
+            .or_else(|| initial.id.iter().position(|&k| k == id).map(|i| initial.pos[i]))
+    };
+    let mut tracker = CrossingTracker::default();
+    tracker.update(initial, &c, 0.0, case.impact_point);
+    let (mut max_ov, mut n_ov) = grain_overlaps(initial, 0.03);
+    let mut series = vec![SeriesRow {
+        t_s: 0.0,
+        tip_z_m: manifest.tip0,
+        vz_m_s: -case.impact_speed,
+        fz_n: 0.0,
+        depth_mm: (surface - manifest.tip0) * 1e3,
+        ejected_g: crate::metrics::ejected(initial, &c).mass * 1e3,
+        kinetic_j: kinetic_energy(initial),
+    }];
+    runner::write_snapshot(dir, "initial", initial, &lookup).map_err(run_err)?;
+    let mut frame_metrics = std::collections::HashMap::new();
+    for (f, p) in &out.frames {
+        let t = f.step as f64 * h;
+        tracker.update(p, &c, t, case.impact_point);
+        let (m, n) = grain_overlaps(p, 0.03);
+        max_ov = max_ov.max(m);
+        n_ov += n;
+        let lost_mass: f64 = lost(initial, p).1;
+        frame_metrics.insert(f.step, ((crate::metrics::ejected(p, &c).mass + lost_mass) * 1e3, kinetic_energy(p)));
+        for label in &f.labels {
+            runner::write_snapshot(dir, label, p, &lookup).map_err(run_err)?;
+        }
+    }
+    for row in &out.trajectory {
+        let step = (row[0] / h).round() as u64;
+        let (ej, ke) = frame_metrics.get(&step).copied().unwrap_or((f64::NAN, f64::NAN));
+        series.push(SeriesRow {
+            t_s: row[0],
+            tip_z_m: row[1],
+            vz_m_s: row[2],
+            fz_n: row[3],
+            depth_mm: (surface - row[1]) * 1e3,
+            ejected_g: ej,
+            kinetic_j: ke,
+        });
+    }
+    let (_, final_p) = out
+        .frames
+        .iter()
+        .find(|(f, _)| f.labels.iter().any(|l| l == "final"))
+        .ok_or_else(|| ExternalError::Parse { path: dir.to_path_buf(), message: "no final frame".into() })?;
+    let depth_max = series.iter().map(|r| r.depth_mm * 1e-3).fold(f64::NEG_INFINITY, f64::max);
+    let last_t = series.last().map_or(0.0, |r| r.t_s);
+    let packing = crate::bed::packing(initial, &case.bed);
+    let result = runner::build_result(&RunRecord {
+        case,
+        initial: &lookup,
+        final_state: final_p,
+        series: &series,
+        crossings: &tracker.crossings,
+        packing,
+        depth_max,
+        n_grains: initial.len(),
+        steps: manifest.schedule.max_steps,
+        sim_time: last_t,
+        wall_time: wall_s,
+        max_overlap_ratio: max_ov,
+        overlaps_above_warn: n_ov,
+        lost: lost(initial, final_p),
+        final_state_hash: String::new(),
+        status: Status::Ok,
+        failure: None,
+        stop_reason: "max_time".into(),
+        provenance,
+    });
+    runner::write_series(&dir.join("series.csv"), &series).map_err(run_err)?;
+    runner::write_result(dir, &result).map_err(run_err)?;
+    Ok(result)
+}
+
+/// Grains of `initial` missing from `now`: count and mass (kg).
+fn lost(initial: &Particles, now: &Particles) -> (usize, f64) {
+    let present: std::collections::HashSet<u32> = now.id.iter().copied().collect();
+    (0..initial.len())
+        .filter(|&i| !present.contains(&initial.id[i]))
+        .fold((0, 0.0), |a, i| (a.0 + 1, a.1 + initial.mass[i]))
+}
+
+/// Runs `case` on `bed` in `engine`, writing the run directory `dir`. A missing binary or an
+/// unsupported case is an error; a code that crashes, times out, logs an error or leaves an
+/// output missing or malformed gives a result with status `failed` and the log's tail.
+pub fn run(engine: Engine, case: &Case, bed: &Bed, dir: &Path, opts: &RunOptions) -> Result<RunResult, ExternalError> {
+    engine.locate()?;
+    let deck = deck(engine, case, bed, &opts.deck)?;
+    execute(engine, case, bed, &deck, dir, opts)
+}
+
+/// Writes `deck` into `dir/deck`, runs it and builds the result (see [`run`]).
+pub fn execute(
+    engine: Engine,
+    case: &Case,
+    bed: &Bed,
+    deck: &Deck,
+    dir: &Path,
+    opts: &RunOptions,
+) -> Result<RunResult, ExternalError> {
+    let binary = engine.locate()?;
+    std::fs::create_dir_all(dir).map_err(io_err(dir))?;
+    let _ = std::fs::remove_file(dir.join("result.json"));
+    let case_json = serde_json::to_string_pretty(case).expect("case serialises");
+    crate::atomic::write(&dir.join("case.json"), case_json.as_bytes()).map_err(io_err(dir))?;
+    let deck_dir = dir.join("deck");
+    if deck_dir.exists() {
+        std::fs::remove_dir_all(&deck_dir).map_err(io_err(&deck_dir))?;
+    }
+    deck.write(&deck_dir)?;
+    let log = dir.join("log");
+    let started = crate::provenance::utc_now();
+    let mut cmd = match engine {
+        Engine::Liggghts => liggghts::run::command(&binary, &deck.manifest, opts.deck.threads),
+        Engine::Yade => yade::run::command(&binary, &deck.manifest, opts.deck.threads),
+    };
+    cmd.current_dir(&deck_dir);
+    let end = run_process(&mut cmd, &log, opts.wall_limit)?;
+    let log_text = std::fs::read(&log).map(|b| String::from_utf8_lossy(&b).into_owned()).unwrap_or_default();
+    let version = match engine {
+        Engine::Liggghts => liggghts::parse::version(&log_text),
+        Engine::Yade => yade::parse::version(&log_text),
+    }
+    .unwrap_or_else(|| "unknown".into());
+    let provenance = Provenance {
+        engine: engine.name().into(),
+        engine_version: version,
+        ejecta_version: crate::provenance::VERSION.into(),
+        git_rev: crate::provenance::GIT_REV.into(),
+        case_hash: case.hash(),
+        bed_recipe_hash: bed.meta.recipe_hash.clone(),
+        bed_content_hash: bed.meta.content_hash.clone(),
+        threads: opts.deck.threads.max(1),
+        started_utc: started,
+        command: opts.command.clone(),
+        resumed: false,
+    };
+    let failure = if end.timed_out {
+        Some(format!("killed after the wall-clock limit of {:.0} s", opts.wall_limit.as_secs_f64()))
+    } else if end.code != Some(0) {
+        Some(format!("{} exited with {:?}", engine.name(), end.code))
+    } else {
+        match engine {
+            Engine::Liggghts => liggghts::parse::log_error(&log_text),
+            Engine::Yade => yade::parse::log_error(&log_text),
+        }
+    };
+    let parsed = match failure {
+        Some(f) => Err(f),
+        None => match engine {
+            Engine::Liggghts => liggghts::parse::outputs(&deck_dir, &deck.manifest),
+            Engine::Yade => yade::parse::outputs(&deck_dir, &deck.manifest),
+        }
+        .map_err(|e| format!("output unusable: {e}")),
+    };
+    match parsed {
+        Ok(out) => finish_run(
+            case,
+            bed,
+            &deck.manifest,
+            Outputs { version: provenance.engine_version.clone(), ..out },
+            dir,
+            provenance,
+            end.wall_s,
+        ),
+        Err(reason) => {
+            let msg = format!("{reason}\n--- last lines of {} ---\n{}", log.display(), log_tail(&log, 30));
+            let r = runner::failed_result(case, &msg, provenance, end.wall_s);
+            runner::write_result(dir, &r)
+                .map_err(|e| ExternalError::Parse { path: dir.to_path_buf(), message: e.to_string() })?;
+            Ok(r)
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn liggghts_dump_parses_grains_only() {
+        let text = "ITEM: TIMESTEP\n10\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS ff ff ff\n0 1\n0 1\n0 1\n\
+ITEM: ATOMS id type x y z vx vy vz omegax omegay omegaz radius mass \n\
+1 1 0.1 0.2 0.3 1 2 3 4 5 6 0.0025 0.000163 \n2 4 0 0 0 0 0 0 0 0 0 0.0005 0.0047 \n";
+        let p = parse_frame(text, Path::new("x"), 1).unwrap();
+        assert_eq!(p.len(), 1);
+        assert_eq!(p.id[0], 0);
+        assert_eq!(p.omega[0], glam::DVec3::new(4.0, 5.0, 6.0));
+    }
+
+    #[test]
+    fn schedule_puts_snapshots_on_the_series_stride() {
+        let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/cases/ci/cone90-ps2.toml")).unwrap();
+        let mut case = Case::from_toml(&text, Path::new("ci.toml")).unwrap();
+        case.run.snapshot_times = vec![0.01];
+        let s = Schedule::of(&case, 4);
+        assert!(s.frames.iter().all(|f| f.step % s.every == 0 || f.step == s.max_steps));
+        assert_eq!(s.frames.last().unwrap().labels, vec!["final".to_string()]);
+        let snap = s.frames.iter().find(|f| f.labels.contains(&"t0.010000".to_string())).unwrap();
+        assert!((snap.step as f64 * case.h - 0.01).abs() <= s.every as f64 * case.h);
+    }
+
+    #[test]
+    fn overlaps_of_two_touching_grains() {
+        let mut p = Particles::default();
+        p.push(glam::DVec3::ZERO, glam::DVec3::ZERO, 1.0, 1.0, 0);
+        p.push(glam::DVec3::new(1.9, 0.0, 0.0), glam::DVec3::ZERO, 1.0, 1.0, 0);
+        let (m, n) = grain_overlaps(&p, 0.03);
+        assert!((m - 0.1).abs() < 1e-12 && n == 1);
+    }
+}

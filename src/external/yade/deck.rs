@@ -1,0 +1,400 @@
+//! The YADE deck of an impact case: `impact.py` (every constant written as a number), the bed as
+//! `bed.txt` (`x y z r` as `ymport.text` reads it, followed by the velocity, spin and mass
+//! columns the script uses to start from the bed's exact state), the STL meshes, and deck.json.
+//!
+//! Contact law: `ViscElMat` + `Law2_ScGeom_ViscElPhys_Basic` with per-pair `MatchMaker`s for
+//! (tc, en, et) solved so that k_n and c_n are exactly the case's (spec §3.3): YADE sets
+//! k_n = M/tc² (π² + ln² en), c_n = −2 M ln(en)/tc with its own reduced mass M, which for a
+//! zero-mass facet (and for the clumped projectile facets, given the grain mass) is m/2 and for
+//! two spheres m₁m₂/(m₁ + m₂). The tangential pair (k_s, c_s) is then tied to tc and et:
+//! et is chosen so that c_s equals the case's C_t, and k_s = 2/7 M/tc² (π² + ln² et) follows —
+//! the deck's notes give the resulting k_s against the case's k_t. YADE always clips tensile
+//! normal forces, and truncates the tangential spring at the Coulomb limit.
+
+use crate::bed::Bed;
+use crate::case::{Case, ProjectileModel};
+use crate::external::{
+    Deck, DeckOptions, Engine, ExternalError, Manifest, Pair, PairConstants, ProjectileForm, Schedule, check_case,
+    meshes, num, pair_constants,
+};
+use crate::runner::native::initial_tip;
+use serde::{Deserialize, Serialize};
+use std::f64::consts::PI;
+use std::fmt::Write;
+
+/// Name of the input script.
+pub const INPUT: &str = "impact.py";
+/// Trajectory file (relative to the deck directory).
+pub const TRAJ: &str = "out/traj.txt";
+/// Marker file written when the script has finished.
+pub const DONE: &str = "out/done.txt";
+/// Line printed with the YADE version.
+pub const VERSION_TAG: &str = "EJECTA_ENGINE_VERSION";
+
+/// Frame file at `step`.
+pub fn frame_file(step: u64) -> String {
+    format!("out/frame_{step:09}.txt")
+}
+
+/// YADE's (tc, en, et) for one material pair and what they realise.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ViscElPair {
+    /// YADE's reduced mass for the pair (kg).
+    pub m_yade: f64,
+    /// Contact time parameter tc (s).
+    pub tc: f64,
+    /// Normal restitution parameter en (dimensionless).
+    pub en: f64,
+    /// Tangential restitution parameter et (dimensionless).
+    pub et: f64,
+    /// Realised k_n (N/m): equals the case's.
+    pub kn: f64,
+    /// Realised c_n (kg/s): equals the case's C_n.
+    pub cn: f64,
+    /// Realised k_s (N/m), tied to tc and et.
+    pub ks: f64,
+    /// Realised c_s (kg/s): equals the case's C_t.
+    pub cs: f64,
+}
+
+/// Solves YADE's (tc, en, et) for target k_n = `c.kn`, c_n = `c.gamma_n` and c_s = `c.gamma_t`
+/// with YADE's reduced mass `m_yade` (kg): a = C π / sqrt(4 M K − C²), tc = 2 M a / C,
+/// en = e^(−a) (tc = π sqrt(M/K) for C = 0); et = exp(−7 C_t tc / (4 M)). Err if 4 M K ≤ C²
+/// (YADE's M is too small for that dashpot).
+pub fn viscel_pair(c: &PairConstants, m_yade: f64) -> Result<ViscElPair, String> {
+    let (k, cn, my) = (c.kn, c.gamma_n, m_yade);
+    let disc = 4.0 * my * k - cn * cn;
+    if disc <= 0.0 {
+        return Err(format!(
+            "{}: the dashpot {cn:.6e} kg/s cannot be reached with YADE's reduced mass {my:.6e} kg and k_n = {k:.6e} N/m",
+            c.pair.label()
+        ));
+    }
+    let a = cn * PI / disc.sqrt();
+    let tc = if cn > 0.0 { 2.0 * my * a / cn } else { PI * (my / k).sqrt() };
+    let en = (-a).exp();
+    let et = (-7.0 * c.gamma_t * tc / (4.0 * my)).exp();
+    let l_et = et.ln();
+    Ok(ViscElPair {
+        m_yade: my,
+        tc,
+        en,
+        et,
+        kn: my / (tc * tc) * (PI * PI + a * a),
+        cn: -2.0 * my * en.ln() / tc,
+        ks: 2.0 / 7.0 * my / (tc * tc) * (PI * PI + l_et * l_et),
+        cs: -4.0 / 7.0 * my * l_et / tc,
+    })
+}
+
+/// YADE's reduced mass for `pair` in the deck of `case` with projectile `form` (kg): grains are
+/// equal, facets have zero mass (→ partner's mass) or the grain mass (clumped projectile facets),
+/// both giving m/2; a sphere projectile gives m M/(m + M).
+pub fn yade_reduced_mass(case: &Case, pair: Pair, form: ProjectileForm) -> f64 {
+    let m = case.bed.grain_mass;
+    match (pair, form) {
+        (Pair::GrainProjectile, ProjectileForm::Sphere) => m * case.projectile.mass / (m + case.projectile.mass),
+        _ => m / 2.0,
+    }
+}
+
+/// The (tc, en, et) of the three pairs of `case`.
+pub fn viscel_pairs(case: &Case, form: ProjectileForm) -> Result<Vec<(PairConstants, ViscElPair)>, ExternalError> {
+    Pair::ALL
+        .iter()
+        .map(|&p| {
+            let c = pair_constants(case, p);
+            viscel_pair(&c, yade_reduced_mass(case, p, form)).map(|v| (c, v)).map_err(|e| ExternalError::Unsupported {
+                engine: "yade".into(),
+                case: case.name.clone(),
+                what: e,
+            })
+        })
+        .collect()
+}
+
+/// The materials (ids 0 grain, 1 wall, 2 projectile) and the `ip2` functor with the per-pair
+/// MatchMakers of `vp` (grain-grain, grain-wall, grain-projectile), as Python lines.
+pub fn materials_section(case: &Case, vp: &[(PairConstants, ViscElPair)]) -> String {
+    let mm = |f: &dyn Fn(&ViscElPair, &PairConstants) -> f64| -> String {
+        let (a, b, c) = (f(&vp[0].1, &vp[0].0), f(&vp[1].1, &vp[1].0), f(&vp[2].1, &vp[2].0));
+        format!(
+            "MatchMaker(matches=((0, 0, {}), (0, 1, {}), (0, 2, {}), (1, 1, {}), (1, 2, {}), (2, 2, {})))",
+            num(a),
+            num(b),
+            num(c),
+            num(b),
+            num(c),
+            num(c)
+        )
+    };
+    // Densities only matter for bodies whose mass the script does not set (none): grains and the
+    // projectile get their masses explicitly.
+    let rho = case.bed.grain_mass / (PI / 6.0 * case.bed.grain_diameter.powi(3));
+    let mut s = String::new();
+    let _ = writeln!(s, "grain = O.materials.append(ViscElMat(density={}, label='grain'))   # id 0", num(rho));
+    let _ = writeln!(s, "wall = O.materials.append(ViscElMat(density={}, label='wall'))     # id 1", num(rho));
+    let _ = writeln!(s, "projm = O.materials.append(ViscElMat(density={}, label='proj'))   # id 2", num(rho));
+    let _ = writeln!(s, "ip2 = Ip2_ViscElMat_ViscElMat_ViscElPhys(");
+    let _ = writeln!(s, "    tc={},", mm(&|v, _| v.tc));
+    let _ = writeln!(s, "    en={},", mm(&|v, _| v.en));
+    let _ = writeln!(s, "    et={},", mm(&|v, _| v.et));
+    let _ = writeln!(s, "    frictAngle={})", mm(&|_, c| c.mu_s.atan()));
+    s
+}
+
+/// Generates the deck (see the module docs).
+pub fn generate(case: &Case, bed: &Bed, opts: &DeckOptions) -> Result<Deck, ExternalError> {
+    let engine = Engine::Yade;
+    let form = check_case(engine, case, bed)?;
+    if [case.materials.grain, case.materials.wall, case.materials.projectile].iter().any(|m| m.mu_r > 0.0) {
+        return Err(ExternalError::Unsupported {
+            engine: "yade".into(),
+            case: case.name.clone(),
+            what: "rolling friction: ViscElMat's mR is a viscous rolling damping, not mu_r (spec §3.3)".into(),
+        });
+    }
+    let (pk, tip0) = initial_tip(case, &bed.particles);
+    let sched = Schedule::of(case, opts.frames);
+    let vp = viscel_pairs(case, form)?;
+    let p = &case.projectile;
+    let [ix, iy] = case.impact_point;
+    let m_g = case.bed.grain_mass;
+
+    let mut notes = vec![
+        format!("time step {} s = the case's h; series every {} steps; {} steps in all", num(case.h), sched.every, sched.max_steps),
+        "tensile normal forces are always clipped in ViscElMat (native option clip_tensile = true)".into(),
+        "slip rule: YADE truncates the tangential spring at the Coulomb limit (native option slip_rule = \"truncate\")".into(),
+        "velocities in the trajectory and frames are YADE's leapfrog mid-step velocities (half a step behind the positions)".into(),
+    ];
+    for (c, v) in &vp {
+        notes.push(format!(
+            "{}: YADE M = {} kg (physical mu = {} kg); tc = {} s, en = {}, et = {} give kn = {} N/m (case {}), cn = {} kg/s (case {}), ks = {} N/m (case kt {}, {:+.2} %), cs = {} kg/s (case {})",
+            c.pair.label(),
+            num(v.m_yade),
+            num(c.mu),
+            num(v.tc),
+            num(v.en),
+            num(v.et),
+            num(v.kn),
+            num(c.kn),
+            num(v.cn),
+            num(c.gamma_n),
+            num(v.ks),
+            num(c.kt),
+            (v.ks / c.kt - 1.0) * 100.0,
+            num(v.cs),
+            num(c.gamma_t)
+        ));
+    }
+    notes.push(format!(
+        "container side: a circumscribed {}-sided prism of facets (faces tangent to R = {} m); floor: utils.wall at z = 0 (infinite, as the native plane). YADE facets do not merge contacts at shared edges: a grain touching an edge (or the cone's apex) of k facets feels k contact forces",
+        opts.container_segments,
+        num(case.bed.container_radius)
+    ));
+    match form {
+        ProjectileForm::Mesh => notes.push(format!(
+            "projectile: clump of STL facets ({} segments), each facet given the grain mass so that appendClumped works and YADE's M = m/2; clump mass {} kg, blockedDOFs xyXYZ",
+            opts.projectile_segments,
+            num(p.mass)
+        )),
+        ProjectileForm::Sphere => notes.push(format!(
+            "projectile: utils.sphere of radius {} m and mass {} kg{}",
+            num(p.sphere_radius.expect("sphere")),
+            num(p.mass),
+            if p.model == ProjectileModel::FreeSphere { ", free" } else { ", blockedDOFs xyXYZ" }
+        )),
+    }
+
+    // ---- bed.txt
+    let mut bedtxt = String::from("# x y z r vx vy vz wx wy wz mass   (ymport.text reads the first four columns)\n");
+    for i in bed.particles.order_by_id() {
+        let g = &bed.particles;
+        let (x, v, w) = (g.pos[i], g.vel[i], g.omega[i]);
+        let _ = writeln!(
+            bedtxt,
+            "{} {} {} {} {} {} {} {} {} {} {}",
+            num(x.x),
+            num(x.y),
+            num(x.z),
+            num(g.radius[i]),
+            num(v.x),
+            num(v.y),
+            num(v.z),
+            num(w.x),
+            num(w.y),
+            num(w.z),
+            num(g.mass[i])
+        );
+    }
+    let bed_ids: Vec<u32> = bed.particles.order_by_id().iter().map(|&i| bed.particles.id[i]).collect();
+    let contiguous = bed_ids.iter().enumerate().all(|(k, &id)| id as usize == k);
+
+    // ---- impact.py
+    let mut s = String::new();
+    let _ =
+        writeln!(s, "# YADE 2023.02a deck generated by ejecta {} for case {}", crate::provenance::VERSION, case.name);
+    let _ = writeln!(s, "# case hash {}, bed content hash {}", case.hash(), bed.meta.content_hash);
+    let _ = writeln!(s, "# Every number below was computed by ejecta (see deck.json). Run: yade -n -x {INPUT}");
+    for nline in &notes {
+        let _ = writeln!(s, "# - {nline}");
+    }
+    s.push_str("import sys, time\nimport yade, yade.config\nfrom yade import ymport, utils\n");
+    let _ = writeln!(s, "print('{VERSION_TAG}', 'YADE ' + yade.config.version, flush=True)");
+    let _ = writeln!(s, "H_STEP = {}", num(case.h));
+    let _ = writeln!(s, "EVERY = {}", sched.every);
+    let _ = writeln!(s, "MAX_STEPS = {}", sched.max_steps);
+    let _ =
+        writeln!(s, "FRAMES = [{}]", sched.frames.iter().map(|f| f.step.to_string()).collect::<Vec<_>>().join(", "));
+    let _ = writeln!(s, "TIP0 = {}", num(tip0));
+    let _ = writeln!(s, "V0 = {}", num(case.impact_speed));
+    let _ = writeln!(s, "M_PROJ = {}", num(p.mass));
+    s.push_str(&materials_section(case, &vp));
+    s.push_str("O.bodies.append(ymport.stl('container_side.stl', material=wall))\n");
+    // The floor is an infinite utils.wall (the native floor is a plane too): a grain resting on the
+    // shared edge of two floor facets would feel twice the force.
+    s.push_str("O.bodies.append(utils.wall(0, axis=2, material=wall))\n");
+    s.push_str("grains = []\nfor line in open('bed.txt'):\n    if line.startswith('#') or not line.strip():\n        continue\n");
+    s.push_str("    x, y, z, r, vx, vy, vz, wx, wy, wz, m = map(float, line.split())\n");
+    s.push_str("    b = utils.sphere((x, y, z), r, material=grain)\n");
+    s.push_str("    b.state.mass = m\n    b.state.inertia = Vector3(1, 1, 1)*0.4*m*r*r\n");
+    s.push_str("    b.state.vel = Vector3(vx, vy, vz)\n    b.state.angVel = Vector3(wx, wy, wz)\n");
+    s.push_str("    grains.append(O.bodies.append(b))\n");
+    if contiguous {
+        s.push_str("BED_IDS = list(range(len(grains)))\n");
+    } else {
+        let _ = writeln!(s, "BED_IDS = [{}]", bed_ids.iter().map(u32::to_string).collect::<Vec<_>>().join(", "));
+    }
+    match form {
+        ProjectileForm::Mesh => {
+            let _ = writeln!(
+                s,
+                "fac = ymport.stl('projectile.stl', material=projm, shift=Vector3({}, {}, TIP0))",
+                num(ix),
+                num(iy)
+            );
+            let _ = writeln!(
+                s,
+                "for f in fac:   # a clump of zero-mass facets aborts (Clump.cpp 'M > 0'); the grain mass also makes YADE's M = m/2\n    f.state.mass = {}\n    f.state.inertia = Vector3(1e-12, 1e-12, 1e-12)",
+                num(m_g)
+            );
+            s.push_str("cid, mids = O.bodies.appendClumped(fac)\npb = O.bodies[cid]\n");
+            s.push_str("pb.state.mass = M_PROJ\n");
+            let i = p.inertia;
+            let _ = writeln!(s, "pb.state.inertia = Vector3({}, {}, {})", num(i.x), num(i.y), num(i.z));
+            s.push_str("pb.state.blockedDOFs = 'xyXYZ'\n");
+        }
+        ProjectileForm::Sphere => {
+            let rs = p.sphere_radius.expect("sphere");
+            let _ = writeln!(
+                s,
+                "pid = O.bodies.append(utils.sphere(({}, {}, TIP0 + {}), {}, material=projm))",
+                num(ix),
+                num(iy),
+                num(rs),
+                num(rs)
+            );
+            s.push_str("pb = O.bodies[pid]\nmids = [pid]\npb.state.mass = M_PROJ\n");
+            let _ = writeln!(s, "pb.state.inertia = Vector3(1, 1, 1)*{}", num(0.4 * p.mass * rs * rs));
+            if p.model != ProjectileModel::FreeSphere {
+                s.push_str("pb.state.blockedDOFs = 'xyXYZ'\n");
+            }
+        }
+    }
+    s.push_str("pb.state.vel = Vector3(0, 0, -V0)\npb.dynamic = True\nZC0 = pb.state.pos[2]\n");
+    let verlet = 0.2 * case.bed.grain_diameter / 2.0;
+    let _ = writeln!(
+        s,
+        "O.engines = [\n    ForceResetter(),\n    InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Facet_Aabb(), Bo1_Wall_Aabb()], verletDist={}),\n    InteractionLoop([Ig2_Sphere_Sphere_ScGeom(), Ig2_Facet_Sphere_ScGeom(), Ig2_Wall_Sphere_ScGeom()], [ip2], [Law2_ScGeom_ViscElPhys_Basic()]),\n    NewtonIntegrator(damping=0.0, gravity=(0, 0, {})),\n]",
+        num(verlet),
+        num(-case.gravity)
+    );
+    s.push_str("O.dt = H_STEP\n");
+    let _ = writeln!(s, "traj = open('{TRAJ}', 'w')\ntraj.write('# t_s tip_z_m vz_m_s fz_n\\n')");
+    s.push_str(
+        "def record():
+    fz = sum(O.forces.f(i)[2] for i in mids)
+    traj.write('%.17g %.17g %.17g %.17g\\n' % (O.iter*H_STEP, TIP0 + pb.state.pos[2] - ZC0, pb.state.vel[2], fz))
+def frame(step):
+    with open('out/frame_%09d.txt' % step, 'w') as f:
+        f.write('# step %d\\n# columns: id x y z vx vy vz wx wy wz radius mass\\n' % step)
+        for k, i in zip(BED_IDS, grains):
+            b = O.bodies[i]
+            if b is None:
+                continue
+            x, v, w = b.state.pos, b.state.vel, b.state.angVel
+            f.write('%d %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g\\n' % (k, x[0], x[1], x[2], v[0], v[1], v[2], w[0], w[1], w[2], b.shape.radius, b.state.mass))
+t0 = time.time()
+nf = 0
+while O.iter < MAX_STEPS:
+    n = min(EVERY - O.iter % EVERY, MAX_STEPS - O.iter, (FRAMES[nf] if nf < len(FRAMES) else MAX_STEPS) - O.iter)
+    O.run(n, True)
+    if O.iter % EVERY == 0 or O.iter == MAX_STEPS:
+        record()
+    while nf < len(FRAMES) and FRAMES[nf] == O.iter:
+        frame(O.iter)
+        nf += 1
+    if O.iter % (EVERY*50) == 0:
+        print('step %d of %d, %.1f s' % (O.iter, MAX_STEPS, time.time() - t0), flush=True)
+traj.close()
+",
+    );
+    let _ = writeln!(
+        s,
+        "open('{DONE}', 'w').write('%d steps in %.3f s\\n' % (O.iter, time.time() - t0))\nprint('EJECTA_DONE', flush=True)"
+    );
+
+    let manifest = Manifest {
+        engine,
+        case: case.name.clone(),
+        case_hash: case.hash(),
+        bed_recipe_hash: bed.meta.recipe_hash.clone(),
+        bed_content_hash: bed.meta.content_hash.clone(),
+        input: INPUT.into(),
+        h: case.h,
+        schedule: sched,
+        projectile: form,
+        tip0,
+        surface_height: pk.surface_height,
+        n_grains: bed.particles.len(),
+        pairs: vp.iter().map(|(c, _)| *c).collect(),
+        notes,
+    };
+    let mut files = vec![(INPUT.to_string(), s), ("bed.txt".to_string(), bedtxt)];
+    files.extend(meshes(case, opts, form, engine)?);
+    files.push(("deck.json".into(), serde_json::to_string_pretty(&manifest).expect("manifest serialises") + "\n"));
+    Ok(Deck { files, manifest })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::damping_coefficient;
+
+    #[test]
+    fn spec_recipe_value_for_the_wall_dashpot() {
+        // spec §3.3: K = 1e7, e_gw = 0.5, m = 1.6297e-4 kg (mu = m), YADE M = m/2 -> cn = 17.3955
+        let m = std::f64::consts::PI / 6.0 * 0.005f64.powi(3) * 2490.0;
+        let k = 1e7;
+        let c = PairConstants {
+            pair: Pair::GrainWall,
+            kn: k,
+            kt: 2.0 / 7.0 * k,
+            mu: m,
+            gamma_n: damping_coefficient(0.5, k, m),
+            gamma_t: 0.0,
+            eps_n: 0.5,
+            eps_t: 1.0,
+            mu_s: 0.1,
+            mu_r: 0.0,
+            mu_t: 0.0,
+        };
+        let v = viscel_pair(&c, m / 2.0).unwrap();
+        assert!((v.kn / k - 1.0).abs() < 1e-12);
+        assert!((v.cn - 17.3955).abs() < 1e-3, "{}", v.cn);
+        assert_eq!(v.et, 1.0);
+        assert!(v.cs == 0.0);
+        // ks is about 9 % low for e = 0.5 (spec §3.3)
+        assert!((v.ks / c.kt - 0.92).abs() < 0.02, "{}", v.ks / c.kt);
+    }
+}

@@ -1,0 +1,55 @@
+//! Reading a finished YADE run: the version line the script prints, failures (a Python
+//! traceback, a failed assertion, or a missing end marker — YADE can exit 0 after a failure),
+//! the trajectory and the frames.
+
+use super::deck::{DONE, TRAJ, VERSION_TAG, frame_file};
+use crate::external::{ExternalError, Manifest, Outputs, parse_frame, parse_trajectory};
+use std::path::Path;
+
+/// The version the script printed (`EJECTA_ENGINE_VERSION YADE 2023.02a`).
+pub fn version(log: &str) -> Option<String> {
+    let l = log.lines().find(|l| l.starts_with(VERSION_TAG))?;
+    Some(l[VERSION_TAG.len()..].trim().to_string())
+}
+
+/// A failure visible in the log: a Python traceback, an assertion, or no end marker.
+pub fn log_error(log: &str) -> Option<String> {
+    if let Some(l) = log.lines().find(|l| l.starts_with("Traceback") || l.contains("Assertion") || l.contains("Error:"))
+    {
+        return Some(format!("YADE reported: {}", l.trim()));
+    }
+    if !log.lines().any(|l| l.trim() == "EJECTA_DONE") {
+        return Some("the log does not end with EJECTA_DONE: the script did not finish".into());
+    }
+    None
+}
+
+fn read(path: &Path) -> Result<String, ExternalError> {
+    std::fs::read_to_string(path).map_err(|e| ExternalError::Io { path: path.to_path_buf(), source: e })
+}
+
+/// Trajectory and frames of the run in `deck_dir`; the end-marker file must exist.
+pub fn outputs(deck_dir: &Path, m: &Manifest) -> Result<Outputs, ExternalError> {
+    read(&deck_dir.join(DONE))?;
+    let tp = deck_dir.join(TRAJ);
+    let trajectory = parse_trajectory(&read(&tp)?, &tp)?;
+    let mut frames = Vec::new();
+    for f in &m.schedule.frames {
+        let p = deck_dir.join(frame_file(f.step));
+        frames.push((f.clone(), parse_frame(&read(&p)?, &p, 0)?));
+    }
+    Ok(Outputs { trajectory, frames, version: String::new() })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn exit_zero_with_a_traceback_is_a_failure() {
+        let log = "Running script impact.py\nTraceback (most recent call last):\n  File ...\nNameError: x\n";
+        assert!(log_error(log).is_some());
+        assert!(log_error("EJECTA_ENGINE_VERSION YADE 2023.02a\nEJECTA_DONE\n").is_none());
+        assert_eq!(version("EJECTA_ENGINE_VERSION YADE 2023.02a\n").as_deref(), Some("YADE 2023.02a"));
+    }
+}
