@@ -5,6 +5,7 @@ mod integration {
     mod bad_input;
     mod cli;
     pub mod common;
+    mod cross_code;
     mod runs;
     mod verify;
 }

@@ -1,6 +1,8 @@
 //! Subcommands. Each file holds one; this module parses and dispatches.
 
 mod bed;
+mod calibrate;
+mod deck;
 mod progress;
 mod run;
 mod stiffness;
@@ -28,6 +30,10 @@ enum Command {
     Bed(bed::Args),
     /// Run one impact case and write its run directory (result.json, series.csv, snapshots).
     Run(run::Args),
+    /// Write the LIGGGHTS or YADE input deck of a case (constants, meshes, bed).
+    Deck(deck::Args),
+    /// Binary-collision calibration: realised restitution per pair and engine.
+    Calibrate(calibrate::Args),
 }
 
 /// Outcome of a subcommand, mapped to the exit code.
@@ -63,6 +69,8 @@ pub fn main() -> ExitCode {
         Command::Stiffness(a) => stiffness::run(a),
         Command::Bed(a) => bed::run(a),
         Command::Run(a) => run::run(a),
+        Command::Deck(a) => deck::run(a),
+        Command::Calibrate(a) => calibrate::run(a),
     };
     match res {
         Ok(Outcome::Ok) => ExitCode::SUCCESS,

@@ -1,10 +1,13 @@
-//! `ejecta run CASE [--engine native] [--out DIR] [--threads N] [--json]` and `ejecta run --resume DIR`.
+//! `ejecta run CASE [--engine native|liggghts|yade] [--out DIR] [--threads N] [--json]` and
+//! `ejecta run --resume DIR` (native). External engines: `--threads` is the MPI ranks (LIGGGHTS)
+//! or OpenMP threads (YADE), `--wall-limit` the hard wall-clock limit (default 6 h).
 
 use super::progress::Bar;
 use super::{InputError, Outcome};
 use anyhow::{Context, anyhow};
 use ejecta::bed::{self, Bed};
 use ejecta::case::Case;
+use ejecta::external::{self, Engine};
 use ejecta::runner::{self, RunResult, Status, native};
 use std::path::{Path, PathBuf};
 use std::time::Duration;
@@ -16,12 +19,12 @@ pub struct Args {
     #[arg(required_unless_present = "resume")]
     case: Option<PathBuf>,
     /// Engine.
-    #[arg(long, default_value = "native", value_parser = ["native"])]
+    #[arg(long, default_value = "native", value_parser = ["native", "liggghts", "yade"])]
     engine: String,
     /// Run directory (default runs/<case>/<engine>).
     #[arg(long)]
     out: Option<PathBuf>,
-    /// Threads (0 = all cores).
+    /// Threads (0 = all cores; external engines: MPI ranks or OpenMP threads, 0 = serial).
     #[arg(long, default_value_t = 0)]
     threads: usize,
     /// Print result.json to stdout.
@@ -33,7 +36,8 @@ pub struct Args {
     /// Continue the run in this directory from its checkpoint.
     #[arg(long, conflicts_with = "case")]
     resume: Option<PathBuf>,
-    /// Stop after this many wall-clock seconds, leaving a checkpoint to resume from.
+    /// Stop after this many wall-clock seconds, leaving a checkpoint to resume from (external
+    /// engines: kill the code and fail the run).
     #[arg(long)]
     wall_limit: Option<f64>,
     /// Bed cache directory (default: $EJECTA_BED_DIR or ./beds).
@@ -97,7 +101,23 @@ pub fn run(a: Args) -> Result<Outcome, InputError> {
         let case = Case::from_file(path)?;
         let bed = load_bed(&case, a.bed.as_deref(), a.beds.as_deref(), a.threads, a.quiet)?;
         let dir = a.out.clone().unwrap_or_else(|| PathBuf::from("runs").join(&case.name).join(&a.engine));
-        native::run(&case, &bed, &dir, &opts, &mut bar).map_err(|e| anyhow!(e))?
+        match Engine::from_name(&a.engine) {
+            None => native::run(&case, &bed, &dir, &opts, &mut bar).map_err(|e| anyhow!(e))?,
+            Some(engine) => {
+                // A missing binary or an unsupported case is a usage error (exit 2); a failed run
+                // is a result with status failed (exit 1).
+                engine.locate()?;
+                let ropts = external::RunOptions {
+                    deck: external::DeckOptions { threads: a.threads.max(1), ..Default::default() },
+                    wall_limit: opts.wall_limit.unwrap_or(external::RunOptions::default().wall_limit),
+                    command: opts.command.clone(),
+                };
+                if !a.quiet {
+                    eprintln!("running {} in {}", engine.name(), dir.display());
+                }
+                external::run(engine, &case, &bed, &dir, &ropts)?
+            }
+        }
     };
     if a.json {
         println!("{}", serde_json::to_string_pretty(&result)?);
@@ -112,13 +132,17 @@ pub fn run(a: Args) -> Result<Outcome, InputError> {
 
 fn print_summary(r: &RunResult) {
     println!("case                  {}", r.case);
+    println!("engine                {} ({})", r.provenance.engine, r.provenance.engine_version);
     println!(
         "status                {:?}{}",
         r.status,
         r.failure.as_deref().map(|f| format!(" ({f})")).unwrap_or_default()
     );
     println!("stop reason           {}", r.stop_reason);
-    println!("ejected mass          {:.3} g ({} grains)", r.ejected_mass_g, r.ejected_grains);
+    println!(
+        "ejected mass          {:.3} g ({} grains, {} lost from the box)",
+        r.ejected_mass_g, r.ejected_grains, r.lost_grains
+    );
     println!(
         "penetration depth     {:.2} mm final, {:.2} mm max",
         r.penetration_depth_mm_final, r.penetration_depth_mm_max

@@ -1,0 +1,385 @@
+//! Cross-code runs: the generated LIGGGHTS and YADE decks (golden snapshots, so a deck change is a
+//! reviewed diff; `EJECTA_BLESS=1` rewrites them), real runs of both codes on a tiny case, failure
+//! detection, and the binary-collision calibration.
+//!
+//! The codes run only where they are installed (CI installs both); otherwise each test prints
+//! `SKIPPED <test>: <reason>` and returns. Beds are built here as a deterministic hexagonal
+//! close-packed lattice inside the container, so no preparation is needed and the golden files
+//! do not depend on the bed procedure.
+
+use super::common::{ejecta, root};
+use ejecta::bed::{Bed, BedMeta, GRAIN_MATERIAL, packing};
+use ejecta::case::Case;
+use ejecta::external::calibration;
+use ejecta::external::{self, DeckOptions, Engine, Pair, RunOptions};
+use ejecta::runner::Status;
+use glam::DVec3;
+use predicates::prelude::*;
+use std::path::Path;
+use std::time::Duration;
+
+fn case(rel: &str) -> Case {
+    Case::from_file(&root().join(rel)).unwrap()
+}
+
+/// Hexagonal close-packed layers (spacing d (1 + 1e-4), so no two grains touch) resting on the
+/// floor inside the container, at most `layers` layers and no grain above the rim.
+fn lattice_bed(case: &Case, layers: usize) -> Bed {
+    let r = &case.bed;
+    let d = r.grain_diameter * (1.0 + 1e-4);
+    let s = r.grain_diameter / 2.0;
+    let dz = d * (2.0f64 / 3.0).sqrt();
+    let mut p = ejecta::engine::Particles::default();
+    let n = (r.container_radius / d).ceil() as i64 + 1;
+    for k in 0..layers {
+        let z = s * (1.0 + 1e-4) + k as f64 * dz;
+        if z + s > r.container_height {
+            break;
+        }
+        // ABAB stacking: layer B shifted into the hollows of layer A.
+        let (ox, oy) = if k % 2 == 0 { (0.0, 0.0) } else { (d / 2.0, d / (2.0 * 3f64.sqrt())) };
+        for j in -n..=n {
+            for i in -n..=n {
+                let x = ox + (i as f64 + 0.5 * (j.rem_euclid(2)) as f64) * d;
+                let y = oy + j as f64 * d * 3f64.sqrt() / 2.0;
+                if (x * x + y * y).sqrt() <= r.container_radius - s * (1.0 + 1e-4) {
+                    p.push(DVec3::new(x, y, z), DVec3::ZERO, s, r.grain_mass, GRAIN_MATERIAL);
+                }
+            }
+        }
+    }
+    let meta = BedMeta {
+        format: 1,
+        recipe: r.clone(),
+        recipe_hash: r.hash(),
+        content_hash: String::new(),
+        n_grains: p.len(),
+        packing: packing(&p, r),
+        stages: Vec::new(),
+        ejecta_version: "test lattice".into(),
+        threads: 1,
+        notes: vec!["hexagonal close-packed lattice built by tests/integration/cross_code.rs".into()],
+    };
+    let mut bed = Bed { particles: p, meta };
+    bed.meta.content_hash = ejecta::provenance::sha256_hex(ejecta::bed::grains_csv(&bed.particles));
+    bed
+}
+
+fn available(engine: Engine, test: &str) -> bool {
+    match engine.locate() {
+        Ok(_) => true,
+        Err(e) => {
+            println!("SKIPPED {test}: {e}");
+            false
+        }
+    }
+}
+
+// ---------------------------------------------------------------- golden decks
+
+/// Files compared verbatim; every other deck file is compared by its SHA-256 in `files.sha256`.
+const VERBATIM: [&str; 3] = ["in.liggghts", "impact.py", "deck.json"];
+
+fn check_golden(engine: Engine) {
+    let c = case("cases/ci/cone90-ps2.toml");
+    let bed = lattice_bed(&c, 2);
+    let deck = external::deck(engine, &c, &bed, &DeckOptions::default()).unwrap();
+    let dir = root().join("tests/golden").join(engine.name());
+    let mut expected: Vec<(String, String)> = Vec::new();
+    let mut sums = String::new();
+    for (name, text) in &deck.files {
+        if VERBATIM.contains(&name.as_str()) {
+            // The crate version appears in the header; keep goldens stable across version bumps.
+            expected.push((name.clone(), text.replace(ejecta::provenance::VERSION, "VERSION")));
+        } else {
+            sums.push_str(&format!("{}  {name}\n", ejecta::provenance::sha256_hex(text)));
+        }
+    }
+    expected.push(("files.sha256".into(), sums));
+    if std::env::var_os("EJECTA_BLESS").is_some() {
+        std::fs::create_dir_all(&dir).unwrap();
+        for (name, text) in &expected {
+            std::fs::write(dir.join(name), text).unwrap();
+        }
+        println!("blessed {}", dir.display());
+        return;
+    }
+    for (name, text) in &expected {
+        let path = dir.join(name);
+        let golden = std::fs::read_to_string(&path)
+            .unwrap_or_else(|e| panic!("{}: {e}; run with EJECTA_BLESS=1 to create it", path.display()));
+        if &golden != text {
+            let line = golden.lines().zip(text.lines()).position(|(a, b)| a != b).map_or(0, |k| k + 1);
+            panic!(
+                "{} differs from the generated deck (first differing line {line}); review the change and rerun with EJECTA_BLESS=1",
+                path.display()
+            );
+        }
+    }
+}
+
+#[test]
+fn liggghts_deck_of_the_ci_case_matches_its_golden_file() {
+    check_golden(Engine::Liggghts);
+}
+
+#[test]
+fn yade_deck_of_the_ci_case_matches_its_golden_file() {
+    check_golden(Engine::Yade);
+}
+
+// ---------------------------------------------------------------- real runs
+
+fn tiny() -> (Case, Bed) {
+    let c = case("tests/cases/cross-tiny.toml");
+    let bed = lattice_bed(&c, 8);
+    (c, bed)
+}
+
+fn run_tiny(engine: Engine, dir: &Path) -> ejecta::runner::RunResult {
+    let (c, bed) = tiny();
+    let opts = RunOptions { wall_limit: Duration::from_secs(300), ..RunOptions::default() };
+    external::run(engine, &c, &bed, dir, &opts).unwrap()
+}
+
+fn check_tiny_run(engine: Engine, test: &str) {
+    if !available(engine, test) {
+        return;
+    }
+    let tmp = tempfile::tempdir().unwrap();
+    let r = run_tiny(engine, tmp.path());
+    assert_eq!(r.status, Status::Ok, "{}: {:?}", engine.name(), r.failure);
+    assert!(r.provenance.engine_version.contains(if engine == Engine::Liggghts { "3.8" } else { "2023" }));
+    let series = ejecta::runner::read_series(&tmp.path().join("series.csv")).unwrap();
+    let (c, _) = tiny();
+    let sched = external::Schedule::of(&c, DeckOptions::default().frames);
+    let expected_rows = sched.max_steps.div_ceil(sched.every) as usize + 1;
+    assert_eq!(series.len(), expected_rows, "a row every series stride, the last step and t = 0, as native");
+    assert!(series.windows(2).all(|w| w[1].t_s > w[0].t_s));
+    let last = series.last().unwrap();
+    assert!((last.t_s - c.run.max_time).abs() < c.h);
+    // The cone slows down in the bed: it decelerates, and penetrates by millimetres to centimetres.
+    assert!(last.vz_m_s > -c.impact_speed && last.vz_m_s < 0.0, "v = {}", last.vz_m_s);
+    assert!(r.penetration_depth_mm_final > 1.0 && r.penetration_depth_mm_final < 30.0, "{r:?}");
+    assert!(series.iter().skip(1).any(|row| row.fz_n > 0.0), "grains push the cone up");
+    assert!(tmp.path().join("snapshots/final.csv").exists() && tmp.path().join("log").exists());
+    assert_eq!(r.n_grains, tiny().1.particles.len());
+}
+
+#[test]
+fn liggghts_runs_the_tiny_case() {
+    check_tiny_run(Engine::Liggghts, "liggghts_runs_the_tiny_case");
+}
+
+#[test]
+fn yade_runs_the_tiny_case() {
+    check_tiny_run(Engine::Yade, "yade_runs_the_tiny_case");
+}
+
+#[test]
+fn a_liggghts_error_is_a_failed_run_with_the_log_tail() {
+    let test = "a_liggghts_error_is_a_failed_run_with_the_log_tail";
+    if !available(Engine::Liggghts, test) {
+        return;
+    }
+    let (c, bed) = tiny();
+    let mut deck = external::deck(Engine::Liggghts, &c, &bed, &DeckOptions::default()).unwrap();
+    for (name, text) in deck.files.iter_mut() {
+        if name == "in.liggghts" {
+            // the pitfall of spec §2.2: the GitHub property name k_n does not exist in 3.8.0
+            *text = text.replace("property/global kn ", "property/global k_n ");
+        }
+    }
+    let tmp = tempfile::tempdir().unwrap();
+    let r = external::execute(Engine::Liggghts, &c, &bed, &deck, tmp.path(), &RunOptions::default()).unwrap();
+    assert_eq!(r.status, Status::Failed);
+    let f = r.failure.unwrap();
+    assert!(f.contains("ERROR") || f.contains("exited"), "{f}");
+    assert!(f.contains("last lines of"), "{f}");
+    let on_disk = ejecta::runner::read_result(tmp.path()).unwrap();
+    assert_eq!(on_disk.status, Status::Failed);
+}
+
+#[test]
+fn a_yade_script_that_raises_is_a_failed_run() {
+    let test = "a_yade_script_that_raises_is_a_failed_run";
+    if !available(Engine::Yade, test) {
+        return;
+    }
+    let (c, bed) = tiny();
+    let mut deck = external::deck(Engine::Yade, &c, &bed, &DeckOptions::default()).unwrap();
+    for (name, text) in deck.files.iter_mut() {
+        if name == "impact.py" {
+            *text = text.replace("O.dt = H_STEP\n", "O.dt = H_STEP\nraise RuntimeError('injected failure')\n");
+        }
+    }
+    let tmp = tempfile::tempdir().unwrap();
+    let r = external::execute(Engine::Yade, &c, &bed, &deck, tmp.path(), &RunOptions::default()).unwrap();
+    assert_eq!(r.status, Status::Failed, "YADE may exit 0 after a Python error; it must still fail");
+    assert!(r.failure.unwrap().contains("injected failure"));
+}
+
+#[test]
+fn the_wall_clock_limit_kills_a_run_and_fails_it() {
+    let test = "the_wall_clock_limit_kills_a_run_and_fails_it";
+    if !available(Engine::Yade, test) {
+        return;
+    }
+    let (c, bed) = tiny();
+    let tmp = tempfile::tempdir().unwrap();
+    let opts = RunOptions { wall_limit: Duration::from_millis(300), ..RunOptions::default() };
+    let r = external::run(Engine::Yade, &c, &bed, tmp.path(), &opts).unwrap();
+    assert_eq!(r.status, Status::Failed);
+    assert!(r.failure.unwrap().contains("wall-clock limit"));
+}
+
+#[test]
+fn a_missing_binary_is_a_usage_error_naming_it() {
+    let tmp = tempfile::tempdir().unwrap();
+    let (_, bed) = tiny();
+    let bed_csv = tmp.path().join("tiny.bed.csv");
+    let mut b = bed.clone();
+    b.write(&bed_csv, &bed_csv.with_extension("json")).unwrap();
+    ejecta()
+        .env("PATH", tmp.path())
+        .args(["run", "tests/cases/cross-tiny.toml", "--engine", "liggghts", "--quiet", "--bed"])
+        .arg(&bed_csv)
+        .arg("--out")
+        .arg(tmp.path().join("run"))
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("`liggghts` was not found on PATH"));
+}
+
+#[test]
+fn deck_subcommand_writes_a_deck() {
+    let tmp = tempfile::tempdir().unwrap();
+    let (c, bed) = tiny();
+    let bed_csv = tmp.path().join("tiny.bed.csv");
+    let mut b = bed.clone();
+    b.write(&bed_csv, &bed_csv.with_extension("json")).unwrap();
+    for engine in ["liggghts", "yade"] {
+        let out = tmp.path().join(engine);
+        ejecta()
+            .args(["deck", engine, "tests/cases/cross-tiny.toml", "--bed"])
+            .arg(&bed_csv)
+            .arg("--out")
+            .arg(&out)
+            .assert()
+            .success();
+        let manifest: external::Manifest =
+            serde_json::from_str(&std::fs::read_to_string(out.join("deck.json")).unwrap()).unwrap();
+        assert_eq!(manifest.case, c.name);
+        assert!(out.join(&manifest.input).exists() && out.join("container_side.stl").exists());
+        assert!(out.join("out").is_dir());
+    }
+}
+
+// ---------------------------------------------------------------- calibration
+
+fn calib_case(clip: bool, time_step: Option<f64>) -> Case {
+    // spec §2.2 table: k = 1e7 N/m, dt = 3e-7 s, 5 mm grains of 2490 kg/m³, e = 0.5
+    let dt = time_step.map(|h| format!("time_step = {h:e}")).unwrap_or_default();
+    let text = format!(
+        r#"version = 1
+name = "calib"
+[bed]
+grain_diameter = 0.005
+grain_density = 2490.0
+container_radius = 0.04
+container_height = 0.1
+[material]
+mu_s = 0.1
+eps_n = 0.5
+eps_t = 1.0
+wall = {{ eps_n = 0.8 }}
+projectile = {{ eps_n = 0.95 }}
+[contact]
+kn = 1.0e7
+{dt}
+clip_tensile = {clip}
+[projectile]
+preset = "cone90"
+"#
+    );
+    Case::from_toml(&text, Path::new("calib.toml")).unwrap()
+}
+
+fn realised(rows: &[calibration::CalibrationRow], engine: &str, pair: Pair) -> f64 {
+    rows.iter().find(|r| r.engine == engine && r.pair == pair).map(|r| r.realised).unwrap()
+}
+
+/// The collision of spec §2.2's `binary_collision.in`: ±1 m/s, 0.2 mm gap, so first touch after
+/// 333.33 steps of 3e-7 s.
+fn spec_setup() -> calibration::Setup {
+    calibration::Setup { speed: 2.0, lead_steps: 0.2e-3 / 2.0 / 3e-7 }
+}
+
+/// Native: the unclipped linear law realises ε_n to the discretisation error at the case's default
+/// 50 steps per contact (S12 Eq. 15), for every pair.
+#[test]
+fn native_calibration_realises_the_nominal_restitution() {
+    let c = calib_case(false, None);
+    let rows = calibration::native(&c, &calibration::Setup::for_case(&c));
+    assert_eq!(rows.len(), 3);
+    for r in &rows {
+        assert!(r.gap_percent.abs() < 1.0, "{r:?}");
+    }
+}
+
+/// LIGGGHTS reproduces spec §2.2's table in the spec's own collision: e = 0.5 gives 0.5021 with
+/// limitForce off and 0.5514 with it on (±0.0005: the table's last digit). At the case's impact
+/// speed, the native engine with clip_tensile and LIGGGHTS with limitForce on agree within 1 %
+/// for every pair.
+#[test]
+fn liggghts_calibration_reproduces_the_limit_force_table() {
+    let test = "liggghts_calibration_reproduces_the_limit_force_table";
+    if !available(Engine::Liggghts, test) {
+        return;
+    }
+    let tmp = tempfile::tempdir().unwrap();
+    let limit = Duration::from_secs(60);
+    let (off_case, on_case) = (calib_case(false, Some(3e-7)), calib_case(true, Some(3e-7)));
+    let off = calibration::liggghts(&off_case, &spec_setup(), &tmp.path().join("off"), limit).unwrap();
+    let on = calibration::liggghts(&on_case, &spec_setup(), &tmp.path().join("on"), limit).unwrap();
+    let e_off = realised(&off, "liggghts", Pair::GrainGrain);
+    let e_on = realised(&on, "liggghts", Pair::GrainGrain);
+    println!("LIGGGHTS grain-grain e = 0.5: limitForce off {e_off:.5}, on {e_on:.5}");
+    assert!((e_off - 0.5021).abs() < 5e-4, "limitForce off: {e_off}");
+    assert!((e_on - 0.5514).abs() < 5e-4, "limitForce on: {e_on}");
+    let setup = calibration::Setup::for_case(&on_case);
+    let lig = calibration::liggghts(&on_case, &setup, &tmp.path().join("case"), limit).unwrap();
+    let nat = calibration::native(&on_case, &setup);
+    for pair in Pair::ALL {
+        let (a, b) = (realised(&lig, "liggghts", pair), realised(&nat, "native", pair));
+        println!("{pair:?} at 11 m/s, clipped: LIGGGHTS {a:.5}, native {b:.5}");
+        assert!((a - b).abs() / a < 0.01, "{pair:?}: LIGGGHTS {a} vs native {b}");
+    }
+}
+
+/// YADE always clips: it realises spec §2.2's clipped value (0.55141 for e = 0.5, ±0.0005) in the
+/// spec's collision, and at the case's speed it matches LIGGGHTS with limitForce on within 0.1 %
+/// for every pair (the deck's MatchMaker recipe with YADE's zero-mass-facet M = m/2).
+#[test]
+fn yade_calibration_matches_the_clipped_restitution() {
+    let test = "yade_calibration_matches_the_clipped_restitution";
+    if !available(Engine::Yade, test) {
+        return;
+    }
+    let tmp = tempfile::tempdir().unwrap();
+    let c = calib_case(true, Some(3e-7));
+    let spec = calibration::yade(&c, &spec_setup(), &tmp.path().join("spec"), Duration::from_secs(120)).unwrap();
+    let e = realised(&spec, "yade", Pair::GrainGrain);
+    assert!((e - 0.55141).abs() < 5e-4, "{e}");
+    if !available(Engine::Liggghts, test) {
+        return;
+    }
+    let setup = calibration::Setup::for_case(&c);
+    let rows = calibration::yade(&c, &setup, &tmp.path().join("y"), Duration::from_secs(120)).unwrap();
+    let lig = calibration::liggghts(&c, &setup, &tmp.path().join("l"), Duration::from_secs(60)).unwrap();
+    for pair in Pair::ALL {
+        let (y, l) = (realised(&rows, "yade", pair), realised(&lig, "liggghts", pair));
+        println!("{pair:?}: YADE {y:.5}, LIGGGHTS (limitForce on) {l:.5}");
+        assert!((y - l).abs() / l < 1e-3, "{pair:?}: YADE {y} vs LIGGGHTS {l}");
+    }
+}
