@@ -383,3 +383,22 @@ fn yade_calibration_matches_the_clipped_restitution() {
         assert!((y - l).abs() / l < 1e-3, "{pair:?}: YADE {y} vs LIGGGHTS {l}");
     }
 }
+
+/// Not a test of its own: `EJECTA_KEEP=DIR cargo test ... keep_tiny_runs -- --ignored` leaves the
+/// tiny bed and the native, LIGGGHTS and YADE run directories of the tiny case in DIR.
+#[test]
+#[ignore]
+fn keep_tiny_runs() {
+    let Some(dir) = std::env::var_os("EJECTA_KEEP") else { return };
+    let dir = std::path::PathBuf::from(dir);
+    let (c, bed) = tiny();
+    let mut b = bed.clone();
+    b.write(&dir.join("tiny.bed.csv"), &dir.join("tiny.bed.json")).unwrap();
+    let opts = ejecta::runner::native::Options::default();
+    ejecta::runner::native::run(&c, &bed, &dir.join("native"), &opts, &mut ejecta::progress::Silent).unwrap();
+    for e in [Engine::Liggghts, Engine::Yade] {
+        if available(e, "keep_tiny_runs") {
+            run_tiny(e, &dir.join(e.name()));
+        }
+    }
+}
