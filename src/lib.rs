@@ -17,6 +17,7 @@ pub mod bed;
 pub mod bench;
 pub mod case;
 pub mod engine;
+pub mod external;
 pub mod metrics;
 pub mod model;
 pub mod progress;

@@ -6,6 +6,7 @@ mod integration {
     mod cases;
     mod cli;
     pub mod common;
+    mod cross_code;
     mod runs;
     mod verify;
 }

@@ -2,6 +2,8 @@
 
 mod bed;
 mod bench;
+mod calibrate;
+mod deck;
 mod progress;
 mod run;
 mod stiffness;
@@ -31,6 +33,10 @@ enum Command {
     Run(run::Args),
     /// Throughput of the native engine on the standard beds (static and impact phases).
     Bench(bench::Args),
+    /// Write the LIGGGHTS or YADE input deck of a case (constants, meshes, bed).
+    Deck(deck::Args),
+    /// Binary-collision calibration: realised restitution per pair and engine.
+    Calibrate(calibrate::Args),
 }
 
 /// Outcome of a subcommand, mapped to the exit code.
@@ -67,6 +73,8 @@ pub fn main() -> ExitCode {
         Command::Bed(a) => bed::run(a),
         Command::Run(a) => run::run(a),
         Command::Bench(a) => bench::run(a),
+        Command::Deck(a) => deck::run(a),
+        Command::Calibrate(a) => calibrate::run(a),
     };
     match res {
         Ok(Outcome::Ok) => ExitCode::SUCCESS,
