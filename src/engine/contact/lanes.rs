@@ -3,6 +3,9 @@
 //! results whichever lane it sits in and whatever the lane width; the loops compile to SIMD where
 //! the target allows.
 
+// Index loops over lanes are deliberate: they are what the compiler turns into vector code.
+#![allow(clippy::needless_range_loop)]
+
 use glam::DVec3;
 use std::ops::{Add, AddAssign, Div, Mul, Neg, Sub};
 

@@ -26,10 +26,7 @@ use super::lanes::{L, M, V3};
 #[inline(always)]
 pub fn torques<const N: usize>(b: &Batch<N>, fn_mag: L<N>, h: f64, delay: u32) -> (V3<N>, V3<N>) {
     let zero = L::splat(0.0);
-    let mut on = M([false; N]);
-    for k in 0..N {
-        on.0[k] = b.age[k] > delay;
-    }
+    let on = M(b.age.map(|a| a > delay));
     // Rolling.
     let vr = b.v_rot.length_squared().sqrt();
     let roll = on.and(b.law.mu_r.gt(zero)).and(vr.gt(zero));

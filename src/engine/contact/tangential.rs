@@ -19,10 +19,7 @@ pub fn advance_spring<const N: usize>(
     h: f64,
 ) {
     let zero = L::splat(0.0);
-    let mut old = M([false; N]);
-    for k in 0..N {
-        old.0[k] = age[k] > 0;
-    }
+    let old = M(age.map(|a| a > 0));
     let mut v = *s;
     if old.any() {
         // Stage 1: about n̂_m = m/|m|, m = n̂_old + n̂, by θ = (h/2)(ω_p + ω_n)·n̂_m.
