@@ -35,9 +35,26 @@ pub fn advance_spring<const N: usize>(
         // Stage 2: the rotation carrying n̂_old onto n̂, axis c/|c| with c = n̂_old × n̂,
         // sin θ = |c|, cos θ = n̂·n̂_old. Written without normalising c:
         // v' = v cos θ + c × v + c (c·v)/(1 + cos θ).
+        // That form loses all precision as the normal flips (cos θ → −1, e.g. a grain crossing a
+        // zero-thickness wall), so such lanes use the normalised axis instead.
         let c = n_old.cross(n);
         let cos2 = n.dot(*n_old);
-        let turned = v.scale(cos2) + c.cross(v) + c.scale(c.dot(v) / (L::splat(1.0) + cos2));
+        let mut turned = v.scale(cos2) + c.cross(v) + c.scale(c.dot(v) / (L::splat(1.0) + cos2));
+        for k in 0..N {
+            if cos2.0[k] < 0.5 {
+                let (vk, ck) = (v.lane(k), c.lane(k));
+                let sin = ck.length();
+                let r = if sin > 0.0 {
+                    let a = ck / sin;
+                    vk * cos2.0[k] + a.cross(vk) * sin + a * (a.dot(vk) * (1.0 - cos2.0[k]))
+                } else {
+                    vk
+                };
+                turned.x.0[k] = r.x;
+                turned.y.0[k] = r.y;
+                turned.z.0[k] = r.z;
+            }
+        }
         v = c.is_zero().select3(v, turned);
     }
     *s = old.select3(v, V3::ZERO) + u_t.scale(L::splat(h));
@@ -178,6 +195,20 @@ mod tests {
         let s = s.lane(0);
         assert!((s.length() - 1e-6).abs() < 1e-18);
         assert!(s.dot(n).abs() < 1e-18, "S stays tangent");
+    }
+
+    /// Regression: a grain crossing a zero-thickness wall flips its contact normal; the spring
+    /// must stay finite (the cancellation-free form divided by 1 + cos θ ≈ 0 and gave NaN).
+    #[test]
+    fn flipped_normal_keeps_the_spring_finite() {
+        let n_old = DVec3::new(1e-17, 0.0, 1.0).normalize();
+        for n in [DVec3::NEG_Z, DVec3::new(1e-9, 0.0, -1.0).normalize(), DVec3::new(0.3, 0.0, -0.95).normalize()] {
+            let (mut s, mut o) = (v(DVec3::new(1e-6, 2e-6, 0.0)), v(n_old));
+            advance_spring(&mut s, &mut o, &[5], v(n), V3::ZERO, V3::ZERO, 1e-6);
+            let s = s.lane(0);
+            assert!(s.is_finite(), "{n}: {s}");
+            assert!((s.length() - 5f64.sqrt() * 1e-6).abs() < 1e-12, "{n}: length {}", s.length());
+        }
     }
 
     #[test]
