@@ -23,7 +23,7 @@ use std::time::Instant;
 
 /// Version of this procedure, recorded in every recipe: 3 = pour, remove spill, shake, remove spill,
 /// settle, trim, settle, re-settle.
-pub const PROCEDURE_VERSION: u32 = 5;
+pub const PROCEDURE_VERSION: u32 = 6;
 
 /// Steps per contact duration while pouring and shaking (S12 Eq. 39 allows 10–20 as a minimum).
 const PREP_STEPS_PER_CONTACT: f64 = 20.0;
@@ -210,10 +210,14 @@ pub fn prepare(recipe: &BedRecipe, threads: usize, progress: &mut dyn Progress) 
     // 1. Pour through the funnel. Grains that spill over the rim roll on the lab floor without
     //    dissipation (μ_r = 0), so only grains inside the container count for the end test.
     let pour_done = 1000.0 * settle;
-    st.run("pour", max_t, 0.01, &|w, _| {
-        let all_below = w.particles.pos.iter().all(|x| x.z < z_funnel);
-        (all_below && inside_ke(w, rc) < pour_done).then(|| {
-            format!("all grains below the funnel; translational KE/grain inside the container below {pour_done:.1e} J")
+    // The pour ends when the grains inside the container radius (the bed and whatever still sits
+    // in the funnel: once the heap reaches the outlet the funnel stands full on it) are nearly at
+    // rest, after at least the free-fall time from the top of the lattice to the floor.
+    let fall = (2.0 * z_top / recipe.gravity).sqrt();
+    st.run("pour", max_t, 0.01, &|w, t| {
+        let in_funnel = w.particles.pos.iter().filter(|x| x.z >= z_funnel).count();
+        (t > fall && inside_ke(w, rc) < pour_done).then(|| {
+            format!("translational KE/grain inside the container below {pour_done:.1e} J ({in_funnel} grains left in the funnel)")
         })
     })?;
     st.world.bodies.truncate(1); // remove the hopper

@@ -9,7 +9,7 @@
 use crate::engine::Particles;
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
-use std::collections::HashMap;
+use std::collections::{BTreeMap, HashMap};
 
 /// The container as the metrics see it.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -118,9 +118,10 @@ pub fn surface_height(p: &Particles, radius: f64, cell: f64, centre: [f64; 2]) -
     tops.values().map(|t| t.1).sum::<f64>() / tops.len() as f64
 }
 
-/// Column tops: key (ix, iy) → (column centre distance from `centre` (m), top height (m)).
-fn column_tops(p: &Particles, cell: f64, centre: [f64; 2], radius: f64) -> HashMap<(i64, i64), (f64, f64)> {
-    let mut tops: HashMap<(i64, i64), (f64, f64)> = HashMap::new();
+/// Column tops: key (ix, iy) → (column centre distance from `centre` (m), top height (m)), in key
+/// order so that sums over columns are reproducible run to run.
+fn column_tops(p: &Particles, cell: f64, centre: [f64; 2], radius: f64) -> BTreeMap<(i64, i64), (f64, f64)> {
+    let mut tops: BTreeMap<(i64, i64), (f64, f64)> = BTreeMap::new();
     for i in 0..p.len() {
         let x = p.pos[i];
         let ix = ((x.x - centre[0]) / cell).floor() as i64;
