@@ -12,10 +12,7 @@
 //! Every reduction uses fixed chunks, so results are bit-identical for any number of threads.
 
 use super::body::{Body, BodyGeometry, Dynamics, ReducedMass};
-use super::contact::lanes::{L, V3};
-use super::contact::{
-    self, Batch, ContactOptions, Geometry, History, Kinematics, LawLanes, Output, PairLaw, RollingLever,
-};
+use super::contact::{self, ContactOptions, Geometry, History, Kinematics, Output, PairLaw, RollingLever};
 use super::neighbors::{CHUNK, NeighborList};
 use super::particles::Particles;
 use super::walls::Shape;
@@ -149,9 +146,6 @@ impl Energy {
         self.kinetic + self.rotational + self.spring + self.gravitational + self.bodies
     }
 }
-
-/// Contacts evaluated together in the pair phase (lanes of the contact law).
-const LANES: usize = 4;
 
 /// Partner-side (force, torque) of one pair contact, gathered per particle in pair order.
 type PairOut = (DVec3, DVec3);
@@ -536,7 +530,6 @@ impl World {
         let (pos, radius, mass, material) = (&p.pos, &p.radius, &p.mass, &p.material);
         let (vpred, wpred, omega) = (&s.vpred, &s.wpred, &p.omega);
         let (row_start, partner) = (&nl.row_start, &nl.partner);
-        let rolling = mats.laws.iter().any(|l| l.mu_r > 0.0 || l.mu_t > 0.0);
         let diag = p
             .force
             .par_chunks_mut(CHUNK)
@@ -547,118 +540,97 @@ impl World {
                 let base = c * CHUNK;
                 let k0 = row_start[base] as usize;
                 let mut d = ChunkDiag::NONE;
-                // Pass 1: which candidate pairs touch. Pairs that separated forget their history.
-                let mut touching: Vec<(u32, u32, u32)> = Vec::with_capacity(4 * fo.len());
+                let mut mu_cache = (f64::NAN, f64::NAN, f64::NAN);
                 for a in 0..fo.len() {
                     let i = base + a;
-                    fo[a] = DVec3::ZERO;
-                    to[a] = DVec3::ZERO;
+                    let mut fsum = DVec3::ZERO;
+                    let mut tsum = DVec3::ZERO;
                     for k in row_start[i] as usize..row_start[i + 1] as usize {
                         let j = partner[k] as usize;
-                        let rsum = radius[i] + radius[j];
-                        if pos[j].distance_squared(pos[i]) >= rsum * rsum {
-                            let hk = &mut hist[k - k0];
+                        let hk = &mut hist[k - k0];
+                        let rho = pos[j] - pos[i];
+                        let (si, sj) = (radius[i], radius[j]);
+                        let rsum = si + sj;
+                        let d2 = rho.length_squared();
+                        if d2 >= rsum * rsum {
                             if hk.age != 0 {
                                 hk.reset();
                             }
                             act[k - k0] = 0;
-                        } else {
-                            touching.push(((k - k0) as u32, i as u32, j as u32));
-                        }
-                    }
-                }
-                // Pass 2: the contact law on lanes of LANES contacts, results applied in pair order.
-                for group in touching.chunks(LANES) {
-                    let idx = |l: usize| group[l.min(group.len() - 1)];
-                    let pi = |l: usize| idx(l).1 as usize;
-                    let pj = |l: usize| idx(l).2 as usize;
-                    let rho = V3::<LANES>::from_fn(|l| pos[pj(l)] - pos[pi(l)]);
-                    let si = L(std::array::from_fn(|l| radius[pi(l)]));
-                    let sj = L(std::array::from_fn(|l| radius[pj(l)]));
-                    let mi = L(std::array::from_fn(|l| mass[pi(l)]));
-                    let mj = L(std::array::from_fn(|l| mass[pj(l)]));
-                    let d2 = rho.length_squared();
-                    let dist = d2.sqrt();
-                    let inv_d = L::splat(1.0) / dist;
-                    let nrm = rho.scale(inv_d);
-                    let lp = (si * si - sj * sj + d2) * (L::splat(0.5) * inv_d);
-                    let ln = dist - lp;
-                    let rsum = si + sj;
-                    let overlap = rsum - dist;
-                    let wi = V3::<LANES>::from_fn(|l| wpred[pi(l)]);
-                    let wj = V3::<LANES>::from_fn(|l| wpred[pj(l)]);
-                    let hi = V3::<LANES>::from_fn(|l| omega[pi(l)]);
-                    let hj = V3::<LANES>::from_fn(|l| omega[pj(l)]);
-                    let u = V3::<LANES>::from_fn(|l| vpred[pj(l)]) - V3::from_fn(|l| vpred[pi(l)])
-                        + nrm.cross(wj).scale(ln)
-                        + nrm.cross(wi).scale(lp);
-                    let mut b = Batch::<LANES> {
-                        law: LawLanes::gather(|l| *mats.get(material[pi(l)], material[pj(l)])),
-                        n: nrm,
-                        overlap,
-                        lp,
-                        ln,
-                        roll_lp: L::splat(0.0),
-                        roll_ln: L::splat(0.0),
-                        rc: L::splat(0.0),
-                        sqrt_mu: (mi * mj / (mi + mj)).sqrt(),
-                        u,
-                        spin_sum: hi + hj,
-                        v_rot: V3::ZERO,
-                        roll_compliance: L::splat(0.0),
-                        twist_rate: L::splat(0.0),
-                        twist_compliance: L::splat(0.0),
-                        s: V3::from_fn(|l| hist[idx(l).0 as usize].s),
-                        n_old: V3::from_fn(|l| hist[idx(l).0 as usize].n_old),
-                        age: std::array::from_fn(|l| hist[idx(l).0 as usize].age),
-                    };
-                    if rolling {
-                        // Rolling and twisting act on the half-step spins, for which the one-step
-                        // limiter is exact (see contact::rolling).
-                        let (rl_p, rl_n) = match opts.rolling_lever {
-                            RollingLever::Legacy => (lp, ln),
-                            RollingLever::ReducedRadius => {
-                                let r = si * sj / rsum;
-                                (r, r)
-                            }
-                        };
-                        let ii = L::splat(0.4) * mi * si * si;
-                        let ij = L::splat(0.4) * mj * sj * sj;
-                        b.roll_lp = rl_p;
-                        b.roll_ln = rl_n;
-                        let rc2 = si * si - lp * lp;
-                        b.rc = rc2.gt(L::splat(0.0)).select(rc2, L::splat(0.0)).sqrt();
-                        b.v_rot = hi.cross(nrm).scale(lp) - hj.cross(nrm).scale(ln);
-                        b.roll_compliance = lp * rl_p / ii + ln * rl_n / ij;
-                        b.twist_rate = (hj - hi).dot(nrm);
-                        b.twist_compliance = L::splat(1.0) / ii + L::splat(1.0) / ij;
-                    }
-                    let out = contact::evaluate_batch(&mut b, &opts, h, rolling);
-                    for (l, &(kl, i, _)) in group.iter().enumerate() {
-                        let (kl, i) = (kl as usize, i as usize);
-                        // Overlap bookkeeping without a division on the common path.
-                        let (ov, smin) = (overlap.0[l], si.0[l].min(sj.0[l]));
-                        if ov > d.max_ratio * smin {
-                            d.max_ratio = ov / smin;
-                        }
-                        if ov > warn * smin {
-                            d.above += 1;
-                        }
-                        if ov > fatal * smin || dist.0[l] == 0.0 {
-                            d.fatal.get_or_insert((i, ov / smin));
-                            act[kl] = 0;
                             continue;
                         }
-                        let hk = &mut hist[kl];
-                        hk.s = b.s.lane(l);
-                        hk.n_old = b.n_old.lane(l);
-                        hk.age = b.age[l];
-                        let (f, tp, tn) = (out.f.lane(l), out.tp.lane(l), out.tn.lane(l));
-                        fo[i - base] += f;
-                        to[i - base] += tp;
-                        buf[kl] = (-f, tn);
-                        act[kl] = 1;
+                        let dist = d2.sqrt();
+                        let overlap = rsum - dist;
+                        // Overlap bookkeeping without a division on the common path.
+                        let smin = si.min(sj);
+                        if overlap > d.max_ratio * smin {
+                            d.max_ratio = overlap / smin;
+                        }
+                        if overlap > warn * smin {
+                            d.above += 1;
+                        }
+                        if overlap > fatal * smin || dist == 0.0 {
+                            d.fatal.get_or_insert((i, overlap / smin));
+                            act[k - k0] = 0;
+                            continue;
+                        }
+                        let inv_d = 1.0 / dist;
+                        let nrm = rho * inv_d;
+                        let lp = (si * si - sj * sj + d2) * (0.5 * inv_d);
+                        let ln = dist - lp;
+                        let (mi, mj) = (mass[i], mass[j]);
+                        // sqrt of the reduced mass, cached across equal-mass pairs.
+                        if mi != mu_cache.0 || mj != mu_cache.1 {
+                            mu_cache = (mi, mj, (mi * mj / (mi + mj)).sqrt());
+                        }
+                        let law = mats.get(material[i], material[j]);
+                        let (wi, wj) = (wpred[i], wpred[j]);
+                        // Rolling and twisting act on the half-step spins, for which the one-step
+                        // limiter is exact (see contact::rolling); computed only when used.
+                        let (hi, hj) = (omega[i], omega[j]);
+                        let mut geom = Geometry {
+                            n: nrm,
+                            overlap,
+                            lp,
+                            ln,
+                            roll_lp: 0.0,
+                            roll_ln: 0.0,
+                            rc: 0.0,
+                            sqrt_mu: mu_cache.2,
+                        };
+                        let mut kin = Kinematics {
+                            u: vpred[j] - vpred[i] + ln * nrm.cross(wj) + lp * nrm.cross(wi),
+                            spin_sum: hi + hj,
+                            v_rot: DVec3::ZERO,
+                            roll_compliance: 0.0,
+                            twist_rate: 0.0,
+                            twist_compliance: 0.0,
+                        };
+                        if law.mu_r > 0.0 || law.mu_t > 0.0 {
+                            let (rl_p, rl_n) = match opts.rolling_lever {
+                                RollingLever::Legacy => (lp, ln),
+                                RollingLever::ReducedRadius => {
+                                    let r = si * sj / rsum;
+                                    (r, r)
+                                }
+                            };
+                            let (ii, ij) = (0.4 * mi * si * si, 0.4 * mj * sj * sj);
+                            geom.roll_lp = rl_p;
+                            geom.roll_ln = rl_n;
+                            geom.rc = (si * si - lp * lp).max(0.0).sqrt();
+                            kin.v_rot = lp * hi.cross(nrm) - ln * hj.cross(nrm);
+                            kin.roll_compliance = lp * rl_p / ii + ln * rl_n / ij;
+                            kin.twist_rate = (hj - hi).dot(nrm);
+                            kin.twist_compliance = 1.0 / ii + 1.0 / ij;
+                        }
+                        let out = contact::evaluate(law, &opts, &geom, &kin, hk, h);
+                        fsum += out.f;
+                        tsum += out.tp;
+                        buf[k - k0] = (-out.f, out.tn);
+                        act[k - k0] = 1;
                     }
+                    fo[a] = fsum;
+                    to[a] = tsum;
                 }
                 d
             })

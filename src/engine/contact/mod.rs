@@ -6,14 +6,12 @@
 //! on p and the torques on both partners, and updates the contact's tangential history.
 //! The pieces live in [`normal`], [`tangential`] and [`rolling`].
 
-pub mod lanes;
 pub mod normal;
 pub mod rolling;
 pub mod tangential;
 
 use crate::model::damping_prefactor;
 use glam::DVec3;
-use lanes::{L, V3};
 use serde::{Deserialize, Serialize};
 
 /// What happens to the tangential spring when the Coulomb limit is exceeded.
@@ -193,136 +191,7 @@ pub struct Output {
     pub fn_mag: f64,
 }
 
-/// Per-lane material constants of a batch of contacts.
-#[derive(Clone, Copy, Debug)]
-pub struct LawLanes<const N: usize> {
-    /// k_n (N/m).
-    pub kn: L<N>,
-    /// k_t (N/m).
-    pub kt: L<N>,
-    /// C_n / sqrt(μ) (sqrt(N/m)).
-    pub cn_factor: L<N>,
-    /// C_t / sqrt(μ) (sqrt(N/m)).
-    pub ct_factor: L<N>,
-    /// μ_s.
-    pub mu_s: L<N>,
-    /// μ_r.
-    pub mu_r: L<N>,
-    /// μ_t.
-    pub mu_t: L<N>,
-}
-
-impl<const N: usize> LawLanes<N> {
-    /// Gathers the law of each lane.
-    #[inline(always)]
-    pub fn gather(f: impl Fn(usize) -> PairLaw) -> Self {
-        let mut l = LawLanes {
-            kn: L::splat(0.0),
-            kt: L::splat(0.0),
-            cn_factor: L::splat(0.0),
-            ct_factor: L::splat(0.0),
-            mu_s: L::splat(0.0),
-            mu_r: L::splat(0.0),
-            mu_t: L::splat(0.0),
-        };
-        for k in 0..N {
-            let p = f(k);
-            l.kn.0[k] = p.kn;
-            l.kt.0[k] = p.kt;
-            l.cn_factor.0[k] = p.cn_factor;
-            l.ct_factor.0[k] = p.ct_factor;
-            l.mu_s.0[k] = p.mu_s;
-            l.mu_r.0[k] = p.mu_r;
-            l.mu_t.0[k] = p.mu_t;
-        }
-        l
-    }
-}
-
-/// N contacts evaluated together: [`Geometry`], [`Kinematics`] and [`History`] by lane.
-#[derive(Clone, Copy, Debug)]
-pub struct Batch<const N: usize> {
-    /// Materials.
-    pub law: LawLanes<N>,
-    /// Unit normal from p toward the partner.
-    pub n: V3<N>,
-    /// Overlap (m).
-    pub overlap: L<N>,
-    /// Lever arm of p (m).
-    pub lp: L<N>,
-    /// Lever arm of the partner (m), 0 for walls.
-    pub ln: L<N>,
-    /// Rolling lever of p (m).
-    pub roll_lp: L<N>,
-    /// Rolling lever of the partner (m).
-    pub roll_ln: L<N>,
-    /// Contact-circle radius (m).
-    pub rc: L<N>,
-    /// sqrt of the reduced mass (sqrt(kg)).
-    pub sqrt_mu: L<N>,
-    /// Relative contact velocity (m/s).
-    pub u: V3<N>,
-    /// Sum of half-step spins (rad/s).
-    pub spin_sum: V3<N>,
-    /// Rolling velocity (m/s).
-    pub v_rot: V3<N>,
-    /// Rolling compliance (1/kg).
-    pub roll_compliance: L<N>,
-    /// Twisting rate (rad/s).
-    pub twist_rate: L<N>,
-    /// Twisting compliance (1/(kg m²)).
-    pub twist_compliance: L<N>,
-    /// Tangential spring S (m), updated in place.
-    pub s: V3<N>,
-    /// Previous normal, updated in place.
-    pub n_old: V3<N>,
-    /// Contact age in steps, updated in place.
-    pub age: [u32; N],
-}
-
-/// Results of a batch: force on p, torques on p and on the partner, |F_N|.
-#[derive(Clone, Copy, Debug)]
-pub struct BatchOut<const N: usize> {
-    /// Force on p (N).
-    pub f: V3<N>,
-    /// Torque on p (N m).
-    pub tp: V3<N>,
-    /// Torque on the partner (N m).
-    pub tn: V3<N>,
-    /// |F_N| (N).
-    pub fn_mag: L<N>,
-}
-
-/// The contact law on N contacts at once, updating their histories (spec §3–5; see the module
-/// documentation). `rolling` may be false when no lane has μ_r or μ_t > 0, which skips that math.
-#[inline(always)]
-pub fn evaluate_batch<const N: usize>(b: &mut Batch<N>, opts: &ContactOptions, h: f64, rolling: bool) -> BatchOut<N> {
-    let un = b.u.dot(b.n);
-    let u_t = b.u - b.n.scale(un);
-    let along = normal::force_along(&b.law, opts, b.overlap, un, b.sqrt_mu);
-    let f_n = b.n.scale(along);
-    let fn_mag = along.abs();
-
-    tangential::advance_spring(&mut b.s, &mut b.n_old, &b.age, b.n, b.spin_sum, u_t, h);
-    let ct = b.law.ct_factor * b.sqrt_mu;
-    let f_t = tangential::force(&b.law, opts, &mut b.s, u_t, ct, fn_mag);
-
-    let lever = b.n.cross(f_t);
-    let mut tp = lever.scale(b.lp);
-    let mut tn = lever.scale(b.ln);
-    if rolling {
-        let (rp, rn) = rolling::torques(b, fn_mag, h, opts.roll_delay_steps);
-        tp += rp;
-        tn += rn;
-    }
-    for a in &mut b.age {
-        *a = a.saturating_add(1);
-    }
-    BatchOut { f: f_n + f_t, tp, tn, fn_mag }
-}
-
-/// Evaluates one contact for a step of length `h` (s), updating `hist`: [`evaluate_batch`] with
-/// one lane.
+/// Evaluates one contact for a step of length `h` (s), updating `hist`.
 #[inline(always)]
 pub fn evaluate(
     law: &PairLaw,
@@ -332,33 +201,28 @@ pub fn evaluate(
     hist: &mut History,
     h: f64,
 ) -> Output {
-    let one = |x: f64| L([x]);
-    let v = |x: DVec3| V3::<1>::from_fn(|_| x);
-    let mut b = Batch::<1> {
-        law: LawLanes::gather(|_| *law),
-        n: v(g.n),
-        overlap: one(g.overlap),
-        lp: one(g.lp),
-        ln: one(g.ln),
-        roll_lp: one(g.roll_lp),
-        roll_ln: one(g.roll_ln),
-        rc: one(g.rc),
-        sqrt_mu: one(g.sqrt_mu),
-        u: v(k.u),
-        spin_sum: v(k.spin_sum),
-        v_rot: v(k.v_rot),
-        roll_compliance: one(k.roll_compliance),
-        twist_rate: one(k.twist_rate),
-        twist_compliance: one(k.twist_compliance),
-        s: v(hist.s),
-        n_old: v(hist.n_old),
-        age: [hist.age],
-    };
-    let o = evaluate_batch(&mut b, opts, h, law.mu_r > 0.0 || law.mu_t > 0.0);
-    hist.s = b.s.lane(0);
-    hist.n_old = b.n_old.lane(0);
-    hist.age = b.age[0];
-    Output { f: o.f.lane(0), tp: o.tp.lane(0), tn: o.tn.lane(0), fn_mag: o.fn_mag.0[0] }
+    let sqrt_mu = g.sqrt_mu;
+    let un_mag = k.u.dot(g.n);
+    let u_n = un_mag * g.n;
+    let u_t = k.u - u_n;
+    let along = normal::force_along(law, opts, g, un_mag, sqrt_mu);
+    let f_n = along * g.n;
+    let fn_mag = along.abs();
+
+    tangential::advance_spring(hist, g.n, k.spin_sum, u_t, h);
+    let ct = law.ct_factor * sqrt_mu;
+    let f_t = tangential::force(law, opts, hist, u_t, ct, fn_mag);
+
+    let lever_t = g.n.cross(f_t);
+    let mut tp = g.lp * lever_t;
+    let mut tn = g.ln * lever_t;
+    if (law.mu_r > 0.0 || law.mu_t > 0.0) && hist.age > opts.roll_delay_steps {
+        let (rp, rn) = rolling::torques(law, g, k, fn_mag, h);
+        tp += rp;
+        tn += rn;
+    }
+    hist.age = hist.age.saturating_add(1);
+    Output { f: f_n + f_t, tp, tn, fn_mag }
 }
 
 /// Stored potential energy of a contact (J): ½ k_n x² + ½ k_t |S|².
@@ -366,9 +230,21 @@ pub fn spring_energy(law: &PairLaw, overlap: f64, hist: &History) -> f64 {
     0.5 * law.kn * overlap * overlap + 0.5 * law.kt * hist.s.length_squared()
 }
 
+/// Rotates `v` about the unit `axis` by the angle whose cosine and sine are given (Rodrigues).
+#[inline]
+pub(crate) fn rotate(v: DVec3, axis: DVec3, cos: f64, sin: f64) -> DVec3 {
+    v * cos + axis.cross(v) * sin + axis * (axis.dot(v) * (1.0 - cos))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn rodrigues_quarter_turn() {
+        let r = rotate(DVec3::X, DVec3::Z, 0.0, 1.0);
+        assert!((r - DVec3::Y).length() < 1e-15);
+    }
 
     #[test]
     fn unit_restitution_has_no_damping() {

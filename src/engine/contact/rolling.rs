@@ -18,38 +18,38 @@
 //! h ω̇_{n+1} = −ω_n − h ω̇_n, a period-2 chatter whose mean torque is zero, so that a slowly
 //! rolling sphere held by its tangential spring never stops (it crept at a constant speed).
 
-use super::Batch;
-use super::lanes::{L, M, V3};
+use super::{Geometry, Kinematics, PairLaw};
+use glam::DVec3;
 
-/// Rolling plus twisting torques (on p, on the partner) in N m for each lane; lanes whose contact
-/// is not older than `delay` steps (S12 §2.5 option) get none.
+/// Rolling plus twisting torques (on p, on the partner) in N m.
 #[inline(always)]
-pub fn torques<const N: usize>(b: &Batch<N>, fn_mag: L<N>, h: f64, delay: u32) -> (V3<N>, V3<N>) {
-    let zero = L::splat(0.0);
-    let on = M(b.age.map(|a| a > delay));
-    // Rolling.
-    let vr = b.v_rot.length_squared().sqrt();
-    let roll = on.and(b.law.mu_r.gt(zero)).and(vr.gt(zero));
-    let vr_safe = roll.select(vr, L::splat(1.0));
-    let dir = b.v_rot.scale(L::splat(1.0) / vr_safe).cross(b.n);
-    let m = b.law.mu_r * fn_mag;
-    let response = b.roll_compliance * L::splat(h);
-    let limit = response.gt(zero).and(vr.lt(m * response));
-    let m = limit.select(vr / limit.select(response, L::splat(1.0)), m);
-    let m = roll.select(m, zero);
-    let mut tp = dir.scale(m * b.roll_lp);
-    let mut tn = -dir.scale(m * b.roll_ln);
-    // Twisting.
-    let rate = b.twist_rate.abs();
-    let twist = on.and(b.law.mu_t.gt(zero)).and(rate.gt(zero)).and(b.rc.gt(zero));
-    let mt = b.law.mu_t * fn_mag * b.rc;
-    let response = b.twist_compliance * L::splat(h);
-    let limit = response.gt(zero).and(rate.lt(mt * response));
-    let mt = limit.select(rate / limit.select(response, L::splat(1.0)), mt);
-    let sign = b.twist_rate.gt(zero).select(L::splat(1.0), L::splat(-1.0));
-    let mt = twist.select(mt * sign, zero);
-    let tw = b.n.scale(mt);
-    tp += tw;
-    tn = tn - tw;
+pub fn torques(law: &PairLaw, g: &Geometry, k: &Kinematics, fn_mag: f64, h: f64) -> (DVec3, DVec3) {
+    let mut tp = DVec3::ZERO;
+    let mut tn = DVec3::ZERO;
+    if law.mu_r > 0.0 {
+        let vr = k.v_rot.length();
+        if vr > 0.0 {
+            let dir = (k.v_rot / vr).cross(g.n);
+            // Torque per unit lever; v_rot changes by m·h·Σ l L/I.
+            let mut m = law.mu_r * fn_mag;
+            let response = h * k.roll_compliance;
+            if response > 0.0 && vr < m * response {
+                m = vr / response;
+            }
+            tp += m * g.roll_lp * dir;
+            tn -= m * g.roll_ln * dir;
+        }
+    }
+    if law.mu_t > 0.0 && k.twist_rate != 0.0 && g.rc > 0.0 {
+        let mut m = law.mu_t * fn_mag * g.rc;
+        let response = h * k.twist_compliance;
+        let rate = k.twist_rate.abs();
+        if response > 0.0 && rate < m * response {
+            m = rate / response;
+        }
+        let tw = m * k.twist_rate.signum() * g.n;
+        tp += tw;
+        tn -= tw;
+    }
     (tp, tn)
 }
