@@ -402,3 +402,141 @@ fn keep_tiny_runs() {
         }
     }
 }
+
+// ---------------------------------------------------------------- moving-mesh projectile
+
+/// The tiny case's materials and contact conventions (PS2, k_n = 1e6 N/m, `clip_tensile` =
+/// LIGGGHTS `limitForce on`, `slip_rule = "truncate"` = LIGGGHTS's tangential truncation) with
+/// the projectile given as TOML (`projectile` table body) and the run length `max_time` (s).
+fn mesh_case(name: &str, projectile: &str, max_time: f64) -> Case {
+    let text = format!(
+        r#"version = 1
+name = "{name}"
+[bed]
+grain_diameter = 0.005
+grain_mass = 0.163e-3
+container_radius = 0.025
+container_height = 0.04
+[material]
+preset = "PS2"
+[contact]
+kn = 1.0e6
+clip_tensile = true
+slip_rule = "truncate"
+[projectile]
+{projectile}
+[impact]
+speed = 11.0
+[run]
+max_time = {max_time}
+series_interval = 1e-4
+"#
+    );
+    Case::from_toml(&text, Path::new("mesh.toml")).unwrap()
+}
+
+/// A bed of the given grains (centres in m, at rest) for the tiny case's container.
+fn grains_bed(case: &Case, centres: &[DVec3]) -> Bed {
+    let r = &case.bed;
+    let mut p = ejecta::engine::Particles::default();
+    for &c in centres {
+        p.push(c, DVec3::ZERO, r.grain_diameter / 2.0, r.grain_mass, GRAIN_MATERIAL);
+    }
+    let mut bed = lattice_bed(case, 1);
+    bed.meta.n_grains = p.len();
+    bed.meta.packing = packing(&p, r);
+    bed.particles = p;
+    bed.meta.content_hash = ejecta::provenance::sha256_hex(ejecta::bed::grains_csv(&bed.particles));
+    bed
+}
+
+fn last_velocity(dir: &Path) -> DVec3 {
+    let text = std::fs::read_to_string(dir.join("snapshots/final.csv")).unwrap();
+    let row = text
+        .lines()
+        .nth(1)
+        .expect("one grain")
+        .split(',')
+        .map(|x| x.trim().parse::<f64>().unwrap())
+        .collect::<Vec<_>>();
+    DVec3::new(row[4], row[5], row[6])
+}
+
+/// LIGGGHTS's moving-mesh projectile (`mesh/surface/stress` moved by `move/mesh linear/variable`
+/// with the velocity of the dummy atom that integrates the reaction) against the native
+/// reactive wall, on one grain hit by a flat 45° ramp (two coplanar triangles, so LIGGGHTS sees
+/// exactly one contact) at 11 m/s. The mesh velocity enters the normal dashpot and the
+/// tangential spring, and the coupling is momentum-conserving, so the grain's exit velocity
+/// (clipped ε_n = 0.5 with sliding friction μ = 0.09) matches native to 0.5 %.
+///
+/// The 64-facet cone does not pass this test near its apex: there a grain overlaps several
+/// facets at once and LIGGGHTS (like YADE) sums one contact per facet (it merges only edge,
+/// corner and coplanar duplicates), which stiffens and over-damps the contact; see the report of
+/// branch `lig`.
+#[test]
+fn liggghts_moving_mesh_ramp_matches_native_on_one_grain() {
+    let test = "liggghts_moving_mesh_ramp_matches_native_on_one_grain";
+    if !available(Engine::Liggghts, test) {
+        return;
+    }
+    let ramp = r#"mass = 4.7e-3
+parts = [{ type = "rectangle", corner = [0.0, -0.005, 0.0], edge1 = [0.0075, 0.0, 0.0075], edge2 = [0.0, 0.01, 0.0] }]"#;
+    let c = mesh_case("ramp", ramp, 0.002);
+    let [ix, iy] = c.impact_point;
+    let bed = grains_bed(&c, &[DVec3::new(ix + 3e-3, iy, 0.02)]);
+    let tmp = tempfile::tempdir().unwrap();
+    let opts = ejecta::runner::native::Options { threads: 1, ..Default::default() };
+    let nat = ejecta::runner::native::run(&c, &bed, &tmp.path().join("native"), &opts, &mut ejecta::progress::Silent)
+        .unwrap();
+    assert_eq!(nat.status, Status::Ok);
+    let lopts = RunOptions { wall_limit: Duration::from_secs(120), ..RunOptions::default() };
+    let lig = external::run(Engine::Liggghts, &c, &bed, &tmp.path().join("liggghts"), &lopts).unwrap();
+    assert_eq!(lig.status, Status::Ok, "{:?}", lig.failure);
+    let (vn, vl) = (last_velocity(&tmp.path().join("native")), last_velocity(&tmp.path().join("liggghts")));
+    println!("grain exit velocity: native {vn:.4}, LIGGGHTS {vl:.4} m/s");
+    // Hit along the ramp normal (1, 0, −1)/√2 at 11/√2 m/s relative: about 1.55 × that.
+    let normal = DVec3::new(1.0, 0.0, -1.0).normalize();
+    assert!(vn.dot(normal) > 10.0, "native {vn}");
+    assert!((vl - vn).length() < 5e-3 * vn.length(), "native {vn} vs LIGGGHTS {vl}");
+    let (sn, sl) = (
+        ejecta::runner::read_series(&tmp.path().join("native/series.csv")).unwrap(),
+        ejecta::runner::read_series(&tmp.path().join("liggghts/series.csv")).unwrap(),
+    );
+    let (a, b) = (sn.last().unwrap().vz_m_s, sl.last().unwrap().vz_m_s);
+    assert!((a - b).abs() < 2e-3, "projectile: native {a} vs LIGGGHTS {b} m/s");
+}
+
+/// A mesh projectile that rises above its start keeps its dummy integrator atom: the 15 mm disk
+/// rebounds from the tiny lattice and climbs about 11 mm in 4 ms. The dummy used to start 10 mm
+/// below the box top; once it left the box LIGGGHTS deleted it, vz[id] read 0 and the disk froze
+/// in mid-air (v_end = 0 m/s against native's 3.5 m/s).
+#[test]
+fn liggghts_mesh_projectile_keeps_its_dummy_when_it_rebounds() {
+    let test = "liggghts_mesh_projectile_keeps_its_dummy_when_it_rebounds";
+    let c = mesh_case("disk-rebound", r#"preset = "disk15""#, 0.004);
+    let bed = lattice_bed(&c, 8);
+    let deck = external::deck(Engine::Liggghts, &c, &bed, &DeckOptions::default()).unwrap();
+    let data = &deck.files.iter().find(|(n, _)| n == "bed.data").unwrap().1;
+    let dummy_z: f64 = data
+        .lines()
+        .find(|l| l.split_whitespace().nth(1) == Some("4"))
+        .unwrap()
+        .split_whitespace()
+        .nth(6)
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert!((dummy_z - deck.manifest.tip0).abs() < 1e-12, "the dummy starts at the tip's height");
+    if !available(Engine::Liggghts, test) {
+        return;
+    }
+    let tmp = tempfile::tempdir().unwrap();
+    let opts = RunOptions { wall_limit: Duration::from_secs(300), ..RunOptions::default() };
+    let r = external::execute(Engine::Liggghts, &c, &bed, &deck, tmp.path(), &opts).unwrap();
+    assert_eq!(r.status, Status::Ok, "{:?}", r.failure);
+    let s = ejecta::runner::read_series(&tmp.path().join("series.csv")).unwrap();
+    let last = s.last().unwrap();
+    println!("disk after 4 ms: depth {:.3} mm, v {:.4} m/s", last.depth_mm, last.vz_m_s);
+    assert!(last.vz_m_s > 2.0, "the disk is still rising: {}", last.vz_m_s);
+    assert!(last.depth_mm < -10.0, "{}", last.depth_mm);
+}

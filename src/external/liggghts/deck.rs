@@ -137,7 +137,12 @@ pub fn generate(case: &Case, bed: &Bed, opts: &DeckOptions) -> Result<Deck, Exte
     }
     let extra_id = gp_.id.iter().copied().max().unwrap_or(0) + 2;
     let (extra_d, extra_pos) = match form {
-        ProjectileForm::Mesh => (DUMMY_DIAMETER, [half - 0.01, half - 0.01, zhi - 0.01]),
+        // The dummy moves with the projectile, so it starts at the tip's height: its z then equals
+        // the tip's for the whole run and it stays in the box as long as the projectile does. (It
+        // used to start 10 mm below the box top, so a projectile that rose 10 mm, e.g. a disk
+        // rebounding from a stiff bed, lost its dummy: LIGGGHTS deletes atoms that leave an `f`
+        // box, vz[id] then reads 0 and the mesh froze in mid-air.)
+        ProjectileForm::Mesh => (DUMMY_DIAMETER, [half - 0.01, half - 0.01, tip0]),
         ProjectileForm::Sphere => {
             let rs = p.sphere_radius.expect("sphere form has a radius");
             (2.0 * rs, [ix, iy, tip0 + rs])
