@@ -90,7 +90,27 @@ fn measure(
     })
 }
 
-/// The settled bed at rest (container only, no projectile): `steps` timed steps after `warmup`.
+/// The static variant of an impact case: the same bed, constants and projectile, but the
+/// projectile parked 0.2 m above the surface and nearly at rest, so every engine integrates the
+/// settled bed for `steps` steps.
+pub fn static_case(case: &Case, steps: u64) -> Case {
+    let mut c = case.clone();
+    c.start_gap = 0.2;
+    c.impact_speed = 1e-3;
+    c.run.max_time = steps as f64 * c.h;
+    c.run.snapshot_times.clear();
+    c
+}
+
+/// The impact case cut to its first `steps` steps.
+pub fn impact_case(case: &Case, steps: u64) -> Case {
+    let mut c = case.clone();
+    c.run.max_time = steps as f64 * c.h;
+    c.run.snapshot_times.clear();
+    c
+}
+
+/// The settled bed at rest ([`static_case`]): `steps` timed steps after `warmup`.
 pub fn static_phase(
     label: &str,
     case: &Case,
@@ -99,10 +119,56 @@ pub fn static_phase(
     warmup: u64,
     steps: u64,
 ) -> Result<PhaseResult, crate::engine::Diverged> {
-    let (mut w, _, _) = native::build_world(case, bed);
-    w.bodies.truncate(1);
-    w.invalidate();
+    let (w, _, _) = native::build_world(&static_case(case, steps), bed);
     measure(label, "static", w, threads, warmup, steps)
+}
+
+/// Throughput of LIGGGHTS on the same bed, constants and steps: the deck of `case` (use
+/// [`static_case`] or [`impact_case`]) without intermediate dumps, run in `dir` on `ranks` MPI
+/// ranks; timed by LIGGGHTS' own loop time.
+pub fn liggghts_phase(
+    label: &str,
+    phase: &str,
+    case: &Case,
+    bed: &Bed,
+    ranks: usize,
+    dir: &std::path::Path,
+) -> Result<PhaseResult, crate::external::ExternalError> {
+    use crate::external::{DeckOptions, Engine, RunOptions};
+    let opts = RunOptions {
+        deck: DeckOptions { frames: 0, threads: ranks, ..DeckOptions::default() },
+        ..RunOptions::default()
+    };
+    let r = crate::external::run(Engine::Liggghts, case, bed, dir, &opts)?;
+    let log_path = dir.join("deck").join(crate::external::liggghts::run::LOG);
+    let log = std::fs::read_to_string(&log_path).unwrap_or_default();
+    let (wall, steps) =
+        crate::external::liggghts::parse::loop_time(&log).ok_or_else(|| crate::external::ExternalError::Parse {
+            path: log_path.clone(),
+            message: format!("no loop time (run status {:?}: {})", r.status, r.failure.clone().unwrap_or_default()),
+        })?;
+    let n = r.n_grains;
+    let ps = n as f64 * steps as f64;
+    Ok(PhaseResult {
+        bed: label.to_string(),
+        phase: format!("{phase}-liggghts"),
+        threads: ranks,
+        n_grains: n,
+        steps,
+        h: case.h,
+        kn: case.kn,
+        wall_s: wall,
+        particle_steps_per_s: ps / wall,
+        ns_per_particle_step: wall * 1e9 / ps,
+        neighbors_s: f64::NAN,
+        pairs_s: f64::NAN,
+        walls_s: f64::NAN,
+        integrate_s: f64::NAN,
+        rebuilds: 0,
+        pairs_per_grain: f64::NAN,
+        heap_bytes_per_grain: f64::NAN,
+        state_hash: String::new(),
+    })
 }
 
 /// The case's projectile from its start above the surface, `steps` timed steps (no warm-up, so

@@ -32,6 +32,13 @@ pub struct Args {
     /// Print JSON.
     #[arg(long)]
     json: bool,
+    /// Also run LIGGGHTS on the identical bed, constants and step count (one core), alternating
+    /// with the native engine, and print the ratio.
+    #[arg(long, value_parser = ["liggghts"])]
+    vs: Option<String>,
+    /// Rounds of the native/LIGGGHTS alternation.
+    #[arg(long, default_value_t = 2)]
+    rounds: usize,
 }
 
 pub fn run(a: Args) -> Result<Outcome, InputError> {
@@ -71,6 +78,10 @@ pub fn run(a: Args) -> Result<Outcome, InputError> {
             }
         };
         let label = case.bed.preset.clone().unwrap_or_else(|| case.name.clone());
+        if a.vs.is_some() {
+            vs_liggghts(&label, &case, &bed, &a, &mut results)?;
+            continue;
+        }
         for &t in &a.threads {
             eprintln!("bench {label}: static, {t} thread(s), {} steps", a.static_steps);
             let r = bench::static_phase(&label, &case, &bed, t, 200, a.static_steps)
@@ -115,11 +126,61 @@ pub fn run(a: Args) -> Result<Outcome, InputError> {
     Ok(if ok { Outcome::Ok } else { Outcome::Failed })
 }
 
+/// Native on one thread and LIGGGHTS on one core, alternating, for both phases.
+fn vs_liggghts(label: &str, case: &Case, bed: &Bed, a: &Args, results: &mut Vec<PhaseResult>) -> Result<(), InputError> {
+    use ejecta::external::Engine;
+    Engine::Liggghts.locate()?;
+    let tmp = tempfile::tempdir()?;
+    let mut phases = vec![("static", bench::static_case(case, a.static_steps))];
+    if !a.no_impact {
+        let steps = (a.impact_ms * 1e-3 / case.h).round() as u64;
+        phases.push(("impact", bench::impact_case(case, steps)));
+    }
+    for (phase, c) in &phases {
+        let steps = (c.run.max_time / c.h).round() as u64;
+        let (mut nat, mut lig) = (Vec::new(), Vec::new());
+        for round in 0..a.rounds.max(1) {
+            eprintln!("bench {label}: {phase}, round {}: native, 1 thread, {steps} steps", round + 1);
+            let r = if *phase == "static" {
+                bench::static_phase(label, case, bed, 1, 0, steps)
+            } else {
+                bench::impact_phase(label, c, bed, 1, steps)
+            }
+            .map_err(|e| anyhow!("{phase} phase diverged: {e}"))?;
+            print_row(&r, a.json);
+            nat.push(r);
+            eprintln!("bench {label}: {phase}, round {}: LIGGGHTS, 1 core, {steps} steps", round + 1);
+            let dir = tmp.path().join(format!("{phase}-{round}"));
+            let r = bench::liggghts_phase(label, phase, c, bed, 1, &dir)?;
+            print_row(&r, a.json);
+            lig.push(r);
+        }
+        let mean = |v: &[PhaseResult]| v.iter().map(|r| r.particle_steps_per_s).sum::<f64>() / v.len() as f64;
+        let ratio = mean(&nat) / mean(&lig);
+        println!(
+            "{label:10} {phase:7} native/LIGGGHTS = {ratio:.2} ({:.3e} vs {:.3e} particle-steps/s, mean of {} alternating rounds, one core each)",
+            mean(&nat),
+            mean(&lig),
+            nat.len()
+        );
+        results.extend(nat);
+        results.extend(lig);
+    }
+    Ok(())
+}
+
 fn print_row(r: &PhaseResult, json: bool) {
     if json {
         return;
     }
     let total = r.wall_s.max(1e-12);
+    if r.neighbors_s.is_nan() {
+        println!(
+            "{:10} {:16} {} core N {:6}  {:7} steps  {:.3e} p-steps/s  {:6.1} ns/p-step  (LIGGGHTS loop time)",
+            r.bed, r.phase, r.threads, r.n_grains, r.steps, r.particle_steps_per_s, r.ns_per_particle_step
+        );
+        return;
+    }
     println!(
         "{:10} {:7} {} thr  N {:6}  {:7} steps  {:.3e} p-steps/s  {:6.1} ns/p-step  [nbr {:4.1}% pairs {:4.1}% walls {:4.1}% integ {:4.1}%]  rebuilds {:5}  pairs/grain {:.2}  heap {:.0} B/grain",
         r.bed,

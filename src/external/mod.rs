@@ -56,7 +56,7 @@ pub enum ExternalError {
         what: String,
     },
     /// A file could not be written or read.
-    #[error("{path}: {source}")]
+    #[error("{path}")]
     Io {
         /// File.
         path: PathBuf,

@@ -62,3 +62,38 @@ mod tests {
         assert!(log_error("Loop time ...\nEJECTA_DONE\n").is_none());
     }
 }
+
+/// Total loop time (s) and steps over every `run` of a LIGGGHTS log: the sum of its
+/// "Loop time of T on P procs for S steps with N atoms" lines (the time spent integrating, without
+/// start-up, reading the data file or writing dumps between runs).
+pub fn loop_time(log: &str) -> Option<(f64, u64)> {
+    let mut total = (0.0, 0u64);
+    let mut any = false;
+    for line in log.lines() {
+        let Some(rest) = line.trim().strip_prefix("Loop time of ") else { continue };
+        let w: Vec<&str> = rest.split_whitespace().collect();
+        // T on P procs for S steps with N atoms
+        if w.len() >= 6 && w[1] == "on" && w[3] == "procs" && w[4] == "for" {
+            if let (Ok(t), Ok(s)) = (w[0].parse::<f64>(), w[5].parse::<u64>()) {
+                total.0 += t;
+                total.1 += s;
+                any = true;
+            }
+        }
+    }
+    any.then_some(total)
+}
+
+#[cfg(test)]
+mod loop_time_tests {
+    use super::loop_time;
+
+    #[test]
+    fn sums_every_run() {
+        let log = "Loop time of 4.27039 on 1 procs for 10000 steps with 5001 atoms\n\nblah\nLoop time of 1.5 on 1 procs for 2000 steps with 5001 atoms\n";
+        let (t, s) = loop_time(log).unwrap();
+        assert!((t - 5.77039).abs() < 1e-12);
+        assert_eq!(s, 12000);
+        assert!(loop_time("no runs").is_none());
+    }
+}
