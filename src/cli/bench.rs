@@ -39,6 +39,13 @@ pub struct Args {
     /// Rounds of the native/LIGGGHTS alternation.
     #[arg(long, default_value_t = 2)]
     rounds: usize,
+    /// Override the case's normal stiffness (N/m); k_t stays 2/7 k_n (e.g. 1e7 for the
+    /// speed floor of issue #2).
+    #[arg(long)]
+    kn: Option<f64>,
+    /// Override the case's time step (s) (e.g. 3e-7 with --kn 1e7).
+    #[arg(long)]
+    h: Option<f64>,
 }
 
 pub fn run(a: Args) -> Result<Outcome, InputError> {
@@ -61,7 +68,24 @@ pub fn run(a: Args) -> Result<Outcome, InputError> {
         if !path.exists() && !explicit {
             continue;
         }
-        let case = Case::from_file(path)?;
+        let mut case = Case::from_file(path)?;
+        if let Some(kn) = a.kn {
+            if !(kn.is_finite() && kn > 0.0) {
+                return Err(anyhow!("--kn must be positive, got {kn}").into());
+            }
+            case.kn = kn;
+            case.kt = kn * 2.0 / 7.0;
+            for m in [&mut case.materials.grain, &mut case.materials.wall, &mut case.materials.projectile] {
+                m.kn = kn;
+                m.kt = kn * 2.0 / 7.0;
+            }
+        }
+        if let Some(h) = a.h {
+            if !(h.is_finite() && h > 0.0) {
+                return Err(anyhow!("--h must be positive, got {h}").into());
+            }
+            case.h = h;
+        }
         let bed = match Bed::load_cached(&dir, &case.bed)? {
             Some(b) => b,
             None if explicit => {
