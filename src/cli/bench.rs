@@ -151,7 +151,13 @@ pub fn run(a: Args) -> Result<Outcome, InputError> {
 }
 
 /// Native on one thread and LIGGGHTS on one core, alternating, for both phases.
-fn vs_liggghts(label: &str, case: &Case, bed: &Bed, a: &Args, results: &mut Vec<PhaseResult>) -> Result<(), InputError> {
+fn vs_liggghts(
+    label: &str,
+    case: &Case,
+    bed: &Bed,
+    a: &Args,
+    results: &mut Vec<PhaseResult>,
+) -> Result<(), InputError> {
     use ejecta::external::Engine;
     Engine::Liggghts.locate()?;
     let tmp = tempfile::tempdir()?;
