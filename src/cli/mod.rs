@@ -7,6 +7,7 @@ mod deck;
 mod progress;
 mod run;
 mod stiffness;
+mod validate;
 mod verify;
 
 use clap::{Parser, Subcommand};
@@ -37,6 +38,9 @@ enum Command {
     Deck(deck::Args),
     /// Binary-collision calibration: realised restitution per pair and engine.
     Calibrate(calibrate::Args),
+    /// Run a suite, compare it with the paper and the recorded cross-code values, write the
+    /// report and JUnit XML; exits 1 if a gate fails.
+    Validate(validate::Args),
 }
 
 /// Outcome of a subcommand, mapped to the exit code.
@@ -75,6 +79,7 @@ pub fn main() -> ExitCode {
         Command::Bench(a) => bench::run(a),
         Command::Deck(a) => deck::run(a),
         Command::Calibrate(a) => calibrate::run(a),
+        Command::Validate(a) => validate::run(a),
     };
     match res {
         Ok(Outcome::Ok) => ExitCode::SUCCESS,

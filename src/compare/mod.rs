@@ -1,0 +1,708 @@
+//! The comparison layer: reference values with provenance ([`reference`]), tolerances and
+//! invariants ([`tolerance`]), statistics ([`stats`]) and verdicts ([`verdict`]). [`evaluate`]
+//! turns a set of finished runs into verdicts.
+//!
+//! Matching: an entry's [`reference::Setup`] selects the runs it describes. A run that matches
+//! every key is compared like for like (and may gate); a run that differs only in the scale keys
+//! (bed, k_n) is an *analogue*, compared for information only — the CI bed is smaller and softer
+//! than the paper's, so its ejected mass is not a measurement of the paper's 28 g.
+
+pub mod reference;
+pub mod stats;
+pub mod tolerance;
+pub mod verdict;
+
+use crate::case::Case;
+use crate::runner::{RunResult, SeriesRow, Status};
+use reference::{Fit, Kind, Ordering, Quantity, Reference, ReferenceSet};
+use serde::Serialize;
+use std::collections::BTreeMap;
+use std::path::PathBuf;
+use tolerance::{Analogues, Check, Invariant, InvariantKind, Tolerance, ToleranceFile};
+pub use verdict::{Category, Outcome, Verdict};
+
+/// A finished run as the comparison layer sees it.
+#[derive(Clone, Debug)]
+pub struct RunData {
+    /// The resolved case.
+    pub case: Case,
+    /// Engine name (`native`, `liggghts`, `yade`).
+    pub engine: String,
+    /// result.json.
+    pub result: RunResult,
+    /// series.csv.
+    pub series: Vec<SeriesRow>,
+    /// The run directory.
+    pub dir: PathBuf,
+    /// True if an existing run directory was reused (hashes matched) instead of running again.
+    pub reused: bool,
+}
+
+/// What a reference entry got from this evaluation.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Coverage {
+    /// Reference id.
+    pub reference: String,
+    /// Its kind.
+    pub kind: Kind,
+    /// Verdicts produced (exact, analogue).
+    pub verdicts: (usize, usize),
+    /// In words: compared, only analogues, not covered by the suite, no tolerance defined.
+    pub status: String,
+}
+
+/// Verdicts and coverage of one evaluation.
+#[derive(Clone, Debug, Default, Serialize)]
+pub struct Evaluation {
+    /// Every verdict, invariants first.
+    pub verdicts: Vec<Verdict>,
+    /// One row per reference entry.
+    pub coverage: Vec<Coverage>,
+}
+
+impl Evaluation {
+    /// Verdicts that failed a gate.
+    pub fn failures(&self) -> impl Iterator<Item = &Verdict> {
+        self.verdicts.iter().filter(|v| v.outcome() == Outcome::Fail)
+    }
+    /// (passed, failed, informational) counts.
+    pub fn counts(&self) -> (usize, usize, usize) {
+        let c = |o: Outcome| self.verdicts.iter().filter(|v| v.outcome() == o).count();
+        (c(Outcome::Pass), c(Outcome::Fail), c(Outcome::Info))
+    }
+}
+
+/// A number with a precision suited to its size.
+pub fn fmt_num(v: f64) -> String {
+    let a = v.abs();
+    if !v.is_finite() {
+        format!("{v}")
+    } else if a >= 1000.0 {
+        format!("{v:.0}")
+    } else if a >= 100.0 {
+        format!("{v:.1}")
+    } else if a >= 1.0 {
+        format!("{v:.3}")
+    } else if a >= 1e-3 || a == 0.0 {
+        format!("{v:.4}")
+    } else {
+        format!("{v:.3e}")
+    }
+}
+
+fn with_unit(v: f64, unit: &str) -> String {
+    if unit == "1" { fmt_num(v) } else { format!("{} {unit}", fmt_num(v)) }
+}
+
+/// Linear interpolation of a series column at time t (None outside the series).
+pub fn interpolate(t_s: &[f64], v: &[f64], t: f64) -> Option<f64> {
+    if t_s.is_empty() || t < t_s[0] || t > *t_s.last()? {
+        return None;
+    }
+    let k = t_s.partition_point(|&x| x < t);
+    if k == 0 {
+        return Some(v[0]);
+    }
+    let (t0, t1) = (t_s[k - 1], t_s[k]);
+    let w = if t1 > t0 { (t - t0) / (t1 - t0) } else { 1.0 };
+    Some(v[k - 1] + w * (v[k] - v[k - 1]))
+}
+
+/// The value of `q` in a run (None when the run cannot give it, with the reason).
+pub fn measure(run: &RunData, q: Quantity, at: Option<f64>) -> Result<f64, String> {
+    let r = &run.result;
+    if r.status != Status::Ok {
+        return Err(format!("run status {:?}: {}", r.status, r.failure.clone().unwrap_or_default()));
+    }
+    Ok(match q {
+        Quantity::EjectedMass => r.ejected_mass_g,
+        Quantity::PenetrationDepthFinal => r.penetration_depth_mm_final,
+        Quantity::PenetrationDepthMax => r.penetration_depth_mm_max,
+        Quantity::PackingFraction => r.packing_fraction_global,
+        Quantity::DepthAtTime => {
+            let t = at.unwrap_or(f64::NAN);
+            let ts: Vec<f64> = run.series.iter().map(|s| s.t_s).collect();
+            let d: Vec<f64> = run.series.iter().map(|s| s.depth_mm).collect();
+            return interpolate(&ts, &d, t)
+                .ok_or_else(|| format!("the run ended at {:.4} s, before t = {t} s", r.sim_time_s));
+        }
+        Quantity::RealisedRestitution => return Err("realised restitution is not a run metric".into()),
+    })
+}
+
+fn case_list(runs: &[&RunData]) -> Vec<String> {
+    runs.iter().map(|r| r.case.name.clone()).collect()
+}
+
+fn category(r: &Reference) -> Category {
+    if r.kind == Kind::CrossCode { Category::CrossCode } else { Category::Paper }
+}
+
+struct Ctx<'a> {
+    r: &'a Reference,
+    c: &'a Check,
+    fit: Fit,
+    engine: &'a str,
+}
+
+impl Ctx<'_> {
+    fn verdict(&self, cases: Vec<String>, measured: Option<f64>, measured_text: String) -> Verdict {
+        let unit = self.r.quantity.unit().to_string();
+        let label = match cases.len() {
+            0 => String::new(),
+            1 => cases[0].clone(),
+            n => format!("{} runs", n),
+        };
+        let analogue = self.fit == Fit::Analogue;
+        Verdict {
+            name: format!(
+                "{} / {} / {label} [{}]{}",
+                self.c.id,
+                self.r.id,
+                self.engine,
+                if analogue { " (analogue)" } else { "" }
+            ),
+            check: self.c.id.clone(),
+            category: category(self.r),
+            engine: self.engine.to_string(),
+            cases,
+            quantity: self.r.quantity.label().to_string(),
+            unit,
+            measured,
+            measured_text,
+            reference: self.r.value,
+            reference_text: self.r.display(),
+            reference_id: self.r.id.clone(),
+            source: self.r.source.clone(),
+            gap: None,
+            tolerance: self.c.tolerance.display(self.r.quantity.unit()),
+            within: true,
+            gated: self.c.gate && !analogue,
+            fit: self.fit,
+            excess: None,
+            detail: if analogue {
+                "analogue: the run matches the reference's physics set-up but not its scale (bed or k_n), so the comparison is informational".into()
+            } else {
+                String::new()
+            },
+            reason: self.c.reason.clone(),
+        }
+    }
+}
+
+fn add_detail(v: &mut Verdict, s: &str) {
+    if !v.detail.is_empty() {
+        v.detail.push_str("; ");
+    }
+    v.detail.push_str(s);
+}
+
+/// Compare one run's value with a numeric reference under an absolute, relative, σ or range rule.
+fn scalar(ctx: &Ctx, run: &RunData, tol: &Tolerance) -> Verdict {
+    let r = ctx.r;
+    let unit = r.quantity.unit();
+    let mut v = ctx.verdict(vec![run.case.name.clone()], None, String::new());
+    let x = match measure(run, r.quantity, r.at_time_s) {
+        Ok(x) => x,
+        Err(why) => {
+            v.measured_text = format!("no value ({why})");
+            v.within = false;
+            return v;
+        }
+    };
+    v.measured = Some(x);
+    v.measured_text = with_unit(x, unit);
+    if r.approximate {
+        add_detail(&mut v, "the source gives this value only approximately");
+    }
+    if let Some([lo, hi]) = r.range {
+        let slack = match tol {
+            Tolerance::Range { slack } => *slack,
+            _ => 0.0,
+        };
+        let (lo, hi) = (lo - slack, hi + slack);
+        let gap = if x < lo {
+            x - lo
+        } else if x > hi {
+            x - hi
+        } else {
+            0.0
+        };
+        v.gap = Some(gap);
+        v.within = gap == 0.0;
+        if !v.within {
+            v.excess = Some(gap.abs());
+        }
+        return v;
+    }
+    let Some(rv) = r.value else {
+        v.within = false;
+        add_detail(&mut v, "the reference has no value to compare with");
+        return v;
+    };
+    let gap = x - rv;
+    v.gap = Some(gap);
+    let allowed = match tol {
+        Tolerance::Absolute { tol } => *tol,
+        Tolerance::Relative { tol } => tol * rv.abs(),
+        Tolerance::Sigma { k } => match &r.uncertainty {
+            Some(u) => {
+                add_detail(&mut v, &format!("{:.2}σ from the reference", gap.abs() / u.sigma));
+                k * u.sigma
+            }
+            None => {
+                v.within = false;
+                add_detail(&mut v, "σ rule on a reference without uncertainty");
+                return v;
+            }
+        },
+        _ => f64::NAN,
+    };
+    v.within = gap.abs() <= allowed;
+    if !v.within {
+        v.excess = Some(gap.abs() - allowed);
+    }
+    v
+}
+
+/// The statistical test of a set of runs against a published mean ± σ (n).
+fn statistical(ctx: &Ctx, runs: &[&RunData], alpha: f64) -> Verdict {
+    let r = ctx.r;
+    let unit = r.quantity.unit();
+    let mut v = ctx.verdict(case_list(runs), None, String::new());
+    let xs: Vec<f64> = runs.iter().filter_map(|x| measure(x, r.quantity, r.at_time_s).ok()).collect();
+    let (Some(mu), Some(u)) = (r.value, r.uncertainty.as_ref()) else {
+        v.within = false;
+        add_detail(&mut v, "statistical test needs a value with an uncertainty");
+        return v;
+    };
+    let m = u.n.unwrap_or(0);
+    if m < 2 || xs.is_empty() {
+        v.within = false;
+        v.measured_text = format!("{} usable runs", xs.len());
+        add_detail(&mut v, "statistical test needs the reference's sample size n ≥ 2 and at least one run");
+        return v;
+    }
+    let s = stats::Sample::of(&xs);
+    v.measured = Some(s.mean);
+    v.gap = Some(s.mean - mu);
+    let tests = if s.n >= 2 {
+        v.measured_text = format!("{} ± {}{} (1σ, n = {})", fmt_num(s.mean), fmt_num(s.sd), unit_sp(unit), s.n);
+        vec![stats::welch(&s, mu, u.sigma, m), stats::f_test(&s, u.sigma, m)]
+    } else {
+        v.measured_text = format!("{} (n = 1)", with_unit(s.mean, unit));
+        vec![stats::prediction(s.mean, mu, u.sigma, m)]
+    };
+    let pmin = tests.iter().map(|t| t.p).fold(f64::INFINITY, f64::min);
+    v.within = pmin >= alpha;
+    if !v.within {
+        v.excess = Some(alpha - pmin);
+    }
+    let text: Vec<String> = tests.iter().map(|t| t.display()).collect();
+    add_detail(&mut v, &format!("{}; α = {alpha}", text.join("; ")));
+    v
+}
+
+fn unit_sp(unit: &str) -> String {
+    if unit == "1" { String::new() } else { format!(" {unit}") }
+}
+
+/// Runs that differ only in `over` share a key.
+fn group_key(case: &Case, over: reference::Over) -> String {
+    let g = &case.materials.grain;
+    let mut parts = vec![
+        case.bed.hash(),
+        format!("{:e}", case.kn),
+        format!("{:e}", case.gravity),
+        format!("{:?}", case.impact_point),
+        format!("{:e}", case.impact_speed),
+        reference::model_name(case).to_string(),
+    ];
+    use reference::Over::*;
+    for (o, val) in [
+        (Projectile, case.projectile.name.clone()),
+        (MuS, format!("{}", g.mu_s)),
+        (EpsN, format!("{}", g.eps_n)),
+        (EpsT, format!("{}", g.eps_t)),
+        (MuR, format!("{}", g.mu_r)),
+        (MuT, format!("{}", g.mu_t)),
+    ] {
+        if o != over {
+            parts.push(val);
+        }
+    }
+    parts.join("|")
+}
+
+/// Ordering or trend over the runs of one group (runs that differ only in the ordered parameter).
+fn ordering(ctx: &Ctx, runs: &[&RunData], ord: &Ordering, margin: f64) -> Option<Verdict> {
+    let r = ctx.r;
+    let unit = r.quantity.unit();
+    let over = ord.over();
+    let mut pts: Vec<(String, f64, f64, String)> = runs
+        .iter()
+        .filter_map(|x| {
+            let (label, key) = over.value(&x.case);
+            measure(x, r.quantity, r.at_time_s).ok().map(|m| (label, key, m, x.case.name.clone()))
+        })
+        .collect();
+    let mut distinct: Vec<&String> = pts.iter().map(|p| &p.0).collect();
+    distinct.sort();
+    distinct.dedup();
+    if distinct.len() < 2 {
+        return None;
+    }
+    pts.sort_by(|a, b| a.1.total_cmp(&b.1).then(a.0.cmp(&b.0)));
+    let mut v = ctx.verdict(pts.iter().map(|p| p.3.clone()).collect(), None, String::new());
+    let listing =
+        pts.iter().map(|p| format!("{} {}", p.0, fmt_num(p.2))).collect::<Vec<_>>().join(", ") + &unit_sp(unit);
+    let over_key = over.key();
+    match ord {
+        Ordering::Maximum { expect, .. } => {
+            let Some(e) = pts.iter().find(|p| p.0.eq_ignore_ascii_case(expect)) else {
+                return None;
+            };
+            let best_other = pts
+                .iter()
+                .filter(|p| !p.0.eq_ignore_ascii_case(expect))
+                .max_by(|a, b| a.2.total_cmp(&b.2))
+                .expect("two distinct values");
+            let lead = e.2 - best_other.2;
+            v.measured = Some(lead);
+            v.measured_text =
+                format!("{expect} {} vs best other {} {}", with_unit(e.2, unit), best_other.0, fmt_num(best_other.2));
+            v.gap = Some(lead);
+            v.within = lead >= -margin;
+            if !v.within {
+                v.excess = Some(-lead - margin);
+            }
+            add_detail(
+                &mut v,
+                &format!("lead of {expect} over the others: {}; runs: {listing}", with_unit(lead, unit)),
+            );
+        }
+        Ordering::Increasing { .. } | Ordering::Decreasing { .. } => {
+            let sign = if matches!(ord, Ordering::Increasing { .. }) { 1.0 } else { -1.0 };
+            // Worst step against the trend, between consecutive values of the parameter.
+            let worst = pts.windows(2).map(|w| sign * (w[1].2 - w[0].2)).fold(f64::INFINITY, f64::min);
+            v.measured = Some(worst);
+            v.measured_text = format!("worst step {} along {over_key}", with_unit(sign * worst, unit));
+            v.gap = Some(worst);
+            v.within = worst >= -margin;
+            if !v.within {
+                v.excess = Some(-worst - margin);
+            }
+            add_detail(&mut v, &format!("runs by {over_key}: {listing}"));
+        }
+        Ordering::NoEffect { .. } => {
+            let lo = pts.iter().map(|p| p.2).fold(f64::INFINITY, f64::min);
+            let hi = pts.iter().map(|p| p.2).fold(f64::NEG_INFINITY, f64::max);
+            v.measured = Some(hi - lo);
+            v.measured_text = format!("spread {} over {over_key}", with_unit(hi - lo, unit));
+            v.gap = Some(hi - lo);
+            v.within = hi - lo <= margin;
+            if !v.within {
+                v.excess = Some(hi - lo - margin);
+            }
+            add_detail(&mut v, &format!("runs by {over_key}: {listing}"));
+        }
+    }
+    v.reference = None;
+    Some(v)
+}
+
+/// Band check of a run's series against a recorded series.
+fn band(ctx: &Ctx, run: &RunData, abs: f64, rel: f64) -> Option<Verdict> {
+    let s = ctx.r.series.as_ref()?;
+    let col = |row: &SeriesRow| if s.column == "depth_mm" { row.depth_mm } else { row.ejected_g };
+    let ts: Vec<f64> = run.series.iter().map(|r| r.t_s).collect();
+    let vs: Vec<f64> = run.series.iter().map(col).collect();
+    let mut v = ctx.verdict(vec![run.case.name.clone()], None, String::new());
+    let unit = ctx.r.quantity.unit();
+    let mut worst = (f64::NEG_INFINITY, f64::NAN, 0.0);
+    let mut compared = 0;
+    for (t, rv) in s.t_s.iter().zip(&s.value) {
+        let Some(x) = interpolate(&ts, &vs, *t) else { continue };
+        compared += 1;
+        let half = abs + rel * rv.abs();
+        let over = (x - rv).abs() - half;
+        if over > worst.0 {
+            worst = (over, *t, x - rv);
+        }
+    }
+    v.reference_text = format!("{} series, {} points", s.column, s.t_s.len());
+    if compared == 0 {
+        v.within = false;
+        v.measured_text = "no overlap in time with the reference series".into();
+        return Some(v);
+    }
+    v.measured = Some(worst.2);
+    v.measured_text = format!("largest deviation {} at t = {:.4} s", with_unit(worst.2, unit), worst.1);
+    v.gap = Some(worst.2);
+    v.within = worst.0 <= 0.0;
+    if !v.within {
+        v.excess = Some(worst.0);
+    }
+    add_detail(&mut v, &format!("{compared} of {} reference points inside the run's time span", s.t_s.len()));
+    Some(v)
+}
+
+/// The runs an entry describes, with their fit. Cross-code entries compare against runs of other
+/// engines; when the entry records a case hash, only runs of that exact case count.
+fn candidates<'a>(r: &Reference, runs: &'a [RunData]) -> Vec<(&'a RunData, Fit, Option<String>)> {
+    let mut out = Vec::new();
+    for run in runs {
+        if r.kind == Kind::CrossCode && r.engine.as_deref() == Some(run.engine.as_str()) {
+            continue;
+        }
+        let fit = r.setup.fit(&run.case);
+        if fit == Fit::None {
+            continue;
+        }
+        let mut note = None;
+        if let Some(h) = &r.case_hash
+            && *h != run.result.provenance.case_hash
+        {
+            note = Some(format!(
+                "recorded for case hash {}…, this run's case hashes to {}… (stale record: re-record it)",
+                &h[..h.len().min(12)],
+                &run.result.provenance.case_hash[..run.result.provenance.case_hash.len().min(12)]
+            ));
+        }
+        if let Some(h) = &r.bed_content_hash
+            && *h != run.result.provenance.bed_content_hash
+        {
+            note = Some("recorded on another bed file than this run's".into());
+        }
+        out.push((run, fit, note));
+    }
+    out
+}
+
+fn evaluate_check(r: &Reference, c: &Check, runs: &[RunData], out: &mut Vec<Verdict>) -> (usize, usize) {
+    let cands = candidates(r, runs);
+    let mut n = (0, 0);
+    let mut engines: Vec<&str> = cands.iter().map(|x| x.0.engine.as_str()).collect();
+    engines.sort();
+    engines.dedup();
+    for fit in [Fit::Exact, Fit::Analogue] {
+        if fit == Fit::Analogue && c.analogues == Analogues::Skip {
+            continue;
+        }
+        for engine in &engines {
+            let sel: Vec<&(&RunData, Fit, Option<String>)> =
+                cands.iter().filter(|x| x.1 == fit && x.0.engine == *engine).collect();
+            if sel.is_empty() {
+                continue;
+            }
+            let ctx = Ctx { r, c, fit, engine };
+            let mut made: Vec<Verdict> = Vec::new();
+            match (&c.tolerance, &r.ordering) {
+                (Tolerance::Ordering { margin }, Some(ord)) => {
+                    let mut groups: BTreeMap<String, Vec<&RunData>> = BTreeMap::new();
+                    for x in &sel {
+                        groups.entry(group_key(&x.0.case, ord.over())).or_default().push(x.0);
+                    }
+                    for g in groups.values() {
+                        made.extend(ordering(&ctx, g, ord, *margin));
+                    }
+                }
+                (Tolerance::Ordering { .. }, None) => {}
+                (Tolerance::Statistical { alpha }, _) if r.value.is_some() => {
+                    let rs: Vec<&RunData> = sel.iter().map(|x| x.0).collect();
+                    made.push(statistical(&ctx, &rs, *alpha));
+                }
+                (Tolerance::Band { abs, rel }, _) => {
+                    for x in &sel {
+                        made.extend(band(&ctx, x.0, *abs, *rel));
+                    }
+                }
+                (t, _) if r.value.is_some() || r.range.is_some() => {
+                    for x in &sel {
+                        let mut v = scalar(&ctx, x.0, t);
+                        if let Some(note) = &x.2 {
+                            v.gated = false;
+                            add_detail(&mut v, note);
+                        }
+                        made.push(v);
+                    }
+                }
+                _ => {}
+            }
+            if fit == Fit::Exact {
+                n.0 += made.len();
+            } else {
+                n.1 += made.len();
+            }
+            out.extend(made);
+        }
+    }
+    n
+}
+
+fn invariant(inv: &Invariant, run: &RunData) -> Verdict {
+    let r = &run.result;
+    let mut v = Verdict {
+        name: format!("{} / {} [{}]", inv.id, run.case.name, run.engine),
+        check: inv.id.clone(),
+        category: Category::Invariant,
+        engine: run.engine.clone(),
+        cases: vec![run.case.name.clone()],
+        quantity: String::new(),
+        unit: "1".into(),
+        measured: None,
+        measured_text: String::new(),
+        reference: None,
+        reference_text: String::new(),
+        reference_id: String::new(),
+        source: "physics / sanity bound (reference/tolerances.toml)".into(),
+        gap: None,
+        tolerance: String::new(),
+        within: true,
+        gated: inv.gate,
+        fit: Fit::None,
+        excess: None,
+        detail: String::new(),
+        reason: inv.reason.clone(),
+    };
+    let bound = |v: &mut Verdict, x: f64, lo: f64, hi: f64, unit: &str| {
+        v.unit = unit.into();
+        v.measured = Some(x);
+        v.measured_text = with_unit(x, unit);
+        let gap = if x < lo {
+            x - lo
+        } else if x > hi {
+            x - hi
+        } else {
+            0.0
+        };
+        v.gap = Some(gap);
+        v.within = gap == 0.0 && x.is_finite();
+        if !v.within {
+            v.excess = Some(if x.is_finite() { gap.abs() } else { f64::INFINITY });
+        }
+    };
+    match &inv.kind {
+        InvariantKind::StatusOk => {
+            v.quantity = "run status".into();
+            v.measured_text =
+                format!("{:?}{}", r.status, r.failure.as_ref().map(|f| format!(" ({f})")).unwrap_or_default());
+            v.reference_text = "Ok".into();
+            v.tolerance = "exact".into();
+            v.within = r.status == Status::Ok;
+        }
+        InvariantKind::FateDecided => {
+            v.quantity = "stop reason".into();
+            v.measured_text = format!("{} at t = {:.4} s", r.stop_reason, r.sim_time_s);
+            v.reference_text = format!("fate_decided before run.max_time = {} s", run.case.run.max_time);
+            v.tolerance = "exact".into();
+            v.within = r.stop_reason == "fate_decided";
+        }
+        InvariantKind::DepthOrder => {
+            v.quantity = "final depth / maximum depth".into();
+            let (f, m) = (r.penetration_depth_mm_final, r.penetration_depth_mm_max);
+            v.unit = "mm".into();
+            v.measured = Some(f);
+            v.measured_text = format!("final {} mm, max {} mm", fmt_num(f), fmt_num(m));
+            v.reference_text = "0 < final ≤ max".into();
+            v.tolerance = "exact".into();
+            v.within = f > 0.0 && f <= m + 1e-9;
+            if !v.within {
+                v.excess = Some(if f <= 0.0 { -f } else { f - m });
+            }
+        }
+        InvariantKind::PackingRange { min, max } => {
+            v.quantity = "packing fraction (core)".into();
+            v.reference_text = format!("{min}–{max}");
+            v.tolerance = "inside range".into();
+            bound(&mut v, r.packing_fraction_core, *min, *max, "1");
+            add_detail(&mut v, &format!("global {}", fmt_num(r.packing_fraction_global)));
+        }
+        InvariantKind::OverlapDesign { factor } => {
+            let c = &run.case;
+            let design = c.impact_speed * (c.bed.grain_mass / c.kn).sqrt() / (c.bed.grain_diameter / 2.0) * 100.0;
+            v.quantity = "largest overlap".into();
+            v.reference = Some(design);
+            v.reference_text =
+                format!("{factor} × v√(m/k_n)/R = {factor} × {} % (k_n = {:e} N/m)", fmt_num(design), c.kn);
+            v.tolerance = format!("≤ {} %", fmt_num(factor * design));
+            bound(&mut v, r.max_overlap_percent, f64::NEG_INFINITY, factor * design, "%");
+            add_detail(&mut v, &format!("{} contact-steps above 3 %", r.overlaps_above_3_percent));
+        }
+        InvariantKind::MaxOverlap { percent } => {
+            v.quantity = "largest overlap".into();
+            v.reference_text = format!("≤ {percent} % of the smaller radius");
+            v.tolerance = format!("≤ {percent} %");
+            bound(&mut v, r.max_overlap_percent, f64::NEG_INFINITY, *percent, "%");
+        }
+        InvariantKind::EnergyBudget { margin } => {
+            let c = &run.case;
+            let m = c.projectile.mass;
+            let g = c.gravity;
+            let e_proj = 0.5 * m * c.impact_speed * c.impact_speed;
+            let d_max = r.penetration_depth_mm_max.max(0.0) * 1e-3 + c.start_gap;
+            let ej_max = run.series.iter().map(|s| s.ejected_g).fold(r.ejected_mass_g, f64::max) * 1e-3;
+            let budget = (e_proj + m * g * d_max + ej_max * g * c.bed.container_height) * (1.0 + margin);
+            let ke = run.series.iter().map(|s| s.kinetic_j).fold(0.0, f64::max);
+            v.quantity = "largest grain kinetic energy".into();
+            v.reference = Some(budget);
+            v.reference_text = format!(
+                "≤ {} J = (½Mv² {} J + M g d_max + m_ej g H) × {}",
+                fmt_num(budget),
+                fmt_num(e_proj),
+                1.0 + margin
+            );
+            v.tolerance = format!("margin {}%", margin * 100.0);
+            bound(&mut v, ke, f64::NEG_INFINITY, budget, "J");
+            add_detail(&mut v, &format!("{:.1} % of the budget", 100.0 * ke / budget));
+        }
+        InvariantKind::EjectedBounds { min_g } => {
+            let bed_g = r.n_grains as f64 * run.case.bed.grain_mass * 1e3;
+            v.quantity = "ejected mass".into();
+            v.reference_text = format!("{min_g} g ≤ m ≤ bed mass {} g", fmt_num(bed_g));
+            v.tolerance = "inside range".into();
+            bound(&mut v, r.ejected_mass_g, *min_g, bed_g, "g");
+        }
+    }
+    if !v.within && v.excess.is_none() && v.tolerance == "exact" {
+        add_detail(&mut v, "exact condition not met");
+    }
+    v
+}
+
+/// Every verdict for `runs` under `tol` against `refs`.
+pub fn evaluate(runs: &[RunData], refs: &ReferenceSet, tol: &ToleranceFile) -> Evaluation {
+    let mut ev = Evaluation::default();
+    for inv in &tol.invariants {
+        for run in runs {
+            ev.verdicts.push(invariant(inv, run));
+        }
+    }
+    for r in refs.entries() {
+        let checks: Vec<&Check> = tol.checks.iter().filter(|c| c.selects(r)).collect();
+        let mut n = (0, 0);
+        for c in &checks {
+            let k = evaluate_check(r, c, runs, &mut ev.verdicts);
+            n = (n.0 + k.0, n.1 + k.1);
+        }
+        let any_fit = runs.iter().any(|x| r.setup.fit(&x.case) != Fit::None);
+        let status = if checks.is_empty() {
+            if r.ordering.is_none() && r.value.is_none() && r.range.is_none() {
+                "statement only: not machine-checked".to_string()
+            } else {
+                "no tolerance in the tolerance file: not compared".to_string()
+            }
+        } else if n.0 > 0 {
+            format!("compared like for like ({} verdicts)", n.0)
+        } else if n.1 > 0 {
+            format!("only analogues in this suite ({} informational verdicts)", n.1)
+        } else if any_fit {
+            "matching runs in this suite, but not enough for this check (e.g. one value of the ordered parameter)"
+                .to_string()
+        } else {
+            "not covered by this suite (no matching run)".to_string()
+        };
+        ev.coverage.push(Coverage { reference: r.id.clone(), kind: r.kind, verdicts: n, status });
+    }
+    ev
+}

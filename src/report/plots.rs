@@ -1,0 +1,869 @@
+//! The report's figures, drawn with plotters into PNG and SVG with the committed DejaVu Sans font
+//! (assets/fonts, compiled into the binary; no system font lookup). A figure without data is still
+//! drawn, and says in the picture that it has none and why.
+
+use super::ReportInput;
+use crate::case::presets::PROJECTILES;
+use crate::compare::reference::{Fit, Kind, Match, Quantity, Reference, Scalar};
+use crate::compare::{Category, RunData, fmt_num};
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
+use std::path::Path;
+
+/// The font every figure uses (DejaVu Sans, see assets/fonts/LICENSE-DejaVu.txt).
+static FONT: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
+const FAMILY: &str = "sans-serif";
+
+/// Registers the committed font with plotters (idempotent).
+pub fn register_font() {
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    ONCE.call_once(|| {
+        if plotters::style::register_font(FAMILY, FontStyle::Normal, FONT).is_err() {
+            panic!("the committed font assets/fonts/DejaVuSans.ttf does not parse");
+        }
+    });
+}
+
+/// One figure written: its base name, caption and whether it shows data.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct Figure {
+    /// File stem: `<stem>.png` and `<stem>.svg` in the report directory.
+    pub stem: String,
+    /// Title.
+    pub title: String,
+    /// Caption in words (what is drawn, what is missing).
+    pub caption: String,
+    /// Pixel size of the PNG.
+    pub size: (u32, u32),
+    /// False when the figure only says that there is no data.
+    pub has_data: bool,
+}
+
+type DrawResult<DB> = Result<(), DrawingAreaErrorKind<<DB as DrawingBackend>::ErrorType>>;
+
+/// Renders `$draw` (an expression using the drawing area `$root`) into PNG and SVG.
+macro_rules! render {
+    ($dir:expr, $stem:expr, $size:expr, |$root:ident| $body:block) => {{
+        let png = $dir.join(format!("{}.png", $stem));
+        let svg = $dir.join(format!("{}.svg", $stem));
+        {
+            let area = BitMapBackend::new(&png, $size).into_drawing_area();
+            area.fill(&WHITE).map_err(|e| e.to_string())?;
+            {
+                let $root = &area;
+                let r: DrawResult<BitMapBackend<'_>> = (|| $body)();
+                r.map_err(|e| format!("{}: {e}", png.display()))?;
+            }
+            area.present().map_err(|e| format!("{}: {e}", png.display()))?;
+        }
+        {
+            let area = SVGBackend::new(&svg, $size).into_drawing_area();
+            area.fill(&WHITE).map_err(|e| e.to_string())?;
+            {
+                let $root = &area;
+                let r: DrawResult<SVGBackend<'_>> = (|| $body)();
+                r.map_err(|e| format!("{}: {e}", svg.display()))?;
+            }
+            area.present().map_err(|e| format!("{}: {e}", svg.display()))?;
+        }
+        Ok::<(), String>(())
+    }};
+}
+
+const PALETTE: [RGBColor; 8] = [
+    RGBColor(31, 119, 180),
+    RGBColor(255, 127, 14),
+    RGBColor(44, 160, 44),
+    RGBColor(214, 39, 40),
+    RGBColor(148, 103, 189),
+    RGBColor(140, 86, 75),
+    RGBColor(227, 119, 194),
+    RGBColor(23, 190, 207),
+];
+const GREY: RGBColor = RGBColor(110, 110, 110);
+const PAPER: RGBColor = RGBColor(20, 20, 20);
+
+fn color(k: usize) -> RGBColor {
+    PALETTE[k % PALETTE.len()]
+}
+
+fn font(size: u32) -> TextStyle<'static> {
+    (FAMILY, size).into_font().color(&BLACK)
+}
+
+/// A panel that only says why it is empty.
+fn no_data<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, title: &str, lines: &[String]) -> DrawResult<DB> {
+    let (w, h) = root.dim_in_pixel();
+    root.draw(&Rectangle::new([(8, 8), (w as i32 - 8, h as i32 - 8)], GREY.stroke_width(1)))?;
+    root.draw(&Text::new(
+        title.to_string(),
+        (w as i32 / 2, h as i32 / 2 - 20 - 11 * lines.len() as i32),
+        font(20).pos(Pos::new(HPos::Center, VPos::Center)),
+    ))?;
+    for (k, l) in lines.iter().enumerate() {
+        root.draw(&Text::new(
+            l.clone(),
+            (w as i32 / 2, h as i32 / 2 + 10 + 22 * k as i32 - 11 * lines.len() as i32),
+            font(15).color(&GREY).pos(Pos::new(HPos::Center, VPos::Center)),
+        ))?;
+    }
+    Ok(())
+}
+
+fn material_label(run: &RunData) -> String {
+    crate::compare::reference::material_name(&run.case).map(str::to_string).unwrap_or_else(|| {
+        let g = &run.case.materials.grain;
+        format!("μs={} εn={} εt={}", g.mu_s, g.eps_n, g.eps_t)
+    })
+}
+
+fn bed_label(run: &RunData) -> String {
+    run.case.bed.preset.clone().unwrap_or_else(|| "custom bed".into())
+}
+
+fn fits_projectile(r: &Reference, run: &RunData) -> bool {
+    r.setup.fit(&run.case) != Fit::None
+}
+
+fn projectile_order(name: &str) -> usize {
+    PROJECTILES.iter().position(|p| *p == name).unwrap_or(PROJECTILES.len())
+}
+
+// ------------------------------------------------------------------------------------------ 1
+
+/// Ejected mass per projectile, grouped bars per (bed, parameter set, engine), with the paper's
+/// values (mean ± σ markers, ranges as bands) wherever an entry describes that group.
+pub fn ejected_mass(dir: &Path, inp: &ReportInput) -> Result<Figure, String> {
+    let mut groups: Vec<String> = inp.runs.iter().map(|r| r.case.projectile.name.clone()).collect();
+    groups.sort_by_key(|g| (projectile_order(g), g.clone()));
+    groups.dedup();
+    let mut series: Vec<(String, String, String)> =
+        inp.runs.iter().map(|r| (bed_label(r), material_label(r), r.engine.clone())).collect();
+    series.sort();
+    series.dedup();
+    let refs: Vec<&Reference> = inp
+        .references
+        .entries()
+        .filter(|r| r.quantity == Quantity::EjectedMass && (r.value.is_some() || r.range.is_some()))
+        .collect();
+    // (group index, reference) for every entry that describes a run of the group.
+    let mut marks: Vec<(usize, &Reference, bool)> = Vec::new();
+    for (gi, g) in groups.iter().enumerate() {
+        for r in &refs {
+            let runs: Vec<&RunData> = inp.runs.iter().filter(|x| &x.case.projectile.name == g).collect();
+            if let Some(run) = runs.iter().find(|x| fits_projectile(r, x)) {
+                marks.push((gi, r, r.setup.fit(&run.case) == Fit::Exact));
+            }
+        }
+    }
+    let size = (1000, 520);
+    let stem = "fig-ejected-mass";
+    let title = "Ejected mass per projectile and parameter set";
+    let has_data = !groups.is_empty();
+    let ymax = inp
+        .runs
+        .iter()
+        .map(|r| r.result.ejected_mass_g)
+        .chain(marks.iter().map(|m| {
+            m.1.range
+                .map(|x| x[1])
+                .or(m.1.value.map(|v| v + m.1.uncertainty.as_ref().map_or(0.0, |u| u.sigma)))
+                .unwrap_or(0.0)
+        }))
+        .fold(1.0, f64::max)
+        * 1.18;
+    let n = groups.len().max(1);
+    let ns = series.len().max(1);
+    render!(dir, stem, size, |root| {
+        if !has_data {
+            return no_data(root, title, &["no runs in this suite".into()]);
+        }
+        let mut chart = ChartBuilder::on(root)
+            .caption(title, font(20))
+            .margin(12)
+            .x_label_area_size(40)
+            .y_label_area_size(60)
+            .build_cartesian_2d(-0.5f64..(n as f64 - 0.5), 0.0..ymax)?;
+        let names = groups.clone();
+        chart
+            .configure_mesh()
+            .disable_x_mesh()
+            .x_labels(n + 1)
+            .x_label_formatter(&|x: &f64| {
+                let k = x.round();
+                if (x - k).abs() < 1e-6 && k >= 0.0 {
+                    names.get(k as usize).cloned().unwrap_or_default()
+                } else {
+                    String::new()
+                }
+            })
+            .y_desc("ejected mass (g)")
+            .label_style(font(14))
+            .axis_desc_style(font(15))
+            .draw()?;
+        let width = 0.7 / ns as f64;
+        // Ranges first (behind the bars).
+        let mut range_legend = false;
+        for (gi, r, exact) in &marks {
+            if let Some([lo, hi]) = r.range {
+                let x = *gi as f64;
+                let c = if *exact { RGBColor(120, 170, 120) } else { RGBColor(190, 190, 190) };
+                let s = chart.draw_series(std::iter::once(Rectangle::new(
+                    [(x - 0.45, lo), (x + 0.45, hi)],
+                    c.mix(0.35).filled(),
+                )))?;
+                if !range_legend {
+                    range_legend = true;
+                    s.label(format!("S14 range {lo}–{hi} g ({})", if *exact { "same set-up" } else { "paper scale" }))
+                        .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 18, y + 5)], c.mix(0.35).filled()));
+                }
+            }
+        }
+        for (si, (bed, mat, engine)) in series.iter().enumerate() {
+            let c = color(si);
+            let bars: Vec<Rectangle<(f64, f64)>> = inp
+                .runs
+                .iter()
+                .filter(|r| &bed_label(r) == bed && &material_label(r) == mat && &r.engine == engine)
+                .filter_map(|r| {
+                    let gi = groups.iter().position(|g| *g == r.case.projectile.name)?;
+                    let x0 = gi as f64 - 0.35 + si as f64 * width;
+                    Some(Rectangle::new([(x0, 0.0), (x0 + width * 0.92, r.result.ejected_mass_g)], c.filled()))
+                })
+                .collect();
+            chart
+                .draw_series(bars)?
+                .label(format!("{bed} {mat} [{engine}]"))
+                .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 18, y + 5)], c.filled()));
+        }
+        let mut legend_done = (false, false);
+        for (gi, r, exact) in &marks {
+            let (Some(v), None) = (r.value, r.range) else { continue };
+            let x = *gi as f64 + 0.42;
+            let sigma = r.uncertainty.as_ref().map_or(0.0, |u| u.sigma);
+            let style = if *exact { PAPER.stroke_width(2) } else { GREY.stroke_width(2) };
+            chart.draw_series(std::iter::once(ErrorBar::new_vertical(x, v - sigma, v, v + sigma, style, 10)))?;
+            let s = chart.draw_series(std::iter::once(TriangleMarker::new((x, v), 6, style.filled())))?;
+            let k = usize::from(!*exact);
+            let done = if k == 0 { &mut legend_done.0 } else { &mut legend_done.1 };
+            if !*done {
+                *done = true;
+                let lab = if *exact {
+                    "S14 value ± 1σ (same set-up)"
+                } else {
+                    "S14 value ± 1σ (paper scale, not like for like)"
+                };
+                s.label(lab).legend(move |(x, y)| TriangleMarker::new((x + 9, y), 6, style.filled()));
+            }
+        }
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperLeft)
+            .background_style(WHITE.mix(0.85))
+            .border_style(GREY)
+            .label_font(font(13))
+            .draw()?;
+        Ok(())
+    })?;
+    let exp: Vec<&Reference> = inp
+        .references
+        .entries()
+        .filter(|r| r.kind == Kind::Experiment && r.quantity == Quantity::EjectedMass)
+        .collect();
+    let mut caption = format!(
+        "Bars: ejected mass (paper criterion) of each run, grouped by projectile; one colour per bed, parameter set and engine. {} paper values drawn; grey markers and bands are paper-scale values shown for orientation only where the run is not the paper's set-up.",
+        marks.len()
+    );
+    caption.push_str(if exp.is_empty() {
+        " No experimental masses are loaded."
+    } else {
+        " The experimental masses per projectile (Makabe & Yano 2008) are only in S14 Fig. 2 and are not available as numbers, so no experiment range can be drawn; the experiment's ordering (the 90° cone ejects the most) is checked as an ordering verdict."
+    });
+    Ok(Figure { stem: stem.into(), title: title.into(), caption, size, has_data })
+}
+
+// ------------------------------------------------------------------------------------------ 2
+
+/// Penetration depth against time for every run and engine, with recorded cross-code series and
+/// the paper's final depths where they describe a run.
+pub fn depth(dir: &Path, inp: &ReportInput) -> Result<Figure, String> {
+    let size = (1000, 520);
+    let stem = "fig-depth";
+    let title = "Projectile penetration depth against time";
+    let has_data = inp.runs.iter().any(|r| !r.series.is_empty());
+    let xseries: Vec<&Reference> = inp
+        .references
+        .entries()
+        .filter(|r| r.series.as_ref().is_some_and(|s| s.column == "depth_mm"))
+        .filter(|r| inp.runs.iter().any(|x| r.setup.fit(&x.case) != Fit::None))
+        .collect();
+    let finals: Vec<(&Reference, bool)> = inp
+        .references
+        .entries()
+        .filter(|r| r.quantity == Quantity::PenetrationDepthFinal && r.value.is_some())
+        .filter_map(|r| {
+            let f = inp
+                .runs
+                .iter()
+                .map(|x| r.setup.fit(&x.case))
+                .filter(|f| *f != Fit::None)
+                .min_by_key(|f| *f != Fit::Exact)?;
+            Some((r, f == Fit::Exact))
+        })
+        .collect();
+    let tmax = inp.runs.iter().flat_map(|r| r.series.last().map(|s| s.t_s)).fold(1e-3, f64::max) * 1e3;
+    let dmax = inp
+        .runs
+        .iter()
+        .flat_map(|r| r.series.iter().map(|s| s.depth_mm))
+        .chain(finals.iter().filter_map(|f| f.0.value))
+        .fold(1.0, f64::max)
+        * 1.12;
+    let dmin = inp.runs.iter().flat_map(|r| r.series.iter().map(|s| s.depth_mm)).fold(0.0, f64::min) - 1.0;
+    render!(dir, stem, size, |root| {
+        if !has_data {
+            return no_data(root, title, &["no run has a series.csv".into()]);
+        }
+        let mut chart = ChartBuilder::on(root)
+            .caption(title, font(20))
+            .margin(12)
+            .x_label_area_size(40)
+            .y_label_area_size(60)
+            .build_cartesian_2d(0.0..tmax, dmin..dmax)?;
+        chart
+            .configure_mesh()
+            .x_desc("time after start (ms)")
+            .y_desc("depth of the tip below the initial surface (mm)")
+            .label_style(font(14))
+            .axis_desc_style(font(15))
+            .draw()?;
+        for (k, r) in inp.runs.iter().enumerate() {
+            let c = color(k);
+            let pts: Vec<(f64, f64)> = r.series.iter().map(|s| (s.t_s * 1e3, s.depth_mm)).collect();
+            let label = format!("{} [{}]", r.case.name, r.engine);
+            if r.engine == "native" {
+                chart
+                    .draw_series(LineSeries::new(pts, c.stroke_width(2)))?
+                    .label(label)
+                    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
+            } else {
+                chart
+                    .draw_series(DashedLineSeries::new(pts, 6, 4, c.stroke_width(2)))?
+                    .label(label)
+                    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(1)));
+            }
+        }
+        for (k, r) in xseries.iter().enumerate() {
+            let s = r.series.as_ref().expect("filtered");
+            let c = color(inp.runs.len() + k);
+            let pts: Vec<(f64, f64)> = s.t_s.iter().zip(&s.value).map(|(t, v)| (t * 1e3, *v)).collect();
+            chart
+                .draw_series(DashedLineSeries::new(pts, 6, 4, c.stroke_width(2)))?
+                .label(format!("{} (recorded)", r.engine.clone().unwrap_or_default()))
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(1)));
+        }
+        for (r, exact) in &finals {
+            let v = r.value.expect("filtered");
+            let c = if *exact { PAPER } else { GREY };
+            chart
+                .draw_series(DashedLineSeries::new(vec![(0.0, v), (tmax, v)], 4, 4, c.stroke_width(1)))?
+                .label(format!(
+                    "S14 final depth {v} mm, {}{}",
+                    r.setup.model.as_ref().map(Match::display).unwrap_or_default(),
+                    if *exact { "" } else { " (paper scale)" }
+                ))
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(1)));
+        }
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::LowerRight)
+            .background_style(WHITE.mix(0.85))
+            .border_style(GREY)
+            .label_font(font(13))
+            .draw()?;
+        Ok(())
+    })?;
+    let engines: Vec<&str> = {
+        let mut e: Vec<&str> = inp.runs.iter().map(|r| r.engine.as_str()).collect();
+        e.sort();
+        e.dedup();
+        e
+    };
+    let caption = format!(
+        "Depth of the projectile tip below the initial surface for every run (engines: {}; solid native, dashed other engines). {} recorded cross-code series{}. Dashed horizontal lines: the paper's final depths (15-mm sphere into 3-mm beads, free sphere 66.22 mm and shell 65.31 mm) when a run of that projectile is in the suite.",
+        engines.join(", "),
+        xseries.len(),
+        if xseries.is_empty() { " (none recorded for these cases)" } else { "" }
+    );
+    Ok(Figure { stem: stem.into(), title: title.into(), caption, size, has_data })
+}
+
+// ------------------------------------------------------------------------------------------ 3
+
+fn single_value(m: &Option<Match>) -> Option<f64> {
+    match m {
+        Some(Match::One(Scalar::Number(v))) => Some(*v),
+        _ => None,
+    }
+}
+
+fn ps_value(m: &Option<Match>, f: fn(&crate::case::presets::ParameterSet) -> f64) -> Option<f64> {
+    match m {
+        Some(Match::One(Scalar::Text(t))) => crate::case::presets::parameter_set(t).map(|p| f(&p)),
+        _ => None,
+    }
+}
+
+/// Ejected mass against μ_s and against ε_n: every run, and every paper value whose set-up fixes
+/// μ_s and ε_n (Table 2, the PS2 scatter means).
+pub fn sweeps(dir: &Path, inp: &ReportInput) -> Result<Figure, String> {
+    let size = (1000, 460);
+    let stem = "fig-sweeps";
+    let title = "Ejected mass against μ_s and ε_n";
+    let paper: Vec<(f64, f64, f64, f64, String)> = inp
+        .references
+        .entries()
+        .filter(|r| r.quantity == Quantity::EjectedMass && r.value.is_some())
+        .filter_map(|r| {
+            let mu = single_value(&r.setup.mu_s).or_else(|| ps_value(&r.setup.material, |p| p.mu_s))?;
+            let en = single_value(&r.setup.eps_n).or_else(|| ps_value(&r.setup.material, |p| p.eps_n))?;
+            Some((mu, en, r.value?, r.uncertainty.as_ref().map_or(0.0, |u| u.sigma), r.id.clone()))
+        })
+        .collect();
+    let mut distinct_mu: Vec<String> = inp.runs.iter().map(|r| format!("{}", r.case.materials.grain.mu_s)).collect();
+    distinct_mu.sort();
+    distinct_mu.dedup();
+    let mut distinct_en: Vec<String> = inp.runs.iter().map(|r| format!("{}", r.case.materials.grain.eps_n)).collect();
+    distinct_en.sort();
+    distinct_en.dedup();
+    let has_data = !inp.runs.is_empty();
+    let ymax =
+        inp.runs.iter().map(|r| r.result.ejected_mass_g).chain(paper.iter().map(|p| p.2 + p.3)).fold(1.0, f64::max)
+            * 1.15;
+    let mut projs: Vec<String> =
+        inp.runs.iter().map(|r| format!("{} {}", r.case.projectile.name, bed_label(r))).collect();
+    projs.sort();
+    projs.dedup();
+    render!(dir, stem, size, |root| {
+        if !has_data {
+            return no_data(root, title, &["no runs in this suite".into()]);
+        }
+        let panels = root.split_evenly((1, 2));
+        for (pi, panel) in panels.iter().enumerate() {
+            let (xname, lo, hi) =
+                if pi == 0 { ("static friction μ_s", 0.0, 0.55) } else { ("normal restitution ε_n", 0.0, 1.05) };
+            let mut chart = ChartBuilder::on(panel)
+                .caption(format!("ejected mass vs {}", if pi == 0 { "μ_s" } else { "ε_n" }), font(17))
+                .margin(10)
+                .x_label_area_size(40)
+                .y_label_area_size(55)
+                .build_cartesian_2d(lo..hi, 0.0..ymax)?;
+            chart
+                .configure_mesh()
+                .x_desc(xname)
+                .y_desc("ejected mass (g)")
+                .label_style(font(13))
+                .axis_desc_style(font(14))
+                .draw()?;
+            let x_of = |r: &RunData| if pi == 0 { r.case.materials.grain.mu_s } else { r.case.materials.grain.eps_n };
+            for (k, p) in projs.iter().enumerate() {
+                let c = color(k);
+                let mut pts: Vec<(f64, f64)> = inp
+                    .runs
+                    .iter()
+                    .filter(|r| &format!("{} {}", r.case.projectile.name, bed_label(r)) == p)
+                    .map(|r| (x_of(r), r.result.ejected_mass_g))
+                    .collect();
+                pts.sort_by(|a, b| a.0.total_cmp(&b.0));
+                chart
+                    .draw_series(pts.iter().map(|&(x, y)| Circle::new((x, y), 5, c.filled())))?
+                    .label(p.clone())
+                    .legend(move |(x, y)| Circle::new((x + 9, y), 5, c.filled()));
+                if pts.len() > 1 {
+                    chart.draw_series(LineSeries::new(pts, c.mix(0.5).stroke_width(1)))?;
+                }
+            }
+            if !paper.is_empty() {
+                let s = chart.draw_series(paper.iter().map(|p| {
+                    let x = if pi == 0 { p.0 } else { p.1 };
+                    ErrorBar::new_vertical(x, p.2 - p.3, p.2, p.2 + p.3, PAPER.stroke_width(1), 8)
+                }))?;
+                s.label("S14 values (paper scale; Table 2 and the PS2 scatter means)")
+                    .legend(|(x, y)| TriangleMarker::new((x + 9, y), 5, PAPER.filled()));
+                chart.draw_series(paper.iter().map(|p| {
+                    let x = if pi == 0 { p.0 } else { p.1 };
+                    TriangleMarker::new((x, p.2), 5, PAPER.filled())
+                }))?;
+            }
+            let single = if pi == 0 { distinct_mu.len() < 2 } else { distinct_en.len() < 2 };
+            if single {
+                let (w, _) = panel.dim_in_pixel();
+                panel.draw(&Text::new(
+                    format!(
+                        "no sweep in this suite: every run has {} = {}",
+                        if pi == 0 { "μ_s" } else { "ε_n" },
+                        if pi == 0 { &distinct_mu[0] } else { &distinct_en[0] }
+                    ),
+                    (w as i32 / 2, 48),
+                    font(13).color(&RGBColor(180, 60, 20)).pos(Pos::new(HPos::Center, VPos::Top)),
+                ))?;
+            }
+            chart
+                .configure_series_labels()
+                .position(SeriesLabelPosition::LowerLeft)
+                .background_style(WHITE.mix(0.85))
+                .border_style(GREY)
+                .label_font(font(12))
+                .draw()?;
+        }
+        Ok(())
+    })?;
+    let caption = format!(
+        "Ejected mass of each run against the grain–grain μ_s (left) and ε_n (right), one colour per projectile and bed; runs that differ only in that parameter are joined. Black: the {} S14 values whose set-up fixes both parameters (Table 2 at μ_s = 0.1, ε_n = 0.2; the PS2 scatter means ± 1σ at μ_s = 0.09, ε_n = 0.95), at paper scale. The paper's sweep figure (f:dMuS) is not available as numbers.{}",
+        paper.len(),
+        if distinct_mu.len() < 2 && distinct_en.len() < 2 {
+            " This suite has no sweep: the trend checks need `ejecta validate paper` or a sweep suite."
+        } else {
+            ""
+        }
+    );
+    Ok(Figure { stem: stem.into(), title: title.into(), caption, size, has_data })
+}
+
+// ------------------------------------------------------------------------------------------ 4
+
+/// Native against the other engines: one point per case and metric from the cross-code verdicts.
+pub fn parity(dir: &Path, inp: &ReportInput) -> Result<Figure, String> {
+    let size = (1000, 460);
+    let stem = "fig-parity";
+    let title = "Cross-code parity: native against LIGGGHTS and YADE";
+    let pts: Vec<(String, String, f64, f64, bool)> = inp
+        .evaluation
+        .verdicts
+        .iter()
+        .filter(|v| v.category == Category::CrossCode && v.reference.is_some() && v.measured.is_some())
+        .filter(|v| !v.tolerance.starts_with("band"))
+        .map(|v| {
+            let eng = inp.references.get(&v.reference_id).and_then(|r| r.engine.clone()).unwrap_or_default();
+            (v.quantity.clone(), eng, v.reference.unwrap_or(f64::NAN), v.measured.unwrap_or(f64::NAN), v.within)
+        })
+        .collect();
+    let has_data = !pts.is_empty();
+    let mut quantities: Vec<String> = pts.iter().map(|p| p.0.clone()).collect();
+    quantities.sort();
+    quantities.dedup();
+    let n_files =
+        inp.references.files.iter().filter(|f| f.references.iter().any(|r| r.kind == Kind::CrossCode)).count();
+    render!(dir, stem, size, |root| {
+        if !has_data {
+            let why = if n_files == 0 {
+                vec![
+                    "No cross-code values recorded: reference/cross-code/ has no *.toml files.".to_string(),
+                    "The LIGGGHTS/YADE layer (issue #4) records them; the cross-code gates then apply.".to_string(),
+                ]
+            } else {
+                vec![format!("{n_files} cross-code files loaded, but none records a case of this suite.")]
+            };
+            return no_data(root, title, &why);
+        }
+        let panels = root.split_evenly((1, quantities.len()));
+        for (panel, q) in panels.iter().zip(&quantities) {
+            let sel: Vec<&(String, String, f64, f64, bool)> = pts.iter().filter(|p| &p.0 == q).collect();
+            let hi = sel.iter().map(|p| p.2.max(p.3)).fold(1e-9, f64::max) * 1.15;
+            let mut chart = ChartBuilder::on(panel)
+                .caption(q.clone(), font(16))
+                .margin(10)
+                .x_label_area_size(40)
+                .y_label_area_size(55)
+                .build_cartesian_2d(0.0..hi, 0.0..hi)?;
+            chart
+                .configure_mesh()
+                .x_desc("other engine")
+                .y_desc("native")
+                .label_style(font(12))
+                .axis_desc_style(font(13))
+                .draw()?;
+            chart.draw_series(LineSeries::new(vec![(0.0, 0.0), (hi, hi)], GREY.stroke_width(1)))?;
+            let mut engines: Vec<&String> = sel.iter().map(|p| &p.1).collect();
+            engines.sort();
+            engines.dedup();
+            for (k, e) in engines.iter().enumerate() {
+                let c = color(k);
+                chart
+                    .draw_series(sel.iter().filter(|p| &p.1 == *e).map(|p| {
+                        if p.4 {
+                            Circle::new((p.2, p.3), 6, c.filled())
+                        } else {
+                            Circle::new((p.2, p.3), 6, RED.stroke_width(2))
+                        }
+                    }))?
+                    .label((*e).clone())
+                    .legend(move |(x, y)| Circle::new((x + 9, y), 5, c.filled()));
+            }
+            chart
+                .configure_series_labels()
+                .position(SeriesLabelPosition::UpperLeft)
+                .label_font(font(12))
+                .border_style(GREY)
+                .background_style(WHITE.mix(0.85))
+                .draw()?;
+        }
+        Ok(())
+    })?;
+    let caption = if has_data {
+        format!(
+            "Each point is one case and metric: the native value against the recorded value of the other engine on the same case and bed; the grey line is equality. Open red circles are outside tolerance. {} points.",
+            pts.len()
+        )
+    } else {
+        "No cross-code values for this suite: the figure says so instead of staying empty.".to_string()
+    };
+    Ok(Figure { stem: stem.into(), title: title.into(), caption, size, has_data })
+}
+
+// ------------------------------------------------------------------------------------------ 5
+
+fn viridis(t: f64) -> RGBColor {
+    const C: [(f64, f64, f64); 6] = [
+        (68.0, 1.0, 84.0),
+        (65.0, 68.0, 135.0),
+        (42.0, 120.0, 142.0),
+        (34.0, 168.0, 132.0),
+        (122.0, 209.0, 81.0),
+        (253.0, 231.0, 37.0),
+    ];
+    let t = t.clamp(0.0, 1.0) * (C.len() - 1) as f64;
+    let k = (t.floor() as usize).min(C.len() - 2);
+    let w = t - k as f64;
+    let l = |a: f64, b: f64| (a + w * (b - a)).round() as u8;
+    RGBColor(l(C[k].0, C[k + 1].0), l(C[k].1, C[k + 1].1), l(C[k].2, C[k + 1].2))
+}
+
+/// Grains of a snapshot that cut the plane y = y0: (id, x, z, radius of the cut circle), m.
+fn section(p: &crate::engine::Particles, y0: f64) -> Vec<(u32, f64, f64, f64)> {
+    (0..p.len())
+        .filter_map(|i| {
+            let dy = p.pos[i].y - y0;
+            let r = p.radius[i];
+            (dy.abs() < r).then(|| (p.id[i], p.pos[i].x, p.pos[i].z, (r * r - dy * dy).sqrt()))
+        })
+        .collect()
+}
+
+fn read_snapshot(path: &Path) -> Option<crate::engine::Particles> {
+    let text = std::fs::read_to_string(path).ok()?;
+    crate::bed::parse_grains_csv(&text, path).ok()
+}
+
+/// Outline of the projectile (x, z in mm) with its tip at (x0, z0) mm.
+fn projectile_outline(run: &RunData, x0: f64, z0: f64) -> Vec<(f64, f64)> {
+    let p = &run.case.projectile;
+    let r = p.radius * 1e3;
+    let name = p.name.as_str();
+    if let Some(rs) = p.sphere_radius {
+        let rs = rs * 1e3;
+        return (0..=48)
+            .map(|k| {
+                let a = k as f64 / 48.0 * std::f64::consts::TAU;
+                (x0 + rs * a.sin(), z0 + rs - rs * a.cos())
+            })
+            .collect();
+    }
+    if let Some(angle) = name.strip_prefix("cone").and_then(|a| a.parse::<f64>().ok()) {
+        let h = r / (angle.to_radians() / 2.0).tan();
+        return vec![(x0, z0), (x0 - r, z0 + h), (x0 + r, z0 + h), (x0, z0)];
+    }
+    vec![(x0 - r, z0), (x0 + r, z0), (x0 + r, z0 + 1.0), (x0 - r, z0 + 1.0), (x0 - r, z0)]
+}
+
+/// Vertical cross-section of the bed through the impact axis: before, at the intermediate
+/// snapshots, and after; every grain coloured by its displacement from the start (log scale).
+pub fn bed_section(dir: &Path, run: &RunData, stem: &str) -> Result<Figure, String> {
+    let snaps = run.dir.join("snapshots");
+    let initial = read_snapshot(&snaps.join("initial.csv"));
+    let fin = read_snapshot(&snaps.join("final.csv"));
+    let mut mids: Vec<(f64, crate::engine::Particles)> = run
+        .case
+        .run
+        .snapshot_times
+        .iter()
+        .filter(|t| **t > 0.0)
+        .filter_map(|t| read_snapshot(&snaps.join(format!("t{t:.6}.csv"))).map(|p| (*t, p)))
+        .collect();
+    mids.truncate(2);
+    let title = format!("Bed cross-section through the impact axis: {} [{}]", run.case.name, run.engine);
+    let c = &run.case;
+    let (rc, hc) = (c.bed.container_radius * 1e3, c.bed.container_height * 1e3);
+    let y0 = c.impact_point[1];
+    let x_lo = -rc - 0.15 * rc - 5.0;
+    let x_hi = rc + 0.15 * rc + 5.0;
+    let z_lo = -3.0;
+    let z_hi = hc + 0.3 * rc + 10.0;
+    let n_panels = 2 + mids.len();
+    let panel_w = 430u32;
+    let plot_w = panel_w as f64 - 70.0;
+    let panel_h = (plot_w * (z_hi - z_lo) / (x_hi - x_lo) + 80.0) as u32;
+    let size = (panel_w * n_panels as u32 + 110, panel_h + 40);
+    let has_data = initial.is_some() && fin.is_some();
+    // Displacement by id (mm) at each panel's time.
+    let init_pos: std::collections::HashMap<u32, glam::DVec3> =
+        initial.as_ref().map(|p| (0..p.len()).map(|i| (p.id[i], p.pos[i])).collect()).unwrap_or_default();
+    let disp = |p: &crate::engine::Particles| -> std::collections::HashMap<u32, f64> {
+        (0..p.len())
+            .map(|i| (p.id[i], init_pos.get(&p.id[i]).map_or(0.0, |x0| (p.pos[i] - *x0).length() * 1e3)))
+            .collect()
+    };
+    let final_disp = fin.as_ref().map(disp).unwrap_or_default();
+    let dmax = final_disp.values().cloned().fold(1.0, f64::max);
+    let dfloor = 0.05f64;
+    let tnorm = move |d: f64| ((d.max(dfloor) / dfloor).ln() / (dmax / dfloor).ln()).clamp(0.0, 1.0);
+    let tip_final = run.series.last().map(|s| s.tip_z_m * 1e3);
+    let tip_at = |t: f64| -> Option<f64> {
+        let ts: Vec<f64> = run.series.iter().map(|s| s.t_s).collect();
+        let zs: Vec<f64> = run.series.iter().map(|s| s.tip_z_m * 1e3).collect();
+        crate::compare::interpolate(&ts, &zs, t)
+    };
+    render!(dir, stem, size, |root| {
+        if !has_data {
+            return no_data(root, &title, &[format!("{} has no initial.csv and final.csv snapshots", snaps.display())]);
+        }
+        let root = root.titled(&title, font(18))?;
+        let (main, bar) = root.split_horizontally(panel_w * n_panels as u32);
+        let panels = main.split_evenly((1, n_panels));
+        let mut frames: Vec<(String, &crate::engine::Particles, bool, Option<f64>)> = Vec::new();
+        let (p0, p1) = (initial.as_ref().expect("has data"), fin.as_ref().expect("has data"));
+        frames.push(("before (coloured by final displacement)".into(), p0, true, tip_at(0.0)));
+        for (t, p) in &mids {
+            frames.push((format!("t = {} ms", fmt_num(t * 1e3)), p, false, tip_at(*t)));
+        }
+        frames.push((format!("after (t = {} ms)", fmt_num(run.result.sim_time_s * 1e3)), p1, false, tip_final));
+        for (panel, (label, p, colour_by_final, tip)) in panels.iter().zip(&frames) {
+            let mut chart = ChartBuilder::on(panel)
+                .caption(label.clone(), font(15))
+                .margin(6)
+                .x_label_area_size(32)
+                .y_label_area_size(44)
+                .build_cartesian_2d(x_lo..x_hi, z_lo..z_hi)?;
+            chart
+                .configure_mesh()
+                .disable_mesh()
+                .x_desc("x (mm)")
+                .y_desc("z (mm)")
+                .label_style(font(12))
+                .axis_desc_style(font(12))
+                .draw()?;
+            let px_per_mm = {
+                let a = chart.backend_coord(&(0.0, 0.0));
+                let b = chart.backend_coord(&(10.0, 0.0));
+                (b.0 - a.0) as f64 / 10.0
+            };
+            let d_now = if *colour_by_final { final_disp.clone() } else { disp(p) };
+            let mut cut = section(p, y0);
+            // Draw slow grains first so that moving ones stay visible on top.
+            cut.sort_by(|a, b| d_now.get(&a.0).unwrap_or(&0.0).total_cmp(d_now.get(&b.0).unwrap_or(&0.0)));
+            chart.draw_series(cut.iter().map(|&(id, x, z, r)| {
+                let col = viridis(tnorm(*d_now.get(&id).unwrap_or(&0.0)));
+                Circle::new((x * 1e3, z * 1e3), ((r * 1e3 * px_per_mm).round() as i32).max(1), col.filled())
+            }))?;
+            // Container walls, floor and rim.
+            let wall = BLACK.stroke_width(2);
+            chart.draw_series(LineSeries::new(vec![(-rc, hc), (-rc, 0.0), (rc, 0.0), (rc, hc)], wall))?;
+            chart.draw_series(LineSeries::new(vec![(x_lo, 0.0), (x_hi, 0.0)], GREY.stroke_width(1)))?;
+            if let Some(z) = tip {
+                let outline = projectile_outline(run, c.impact_point[0] * 1e3, *z);
+                chart.draw_series(std::iter::once(Polygon::new(
+                    outline.clone(),
+                    RGBColor(200, 40, 40).mix(0.85).filled(),
+                )))?;
+                chart.draw_series(LineSeries::new(outline, RGBColor(120, 0, 0).stroke_width(1)))?;
+            }
+        }
+        // Colour bar (log scale).
+        let mut cb = ChartBuilder::on(&bar)
+            .margin_top(60)
+            .margin_bottom(60)
+            .margin_right(8)
+            .y_label_area_size(52)
+            .caption("|Δx| (mm)", font(13))
+            .build_cartesian_2d(0.0..1.0, (dfloor..dmax).log_scale())?;
+        cb.configure_mesh()
+            .disable_mesh()
+            .disable_x_axis()
+            .label_style(font(12))
+            .y_label_formatter(&|v: &f64| fmt_num(*v))
+            .draw()?;
+        let n = 120;
+        cb.draw_series((0..n).map(|k| {
+            let a = dfloor * (dmax / dfloor).powf(k as f64 / n as f64);
+            let b = dfloor * (dmax / dfloor).powf((k + 1) as f64 / n as f64);
+            Rectangle::new([(0.0, a), (1.0, b)], viridis((k as f64 + 0.5) / n as f64).filled())
+        }))?;
+        Ok(())
+    })?;
+    let caption = format!(
+        "Grains whose spheres cut the vertical plane y = {:.2} mm through the impact point, drawn as the circles they cut; colour = displacement from the initial position (log scale, {} mm floor, max {} mm); black: container wall and floor (the floor continues outside as the lab floor); red: projectile at its position at that time. The 'before' panel is coloured by each grain's final displacement to show where the moved material came from{}.",
+        y0 * 1e3,
+        dfloor,
+        fmt_num(dmax),
+        if mids.is_empty() { "" } else { "; the middle panels show the ejecta curtain in flight" }
+    );
+    Ok(Figure { stem: stem.to_string(), title, caption, size, has_data })
+}
+
+// ------------------------------------------------------------------------------------------ 6
+
+/// Realised against nominal restitution per engine (head-on contacts).
+pub fn restitution(dir: &Path, inp: &ReportInput) -> Result<Figure, String> {
+    let size = (760, 400);
+    let stem = "fig-restitution";
+    let title = "Realised head-on restitution per engine";
+    let rows = super::restitution_rows(inp);
+    let has_data = !rows.is_empty();
+    render!(dir, stem, size, |root| {
+        if !has_data {
+            return no_data(root, title, &["no engine measured its realised restitution".into()]);
+        }
+        let err: Vec<f64> = rows.iter().map(|r| (r.realised / r.nominal - 1.0) * 100.0).collect();
+        let lim = err.iter().map(|e| e.abs()).fold(0.5, f64::max) * 1.3;
+        let mut chart = ChartBuilder::on(root)
+            .caption(title, font(18))
+            .margin(12)
+            .x_label_area_size(40)
+            .y_label_area_size(60)
+            .build_cartesian_2d(0.0..1.05, -lim..lim)?;
+        chart
+            .configure_mesh()
+            .x_desc("nominal ε_n")
+            .y_desc("realised / nominal − 1 (%)")
+            .label_style(font(13))
+            .axis_desc_style(font(14))
+            .draw()?;
+        chart.draw_series(LineSeries::new(vec![(0.0, 0.0), (1.05, 0.0)], GREY.stroke_width(1)))?;
+        let mut engines: Vec<&str> = rows.iter().map(|r| r.engine.as_str()).collect();
+        engines.sort();
+        engines.dedup();
+        for (k, e) in engines.iter().enumerate() {
+            let c = color(k);
+            chart
+                .draw_series(
+                    rows.iter()
+                        .zip(&err)
+                        .filter(|(r, _)| r.engine == *e)
+                        .map(|(r, d)| Circle::new((r.nominal, *d), 6, c.filled())),
+                )?
+                .label(e.to_string())
+                .legend(move |(x, y)| Circle::new((x + 9, y), 5, c.filled()));
+        }
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperRight)
+            .label_font(font(12))
+            .border_style(GREY)
+            .background_style(WHITE.mix(0.85))
+            .draw()?;
+        Ok(())
+    })?;
+    let caption = "Relative error of the realised normal restitution of a head-on grain–grain contact against its nominal value, per engine: native from `ejecta verify restitution/pp` (5-mm grain, k_n = 1.37e7 N/m, h = τ/50); other engines from their cross-code records when present.".to_string();
+    Ok(Figure { stem: stem.into(), title: title.into(), caption, size, has_data })
+}
