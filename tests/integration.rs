@@ -8,5 +8,6 @@ mod integration {
     pub mod common;
     mod cross_code;
     mod runs;
+    mod validate;
     mod verify;
 }

@@ -234,10 +234,13 @@ impl Progress for SuiteBar {
 }
 
 /// A reusable run: result.json with the same case hash, bed content hash and ejecta revision.
+/// Runs of engines this build cannot drive come from another build: for them the revision is not
+/// required to match.
 fn reusable(dir: &Path, case: &Case, bed_hash: &str) -> Option<RunData> {
     let result = runner::read_result(dir).ok()?;
     let p = &result.provenance;
-    if p.case_hash != case.hash() || p.bed_content_hash != bed_hash || p.git_rev != ejecta::provenance::GIT_REV {
+    let same_code = p.git_rev == ejecta::provenance::GIT_REV || !BUILT_IN.contains(&p.engine.as_str());
+    if p.case_hash != case.hash() || p.bed_content_hash != bed_hash || !same_code {
         return None;
     }
     if result.stop_reason.starts_with("interrupted") {
@@ -404,6 +407,8 @@ pub fn run(a: Args) -> Result<Outcome, InputError> {
         for n in &notes {
             println!("note: {n}");
         }
+        let reused = runs.iter().filter(|r| r.reused).count();
+        println!("runs: {} run, {reused} reused (same case, bed and code)", runs.len() - reused);
         println!("report: {}", report_dir.join("index.html").display());
         println!("{pass} gates passed, {fail} failed, {info} informational ({:.0} s)", wall);
     }

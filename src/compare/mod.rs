@@ -576,7 +576,7 @@ fn invariant(inv: &Invariant, run: &RunData) -> Verdict {
         } else {
             0.0
         };
-        v.gap = Some(gap);
+        v.gap = x.is_finite().then_some(gap);
         v.within = gap == 0.0 && x.is_finite();
         if !v.within {
             v.excess = Some(if x.is_finite() { gap.abs() } else { f64::INFINITY });

@@ -202,7 +202,7 @@ pub fn ejected_mass(dir: &Path, inp: &ReportInput) -> Result<Figure, String> {
             .label_style(font(14))
             .axis_desc_style(font(15))
             .draw()?;
-        let width = 0.7 / ns as f64;
+        let width = (0.7 / ns as f64).min(0.3);
         // Ranges first (behind the bars).
         let mut range_legend = false;
         for (gi, r, exact) in &marks {
@@ -228,7 +228,7 @@ pub fn ejected_mass(dir: &Path, inp: &ReportInput) -> Result<Figure, String> {
                 .filter(|r| &bed_label(r) == bed && &material_label(r) == mat && &r.engine == engine)
                 .filter_map(|r| {
                     let gi = groups.iter().position(|g| *g == r.case.projectile.name)?;
-                    let x0 = gi as f64 - 0.35 + si as f64 * width;
+                    let x0 = gi as f64 - 0.5 * width * ns as f64 - 0.1 + si as f64 * width;
                     Some(Rectangle::new([(x0, 0.0), (x0 + width * 0.92, r.result.ejected_mass_g)], c.filled()))
                 })
                 .collect();
@@ -238,9 +238,10 @@ pub fn ejected_mass(dir: &Path, inp: &ReportInput) -> Result<Figure, String> {
                 .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 18, y + 5)], c.filled()));
         }
         let mut legend_done = (false, false);
-        for (gi, r, exact) in &marks {
+        for (k, (gi, r, exact)) in marks.iter().enumerate() {
             let (Some(v), None) = (r.value, r.range) else { continue };
-            let x = *gi as f64 + 0.42;
+            let slot = marks[..k].iter().filter(|m| m.0 == *gi && m.1.range.is_none()).count();
+            let x = *gi as f64 + 0.5 * width * ns as f64 - 0.02 + 0.06 * slot as f64;
             let sigma = r.uncertainty.as_ref().map_or(0.0, |u| u.sigma);
             let style = if *exact { PAPER.stroke_width(2) } else { GREY.stroke_width(2) };
             chart.draw_series(std::iter::once(ErrorBar::new_vertical(x, v - sigma, v, v + sigma, style, 10)))?;
@@ -759,7 +760,13 @@ pub fn bed_section(dir: &Path, run: &RunData, stem: &str) -> Result<Figure, Stri
                 (b.0 - a.0) as f64 / 10.0
             };
             let d_now = if *colour_by_final { final_disp.clone() } else { disp(p) };
-            let mut cut = section(p, y0);
+            let mut cut: Vec<(u32, f64, f64, f64)> = section(p, y0)
+                .into_iter()
+                .filter(|&(_, x, z, r)| {
+                    let (x, z, r) = (x * 1e3, z * 1e3, r * 1e3);
+                    x - r >= x_lo && x + r <= x_hi && z - r >= z_lo && z + r <= z_hi
+                })
+                .collect();
             // Draw slow grains first so that moving ones stay visible on top.
             cut.sort_by(|a, b| d_now.get(&a.0).unwrap_or(&0.0).total_cmp(d_now.get(&b.0).unwrap_or(&0.0)));
             chart.draw_series(cut.iter().map(|&(id, x, z, r)| {
@@ -836,6 +843,7 @@ pub fn restitution(dir: &Path, inp: &ReportInput) -> Result<Figure, String> {
             .configure_mesh()
             .x_desc("nominal ε_n")
             .y_desc("realised / nominal − 1 (%)")
+            .y_label_formatter(&|v: &f64| format!("{:.2}", if v.abs() < 1e-9 { 0.0 } else { *v }))
             .label_style(font(13))
             .axis_desc_style(font(14))
             .draw()?;
