@@ -10,6 +10,7 @@ use ejecta::case::suite::Suite;
 use ejecta::compare::reference::ReferenceSet;
 use ejecta::compare::tolerance::read_tolerances;
 use ejecta::compare::{self, Outcome as VOutcome, RunData};
+use ejecta::external::{self, Engine, calibration};
 use ejecta::progress::Progress;
 use ejecta::report::{self, ReportInput, RestitutionRow};
 use ejecta::runner::{self, native};
@@ -18,9 +19,8 @@ use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
-/// Engines ejecta knows; only those in [`BUILT_IN`] can run in this build.
+/// Engines ejecta drives (LIGGGHTS and YADE when their binaries are installed).
 const KNOWN_ENGINES: [&str; 3] = ["native", "liggghts", "yade"];
-const BUILT_IN: [&str; 1] = ["native"];
 
 /// Arguments.
 #[derive(clap::Args)]
@@ -233,13 +233,12 @@ impl Progress for SuiteBar {
     fn finish(&mut self, _stage: &str, _summary: &str) {}
 }
 
-/// A reusable run: result.json with the same case hash, bed content hash and ejecta revision.
-/// Runs of engines this build cannot drive come from another build: for them the revision is not
-/// required to match.
+/// A reusable run: result.json with the same case hash, bed content hash and ejecta revision
+/// (so the same engine code, deck generator and metrics produced it).
 fn reusable(dir: &Path, case: &Case, bed_hash: &str) -> Option<RunData> {
     let result = runner::read_result(dir).ok()?;
     let p = &result.provenance;
-    let same_code = p.git_rev == ejecta::provenance::GIT_REV || !BUILT_IN.contains(&p.engine.as_str());
+    let same_code = p.git_rev == ejecta::provenance::GIT_REV;
     if p.case_hash != case.hash() || p.bed_content_hash != bed_hash || !same_code {
         return None;
     }
@@ -270,35 +269,50 @@ fn run_all(
             if let Some(r) = reused {
                 bar.end_case(k, &format!("reused {} (case, bed and code unchanged)", dir.display()));
                 runs.push(r);
-            } else if BUILT_IN.contains(&engine.as_str()) {
-                let opts = native::Options {
-                    threads: a.threads,
-                    checkpoint_every: None,
-                    command: std::env::args().collect::<Vec<_>>().join(" "),
-                    wall_limit: None,
-                };
-                let result = native::run(case, &bed, &dir, &opts, &mut bar)?;
-                let series = runner::read_series(&dir.join("series.csv"))?;
-                bar.end_case(
-                    k,
-                    &format!(
-                        "{:?}, {}: ejected {:.3} g, final depth {:.2} mm, {:.0} s",
-                        result.status,
-                        result.stop_reason,
-                        result.ejected_mass_g,
-                        result.penetration_depth_mm_final,
-                        result.wall_time_s
-                    ),
-                );
-                runs.push(RunData { case: case.clone(), engine: engine.clone(), result, series, dir, reused: false });
             } else {
-                let msg = format!(
-                    "engine {engine} is not available in this build (the LIGGGHTS/YADE drivers are issue #4) and {} holds no run of this case, bed and code: {} not compared with {engine}",
-                    dir.display(),
-                    case.name
-                );
-                bar.end_case(k, "skipped: engine not available in this build");
-                notes.push(msg);
+                let command = std::env::args().collect::<Vec<_>>().join(" ");
+                let result = if engine == "native" {
+                    let opts =
+                        native::Options { threads: a.threads, checkpoint_every: None, command, wall_limit: None };
+                    Ok(native::run(case, &bed, &dir, &opts, &mut bar)?)
+                } else {
+                    let e = Engine::from_name(engine).expect("validated engine name");
+                    let ropts = external::RunOptions {
+                        deck: external::DeckOptions { threads: a.threads.max(1), ..Default::default() },
+                        wall_limit: external::RunOptions::default().wall_limit,
+                        command,
+                    };
+                    external::run(e, case, &bed, &dir, &ropts)
+                };
+                match result {
+                    Ok(result) => {
+                        let series = runner::read_series(&dir.join("series.csv")).unwrap_or_default();
+                        bar.end_case(
+                            k,
+                            &format!(
+                                "{:?}, {}: ejected {:.3} g, final depth {:.2} mm, {:.0} s",
+                                result.status,
+                                result.stop_reason,
+                                result.ejected_mass_g,
+                                result.penetration_depth_mm_final,
+                                result.wall_time_s
+                            ),
+                        );
+                        runs.push(RunData {
+                            case: case.clone(),
+                            engine: engine.clone(),
+                            result,
+                            series,
+                            dir,
+                            reused: false,
+                        });
+                    }
+                    Err(e) => {
+                        // A missing binary or a case the code cannot express: said, not fatal.
+                        bar.end_case(k, &format!("skipped: {e}"));
+                        notes.push(format!("{} [{engine}] not run: {e}", case.name));
+                    }
+                }
             }
             k += 1;
         }
@@ -307,18 +321,33 @@ fn run_all(
     Ok(runs)
 }
 
-/// Realised head-on restitution of the native engine (verification suite rows `restitution/pp`).
-fn native_restitution() -> Vec<RestitutionRow> {
-    ejecta::verify::run(Some("restitution/pp"))
-        .into_iter()
-        .filter(|r| r.name.ends_with("/eps_n"))
-        .map(|r| RestitutionRow {
-            engine: "native".into(),
-            nominal: r.expected,
-            realised: r.measured,
-            source: format!("ejecta verify {} (head-on pair, 5-mm grain, k_n = 1.37e7 N/m, h = τ/50)", r.name),
-        })
-        .collect()
+/// Realised head-on restitution per engine and material pair (binary-collision calibration at the
+/// impact speed) for each distinct material table of the suite.
+fn restitution(suite: &Resolved, engines: &[String], runs_dir: &Path, notes: &mut Vec<String>) -> Vec<RestitutionRow> {
+    let mut rows = Vec::new();
+    let mut seen: Vec<String> = Vec::new();
+    for case in &suite.cases {
+        let key = format!("{:?}|{}|{}", case.materials, case.kn, case.h);
+        if seen.contains(&key) {
+            continue;
+        }
+        seen.push(key);
+        for e in engines {
+            let dir = runs_dir.join("calibration").join(&case.name);
+            match calibration::calibrate(case, &[e.as_str()], &dir, Duration::from_secs(300)) {
+                Ok(cal) => rows.extend(cal.into_iter().map(|r| RestitutionRow {
+                    engine: r.engine.clone(),
+                    case: case.name.clone(),
+                    pair: r.pair.label().to_string(),
+                    nominal: r.nominal,
+                    realised: r.realised,
+                    source: format!("binary collision at {} m/s with the constants of {}", r.speed, case.name),
+                })),
+                Err(err) => notes.push(format!("realised restitution of {e} not measured: {err}")),
+            }
+        }
+    }
+    rows
 }
 
 pub fn run(a: Args) -> Result<Outcome, InputError> {
@@ -361,7 +390,7 @@ pub fn run(a: Args) -> Result<Outcome, InputError> {
 
     let runs = run_all(&a, &suite, &engines, &mut notes)?;
     let evaluation = compare::evaluate(&runs, &refs, &tolerances);
-    let restitution = if engines.iter().any(|e| e == "native") { native_restitution() } else { Vec::new() };
+    let restitution = restitution(&suite, &engines, &a.runs, &mut notes);
     let wall = t0.elapsed().as_secs_f64();
     let input = ReportInput {
         suite: suite.name.clone(),

@@ -359,9 +359,7 @@ fn ordering(ctx: &Ctx, runs: &[&RunData], ord: &Ordering, margin: f64) -> Option
     let over_key = over.key();
     match ord {
         Ordering::Maximum { expect, .. } => {
-            let Some(e) = pts.iter().find(|p| p.0.eq_ignore_ascii_case(expect)) else {
-                return None;
-            };
+            let e = pts.iter().find(|p| p.0.eq_ignore_ascii_case(expect))?;
             let best_other = pts
                 .iter()
                 .filter(|p| !p.0.eq_ignore_ascii_case(expect))

@@ -20,7 +20,8 @@ h1 { font-size: 24px; margin-bottom: 4px; } h2 { font-size: 19px; margin-top: 34
 .banner.ok { background: #e3f4e1; border: 1px solid #7cbf74; } .banner.fail { background: #fbe3e1; border: 1px solid #d9776e; }
 table { border-collapse: collapse; width: 100%; font-size: 12.5px; margin: 8px 0; }
 th, td { border: 1px solid #ddd; padding: 4px 6px; text-align: left; vertical-align: top; }
-th { background: #f3f3f3; } td.num { text-align: right; font-variant-numeric: tabular-nums; white-space: nowrap; }
+th { background: #f3f3f3; } td.num { text-align: right; font-variant-numeric: tabular-nums; }
+td.nw { white-space: nowrap; } td.d { width: 34%; } table.verdicts td { overflow-wrap: anywhere; }
 tr.pass td.o { background: #dff0d8; font-weight: bold; } tr.fail td.o { background: #f2b8b5; font-weight: bold; }
 tr.info td.o { background: #eef1f6; } tr.fail { background: #fff4f3; }
 .small { font-size: 11.5px; color: #555; }
@@ -39,14 +40,14 @@ pub fn page(inp: &ReportInput, figs: &[Figure]) -> String {
     let ev = inp.evaluation;
     let (pass, fail, info) = ev.counts();
     let mut s = String::new();
-    let _ = write!(
+    let _ = writeln!(
         s,
-        "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>ejecta validation: {}</title><style>{CSS}</style></head><body>\n",
+        "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>ejecta validation: {}</title><style>{CSS}</style></head><body>",
         esc(&inp.suite)
     );
-    let _ = write!(
+    let _ = writeln!(
         s,
-        "<h1>ejecta validation report — suite <code>{}</code></h1>\n<div class=\"meta\">{}<br>generated {} by <code>{}</code> · ejecta {} ({}) · engines: {} · validation wall time {:.0} s · tolerances: <code>{}</code></div>\n",
+        "<h1>ejecta validation report — suite <code>{}</code></h1>\n<div class=\"meta\">{}<br>generated {} by <code>{}</code> · ejecta {} ({}) · engines: {} · validation wall time {:.0} s · tolerances: <code>{}</code></div>",
         esc(&inp.suite),
         esc(&inp.description),
         esc(&inp.generated_utc),
@@ -58,9 +59,9 @@ pub fn page(inp: &ReportInput, figs: &[Figure]) -> String {
         esc(&inp.tolerances_path)
     );
     let ok = fail == 0;
-    let _ = write!(
+    let _ = writeln!(
         s,
-        "<div class=\"banner {}\"><b>{}</b> — {pass} gates passed, {fail} failed, {info} informational comparisons, {} runs.</div>\n",
+        "<div class=\"banner {}\"><b>{}</b> — {pass} gates passed, {fail} failed, {info} informational comparisons, {} runs.</div>",
         if ok { "ok" } else { "fail" },
         if ok { "ALL GATES PASS" } else { "GATES FAILED" },
         inp.runs.len()
@@ -81,8 +82,14 @@ pub fn page(inp: &ReportInput, figs: &[Figure]) -> String {
 
     // ---- summary table
     s.push_str("<h2>Verdicts</h2>\n<p class=\"small\">Gates decide the exit code. <i>info</i> rows are comparisons that do not gate: analogues (the run matches the paper's physics set-up but not its scale — the CI bed is 80 mm × 100 mm with k_n = 1e6 N/m, the paper's 200 mm × 150 mm with 1.37e7 N/m — so its numbers are not measurements of the paper's), or checks marked <code>gate = false</code> with their reason. Gap = measured − reference; <i>outside by</i> = how far beyond the tolerance.</p>\n");
-    s.push_str("<table><tr><th>outcome</th><th>kind</th><th>check / reference</th><th>case(s) [engine]</th><th>quantity</th><th>measured</th><th>reference</th><th>gap</th><th>tolerance</th><th>outside by</th><th>details and reason</th></tr>\n");
-    for v in &ev.verdicts {
+    s.push_str("<table class=\"verdicts\"><tr><th>outcome</th><th>check · kind · quantity</th><th>case(s) [engine]</th><th>measured</th><th>reference</th><th>gap</th><th>tolerance</th><th>outside by</th><th>details, source and reason</th></tr>\n");
+    let mut order: Vec<&crate::compare::Verdict> = ev.verdicts.iter().collect();
+    order.sort_by_key(|v| match v.outcome() {
+        Outcome::Fail => 0,
+        Outcome::Pass => 1,
+        Outcome::Info => 2,
+    });
+    for v in order {
         let cls = match v.outcome() {
             Outcome::Pass => "pass",
             Outcome::Fail => "fail",
@@ -97,21 +104,21 @@ pub fn page(inp: &ReportInput, figs: &[Figure]) -> String {
             (false, None) => "condition not met".into(),
             _ => String::new(),
         };
-        let _ = write!(
+        let _ = writeln!(
             s,
-            "<tr class=\"{cls}\"><td class=\"o\">{}</td><td>{}{}</td><td><code>{}</code>{}</td><td>{} [{}]</td><td>{}</td><td class=\"num\">{}</td><td>{}</td><td class=\"num\">{}</td><td>{}</td><td class=\"num\">{}</td><td class=\"small\">{}{}<br><i>{}</i></td></tr>\n",
+            "<tr class=\"{cls}\"><td class=\"o nw\">{}</td><td><code>{}</code>{}<br><span class=\"small\">{}{} · {}</span></td><td>{} [{}]</td><td class=\"num\">{}</td><td>{}</td><td class=\"num nw\">{}</td><td>{}</td><td class=\"num nw\">{}</td><td class=\"small d\">{}{}<br><i>{}</i></td></tr>",
             esc(v.outcome_label()),
-            esc(v.category.label()),
-            if v.fit == crate::compare::reference::Fit::Analogue { " (analogue)" } else { "" },
             esc(&v.check),
             if v.reference_id.is_empty() {
                 String::new()
             } else {
                 format!("<br><code class=\"small\">{}</code>", esc(&v.reference_id))
             },
+            esc(v.category.label()),
+            if v.fit == crate::compare::reference::Fit::Analogue { " (analogue)" } else { "" },
+            esc(&v.quantity),
             esc(&cases),
             esc(&v.engine),
-            esc(&v.quantity),
             esc(&v.measured_text),
             esc(&v.reference_text),
             esc(&gap),
@@ -139,9 +146,9 @@ pub fn page(inp: &ReportInput, figs: &[Figure]) -> String {
     // ---- figures
     s.push_str("<h2>Figures</h2>\n");
     for f in figs {
-        let _ = write!(
+        let _ = writeln!(
             s,
-            "<figure id=\"{stem}\"><img src=\"{stem}.png\" width=\"{w}\" alt=\"{title}\"><figcaption><b>{title}.</b> {nodata}{cap} <a href=\"{stem}.svg\">SVG</a></figcaption></figure>\n",
+            "<figure id=\"{stem}\"><img src=\"{stem}.png\" width=\"{w}\" alt=\"{title}\"><figcaption><b>{title}.</b> {nodata}{cap} <a href=\"{stem}.svg\">SVG</a></figcaption></figure>",
             stem = esc(&f.stem),
             w = f.size.0,
             title = esc(&f.title),
@@ -159,9 +166,9 @@ pub fn page(inp: &ReportInput, figs: &[Figure]) -> String {
     for r in inp.runs {
         let x = &r.result;
         let p = &x.provenance;
-        let _ = write!(
+        let _ = writeln!(
             s,
-            "<tr><td>{}</td><td>{}<br><span class=\"small\">{}</span></td><td>{:?}<br>{}</td><td class=\"num\">{}</td><td class=\"num\">{} / {}</td><td class=\"num\">{} / {}</td><td class=\"num\">{}</td><td class=\"num\">{:e}</td><td class=\"num\">{:.3e}</td><td class=\"num\">{}</td><td class=\"num\">{}</td><td class=\"num\">{:.1}{}</td><td class=\"num\">{:.3e}</td><td class=\"num\">{}</td><td class=\"num\">{:.2} %</td><td class=\"small\">rev {} · case {} · bed {} · started {}<br>{}</td></tr>\n",
+            "<tr><td>{}</td><td>{}<br><span class=\"small\">{}</span></td><td>{:?}<br>{}</td><td class=\"num\">{}</td><td class=\"num\">{} / {}</td><td class=\"num\">{} / {}</td><td class=\"num\">{}</td><td class=\"num\">{:e}</td><td class=\"num\">{:.3e}</td><td class=\"num\">{}</td><td class=\"num\">{}</td><td class=\"num\">{:.1}{}</td><td class=\"num\">{:.3e}</td><td class=\"num\">{}</td><td class=\"num\">{:.2} %</td><td class=\"small\">rev {} · case {} · bed {} · started {}<br>{}</td></tr>",
             esc(&r.case.name),
             esc(&r.engine),
             esc(&p.engine_version),
@@ -197,12 +204,14 @@ pub fn page(inp: &ReportInput, figs: &[Figure]) -> String {
     if rows.is_empty() {
         s.push_str("<p class=\"nodata\">No engine measured its realised restitution.</p>");
     } else {
-        s.push_str("<table><tr><th>engine</th><th>nominal ε_n</th><th>realised ε_n</th><th>relative error</th><th>measured by</th></tr>");
+        s.push_str("<table><tr><th>engine</th><th>pair</th><th>case constants</th><th>nominal ε_n</th><th>realised ε_n</th><th>relative error</th><th>measured by</th></tr>");
         for r in &rows {
             let _ = write!(
                 s,
-                "<tr><td>{}</td><td class=\"num\">{}</td><td class=\"num\">{:.5}</td><td class=\"num\">{:+.3} %</td><td class=\"small\">{}</td></tr>",
+                "<tr><td>{}</td><td>{}</td><td>{}</td><td class=\"num\">{}</td><td class=\"num\">{:.5}</td><td class=\"num\">{:+.3} %</td><td class=\"small\">{}</td></tr>",
                 esc(&r.engine),
+                esc(&r.pair),
+                esc(&r.case),
                 r.nominal,
                 r.realised,
                 (r.realised / r.nominal - 1.0) * 100.0,

@@ -35,11 +35,15 @@ pub enum ReportError {
     Junit(String),
 }
 
-/// Realised restitution of one engine at one nominal ε_n.
+/// Realised restitution of one engine for one material pair at one nominal ε_n.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct RestitutionRow {
     /// Engine.
     pub engine: String,
+    /// Case whose constants were used.
+    pub case: String,
+    /// Material pair (grain-grain, grain-wall, grain-projectile).
+    pub pair: String,
     /// Nominal ε_n (dimensionless).
     pub nominal: f64,
     /// Realised ε_n (dimensionless).
@@ -83,6 +87,8 @@ pub fn restitution_rows(inp: &ReportInput) -> Vec<RestitutionRow> {
         if let (Some(v), Some(Match::One(Scalar::Number(nom)))) = (r.value, &r.setup.eps_n) {
             rows.push(RestitutionRow {
                 engine: r.engine.clone().unwrap_or_else(|| r.kind.label().into()),
+                case: r.setup.case.as_ref().map(Match::display).unwrap_or_default(),
+                pair: "grain-grain".into(),
                 nominal: *nom,
                 realised: v,
                 source: r.source.clone(),

@@ -851,17 +851,41 @@ pub fn restitution(dir: &Path, inp: &ReportInput) -> Result<Figure, String> {
         let mut engines: Vec<&str> = rows.iter().map(|r| r.engine.as_str()).collect();
         engines.sort();
         engines.dedup();
+        let pairs = ["grain-grain", "grain-wall", "grain-projectile"];
         for (k, e) in engines.iter().enumerate() {
             let c = color(k);
-            chart
-                .draw_series(
-                    rows.iter()
-                        .zip(&err)
-                        .filter(|(r, _)| r.engine == *e)
-                        .map(|(r, d)| Circle::new((r.nominal, *d), 6, c.filled())),
-                )?
-                .label(e.to_string())
-                .legend(move |(x, y)| Circle::new((x + 9, y), 5, c.filled()));
+            for (pi, pair) in pairs.iter().enumerate() {
+                let pts: Vec<(f64, f64)> = rows
+                    .iter()
+                    .zip(&err)
+                    .filter(|(r, _)| r.engine == *e && r.pair == *pair)
+                    .map(|(r, d)| (r.nominal + 0.012 * (k as f64 - 0.5 * (engines.len() - 1) as f64), *d))
+                    .collect();
+                if pts.is_empty() {
+                    continue;
+                }
+                let label = format!("{e}, {pair}");
+                match pi {
+                    0 => {
+                        chart
+                            .draw_series(pts.iter().map(|&p| Circle::new(p, 6, c.filled())))?
+                            .label(label)
+                            .legend(move |(x, y)| Circle::new((x + 9, y), 5, c.filled()));
+                    }
+                    1 => {
+                        chart
+                            .draw_series(pts.iter().map(|&p| TriangleMarker::new(p, 7, c.filled())))?
+                            .label(label)
+                            .legend(move |(x, y)| TriangleMarker::new((x + 9, y), 6, c.filled()));
+                    }
+                    _ => {
+                        chart
+                            .draw_series(pts.iter().map(|&p| Cross::new(p, 6, c.stroke_width(2))))?
+                            .label(label)
+                            .legend(move |(x, y)| Cross::new((x + 9, y), 5, c.stroke_width(2)));
+                    }
+                }
+            }
         }
         chart
             .configure_series_labels()
@@ -872,6 +896,12 @@ pub fn restitution(dir: &Path, inp: &ReportInput) -> Result<Figure, String> {
             .draw()?;
         Ok(())
     })?;
-    let caption = "Relative error of the realised normal restitution of a head-on grain–grain contact against its nominal value, per engine: native from `ejecta verify restitution/pp` (5-mm grain, k_n = 1.37e7 N/m, h = τ/50); other engines from their cross-code records when present.".to_string();
+    let mut engines: Vec<&str> = rows.iter().map(|r| r.engine.as_str()).collect();
+    engines.sort();
+    engines.dedup();
+    let caption = format!(
+        "Relative error of the realised normal restitution against the nominal ε_n, per engine (colour) and material pair (marker), from a head-on binary collision at the impact speed with each case's constants (k_n, damping, time step), as `ejecta calibrate` measures it. Engines: {}.",
+        engines.join(", ")
+    );
     Ok(Figure { stem: stem.into(), title: title.into(), caption, size, has_data })
 }
