@@ -262,9 +262,18 @@ pub fn parse_tolerances(text: &str, path: &Path) -> Result<ToleranceFile, Compar
             Some(toml::Value::String(s)) => s,
             _ => return Err(invalid(format!("invariant {id}: reason (a string) is missing"))),
         };
+        let given: Vec<String> = t.keys().cloned().collect();
         let kind: InvariantKind = toml::Value::Table(t)
             .try_into()
             .map_err(|e: toml::de::Error| invalid(format!("invariant {id}: {}", e.message().trim())))?;
+        // Unit variants of an internally tagged enum ignore extra keys: check them here.
+        let known = toml::Value::try_from(&kind)
+            .ok()
+            .and_then(|v| v.as_table().map(|t| t.keys().cloned().collect::<Vec<_>>()))
+            .unwrap_or_default();
+        if let Some(k) = given.iter().find(|k| !known.contains(k)) {
+            return Err(invalid(format!("invariant {id}: unknown field `{k}`")));
+        }
         invariants.push(Invariant { id, kind, gate, reason });
     }
     let f = ToleranceFile { version: raw.version, description: raw.description, checks: raw.check, invariants };

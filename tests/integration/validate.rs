@@ -235,7 +235,11 @@ fn report_figures_load_in_headless_chromium() {
     let url = format!("file://{}", check.display());
     let out = std::process::Command::new(chromium).args(args(&["--dump-dom".into(), url.clone()])).output().unwrap();
     let dom = String::from_utf8_lossy(&out.stdout);
-    let line = dom.lines().find(|l| l.contains("IMAGES ")).unwrap_or_else(|| panic!("probe did not run: {dom}"));
+    let line = dom
+        .split("<pre id=\"probe\">")
+        .nth(1)
+        .and_then(|r| r.split("</pre>").next())
+        .unwrap_or_else(|| panic!("the probe did not run: {dom}"));
     let n_img = html.matches("<img ").count();
     assert!(n_img >= 6, "the report has its figures");
     assert!(line.contains(&format!("IMAGES {n_img} BROKEN 0")), "{line}");
@@ -257,29 +261,29 @@ fn bad_input_exits_2() {
         .code(2)
         .stderr(predicate::str::contains("does not exist"));
     ejecta()
-        .args(["validate", SUITE, "--engines", "native,frobnicator"])
+        .args(["validate", SUITE, "--runs", "/nonexistent/runs", "--engines", "native,frobnicator"])
         .assert()
         .code(2)
         .stderr(predicate::str::contains("unknown engine \"frobnicator\""));
     let tmp = tempfile::tempdir().unwrap();
     let tol = tmp.path().join("t.toml");
+    let dirs = |c: &mut assert_cmd::Command| {
+        c.arg("--runs").arg(tmp.path().join("runs")).arg("--report").arg(tmp.path().join("report"));
+    };
     std::fs::write(&tol, "version = 1\n[[invariant]]\nid = \"x\"\ntype = \"status_ok\"\ngate = true\nreason = \"\"\n")
         .unwrap();
-    ejecta()
-        .args(["validate", SUITE, "--tolerances"])
-        .arg(&tol)
-        .assert()
-        .code(2)
-        .stderr(predicate::str::contains("invariant x: reason must say why this bound"));
+    let mut c = ejecta();
+    c.args(["validate", SUITE, "--tolerances"]).arg(&tol);
+    dirs(&mut c);
+    c.assert().code(2).stderr(predicate::str::contains("invariant x: reason must say why this bound"));
     std::fs::write(
         &tol,
         "version = 1\n[[invariant]]\nid = \"x\"\ntype = \"status_ok\"\ngate = true\nreason = \"r\"\nbogus = 1\n",
     )
     .unwrap();
-    ejecta()
-        .args(["validate", SUITE, "--tolerances"])
-        .arg(&tol)
-        .assert()
-        .code(2)
-        .stderr(predicate::str::contains("unknown field `bogus`"));
+    let mut c = ejecta();
+    c.args(["validate", SUITE, "--tolerances"]).arg(&tol);
+    dirs(&mut c);
+    c.assert().code(2).stderr(predicate::str::contains("unknown field `bogus`"));
+    assert!(!tmp.path().join("runs").exists(), "bad input runs nothing");
 }
