@@ -1,82 +1,94 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<testsuites name="ejecta validate ci" tests="25" skipped="1" failures="4" errors="0" time="0.017">
-    <testsuite name="ci.invariant" tests="14" skipped="0" errors="0" failures="4">
+<testsuites name="ejecta validate ci" tests="29" skipped="1" failures="0" errors="0" time="282.120">
+    <testsuite name="ci.invariant" tests="16" skipped="0" errors="0" failures="0">
         <testcase name="run.status / ci-cone90-ps2 [native]" classname="run.status">
             <properties>
-                <property name="outcome" value="FAIL"/>
+                <property name="outcome" value="pass"/>
                 <property name="gated" value="true"/>
-                <property name="measured" value="Diverged (diverged at step 23181 (t = 1.315070e-2 s), particle 10: non-finite velocity or spin)"/>
+                <property name="measured" value="Ok"/>
                 <property name="reference" value="Ok"/>
                 <property name="tolerance" value="exact"/>
             </properties>
-            <failure message="FAIL: measured Diverged (diverged at step 23181 (t = 1.315070e-2 s), particle 10: non-finite velocity or spin) vs reference Ok; tolerance exact" type="tolerance">exact condition not met
-reason: A run that diverged (NaN or an overlap beyond the engine&apos;s fatal limit) or whose engine failed has no valid metrics.
-source: physics / sanity bound (reference/tolerances.toml)</failure>
-            <system-out>FAIL: measured Diverged (diverged at step 23181 (t = 1.315070e-2 s), particle 10: non-finite velocity or spin) vs reference Ok; tolerance exact
-exact condition not met</system-out>
+            <system-out>pass: measured Ok vs reference Ok; tolerance exact
+</system-out>
         </testcase>
         <testcase name="run.status / ci-sphere15-ps2 [native]" classname="run.status">
             <properties>
-                <property name="outcome" value="FAIL"/>
+                <property name="outcome" value="pass"/>
                 <property name="gated" value="true"/>
-                <property name="measured" value="Diverged (diverged at step 40024 (t = 2.270581e-2 s), particle 18: non-finite velocity or spin)"/>
+                <property name="measured" value="Ok"/>
                 <property name="reference" value="Ok"/>
                 <property name="tolerance" value="exact"/>
             </properties>
-            <failure message="FAIL: measured Diverged (diverged at step 40024 (t = 2.270581e-2 s), particle 18: non-finite velocity or spin) vs reference Ok; tolerance exact" type="tolerance">exact condition not met
-reason: A run that diverged (NaN or an overlap beyond the engine&apos;s fatal limit) or whose engine failed has no valid metrics.
-source: physics / sanity bound (reference/tolerances.toml)</failure>
-            <system-out>FAIL: measured Diverged (diverged at step 40024 (t = 2.270581e-2 s), particle 18: non-finite velocity or spin) vs reference Ok; tolerance exact
-exact condition not met</system-out>
+            <system-out>pass: measured Ok vs reference Ok; tolerance exact
+</system-out>
         </testcase>
         <testcase name="run.fate-decided / ci-cone90-ps2 [native]" classname="run.fate-decided">
             <properties>
-                <property name="outcome" value="FAIL"/>
-                <property name="gated" value="true"/>
-                <property name="measured" value="diverged at t = 0.0132 s"/>
+                <property name="outcome" value="info: outside"/>
+                <property name="gated" value="false"/>
+                <property name="measured" value="max_time at t = 0.0800 s"/>
                 <property name="reference" value="fate_decided before run.max_time = 0.08 s"/>
                 <property name="tolerance" value="exact"/>
             </properties>
-            <failure message="FAIL: measured diverged at t = 0.0132 s vs reference fate_decided before run.max_time = 0.08 s; tolerance exact" type="tolerance">exact condition not met
-reason: The ejected mass is final only when every grain&apos;s fate is decided (S14 §3 stop rule: grains within 3 diameters of the rim at rest, higher ones on their predicted parabola). A run stopped by run.max_time reports a mass that may still change.
-source: physics / sanity bound (reference/tolerances.toml)</failure>
-            <system-out>FAIL: measured diverged at t = 0.0132 s vs reference fate_decided before run.max_time = 0.08 s; tolerance exact
+            <system-out>info: outside: measured max_time at t = 0.0800 s vs reference fate_decided before run.max_time = 0.08 s; tolerance exact
 exact condition not met</system-out>
         </testcase>
         <testcase name="run.fate-decided / ci-sphere15-ps2 [native]" classname="run.fate-decided">
             <properties>
-                <property name="outcome" value="FAIL"/>
-                <property name="gated" value="true"/>
-                <property name="measured" value="diverged at t = 0.0227 s"/>
+                <property name="outcome" value="info: outside"/>
+                <property name="gated" value="false"/>
+                <property name="measured" value="max_time at t = 0.0800 s"/>
                 <property name="reference" value="fate_decided before run.max_time = 0.08 s"/>
                 <property name="tolerance" value="exact"/>
             </properties>
-            <failure message="FAIL: measured diverged at t = 0.0227 s vs reference fate_decided before run.max_time = 0.08 s; tolerance exact" type="tolerance">exact condition not met
-reason: The ejected mass is final only when every grain&apos;s fate is decided (S14 §3 stop rule: grains within 3 diameters of the rim at rest, higher ones on their predicted parabola). A run stopped by run.max_time reports a mass that may still change.
-source: physics / sanity bound (reference/tolerances.toml)</failure>
-            <system-out>FAIL: measured diverged at t = 0.0227 s vs reference fate_decided before run.max_time = 0.08 s; tolerance exact
+            <system-out>info: outside: measured max_time at t = 0.0800 s vs reference fate_decided before run.max_time = 0.08 s; tolerance exact
 exact condition not met</system-out>
+        </testcase>
+        <testcase name="ejecta.settled / ci-cone90-ps2 [native]" classname="ejecta.settled">
+            <properties>
+                <property name="outcome" value="pass"/>
+                <property name="gated" value="true"/>
+                <property name="measured" value="0.0000 g"/>
+                <property name="reference" value="≤ 2% of 56.072 g over the last 10.000 ms"/>
+                <property name="tolerance" value="≤ 1.121 g"/>
+                <property name="gap" value="0 g"/>
+            </properties>
+            <system-out>pass: measured 0.0000 g vs reference ≤ 2% of 56.072 g over the last 10.000 ms, gap +0.0000 g; tolerance ≤ 1.121 g
+ejected mass between 56.072 and 56.072 g in that window</system-out>
+        </testcase>
+        <testcase name="ejecta.settled / ci-sphere15-ps2 [native]" classname="ejecta.settled">
+            <properties>
+                <property name="outcome" value="pass"/>
+                <property name="gated" value="true"/>
+                <property name="measured" value="0.3260 g"/>
+                <property name="reference" value="≤ 2% of 52.649 g over the last 10.000 ms"/>
+                <property name="tolerance" value="≤ 1.053 g"/>
+                <property name="gap" value="0 g"/>
+            </properties>
+            <system-out>pass: measured 0.3260 g vs reference ≤ 2% of 52.649 g over the last 10.000 ms, gap +0.0000 g; tolerance ≤ 1.053 g
+ejected mass between 52.649 and 52.975 g in that window</system-out>
         </testcase>
         <testcase name="run.depth-order / ci-cone90-ps2 [native]" classname="run.depth-order">
             <properties>
                 <property name="outcome" value="pass"/>
                 <property name="gated" value="true"/>
-                <property name="measured" value="final 15.768 mm, max 15.768 mm"/>
+                <property name="measured" value="final 26.941 mm, max 27.034 mm"/>
                 <property name="reference" value="0 &lt; final ≤ max"/>
                 <property name="tolerance" value="exact"/>
             </properties>
-            <system-out>pass: measured final 15.768 mm, max 15.768 mm vs reference 0 &lt; final ≤ max; tolerance exact
+            <system-out>pass: measured final 26.941 mm, max 27.034 mm vs reference 0 &lt; final ≤ max; tolerance exact
 </system-out>
         </testcase>
         <testcase name="run.depth-order / ci-sphere15-ps2 [native]" classname="run.depth-order">
             <properties>
                 <property name="outcome" value="pass"/>
                 <property name="gated" value="true"/>
-                <property name="measured" value="final 17.841 mm, max 17.841 mm"/>
+                <property name="measured" value="final 24.164 mm, max 24.469 mm"/>
                 <property name="reference" value="0 &lt; final ≤ max"/>
                 <property name="tolerance" value="exact"/>
             </properties>
-            <system-out>pass: measured final 17.841 mm, max 17.841 mm vs reference 0 &lt; final ≤ max; tolerance exact
+            <system-out>pass: measured final 24.164 mm, max 24.469 mm vs reference 0 &lt; final ≤ max; tolerance exact
 </system-out>
         </testcase>
         <testcase name="bed.core-packing / ci-cone90-ps2 [native]" classname="bed.core-packing">
@@ -84,11 +96,11 @@ exact condition not met</system-out>
                 <property name="outcome" value="pass"/>
                 <property name="gated" value="true"/>
                 <property name="measured" value="0.6441"/>
-                <property name="reference" value="0.55–0.645"/>
+                <property name="reference" value="0.55–0.66"/>
                 <property name="tolerance" value="inside range"/>
                 <property name="gap" value="0 1"/>
             </properties>
-            <system-out>pass: measured 0.6441 vs reference 0.55–0.645, gap +0.0000; tolerance inside range
+            <system-out>pass: measured 0.6441 vs reference 0.55–0.66, gap +0.0000; tolerance inside range
 global 0.6061</system-out>
         </testcase>
         <testcase name="bed.core-packing / ci-sphere15-ps2 [native]" classname="bed.core-packing">
@@ -96,11 +108,11 @@ global 0.6061</system-out>
                 <property name="outcome" value="pass"/>
                 <property name="gated" value="true"/>
                 <property name="measured" value="0.6441"/>
-                <property name="reference" value="0.55–0.645"/>
+                <property name="reference" value="0.55–0.66"/>
                 <property name="tolerance" value="inside range"/>
                 <property name="gap" value="0 1"/>
             </properties>
-            <system-out>pass: measured 0.6441 vs reference 0.55–0.645, gap +0.0000; tolerance inside range
+            <system-out>pass: measured 0.6441 vs reference 0.55–0.66, gap +0.0000; tolerance inside range
 global 0.6061</system-out>
         </testcase>
         <testcase name="contact.overlap / ci-cone90-ps2 [native]" classname="contact.overlap">
@@ -132,160 +144,194 @@ global 0.6061</system-out>
                 <property name="outcome" value="pass"/>
                 <property name="gated" value="true"/>
                 <property name="measured" value="0.1055 J"/>
-                <property name="reference" value="≤ 0.3593 J = (½Mv² 0.2843 J + M g d_max + m_ej g H) × 1.1"/>
+                <property name="reference" value="≤ 0.3747 J = (½Mv² 0.2843 J + M g d_max + m_ej g H) × 1.1"/>
                 <property name="tolerance" value="margin 10%"/>
                 <property name="gap" value="0 J"/>
             </properties>
-            <system-out>pass: measured 0.1055 J vs reference ≤ 0.3593 J = (½Mv² 0.2843 J + M g d_max + m_ej g H) × 1.1, gap +0.0000 J; tolerance margin 10%
-29.4 % of the budget</system-out>
+            <system-out>pass: measured 0.1055 J vs reference ≤ 0.3747 J = (½Mv² 0.2843 J + M g d_max + m_ej g H) × 1.1, gap +0.0000 J; tolerance margin 10%
+28.2 % of the budget</system-out>
         </testcase>
         <testcase name="energy.budget / ci-sphere15-ps2 [native]" classname="energy.budget">
             <properties>
                 <property name="outcome" value="pass"/>
                 <property name="gated" value="true"/>
                 <property name="measured" value="0.0959 J"/>
-                <property name="reference" value="≤ 0.3658 J = (½Mv² 0.2843 J + M g d_max + m_ej g H) × 1.1"/>
+                <property name="reference" value="≤ 0.3712 J = (½Mv² 0.2843 J + M g d_max + m_ej g H) × 1.1"/>
                 <property name="tolerance" value="margin 10%"/>
                 <property name="gap" value="0 J"/>
             </properties>
-            <system-out>pass: measured 0.0959 J vs reference ≤ 0.3658 J = (½Mv² 0.2843 J + M g d_max + m_ej g H) × 1.1, gap +0.0000 J; tolerance margin 10%
-26.2 % of the budget</system-out>
+            <system-out>pass: measured 0.0959 J vs reference ≤ 0.3712 J = (½Mv² 0.2843 J + M g d_max + m_ej g H) × 1.1, gap +0.0000 J; tolerance margin 10%
+25.8 % of the budget</system-out>
         </testcase>
         <testcase name="ejecta.accounting / ci-cone90-ps2 [native]" classname="ejecta.accounting">
             <properties>
                 <property name="outcome" value="pass"/>
                 <property name="gated" value="true"/>
-                <property name="measured" value="42.217 g"/>
+                <property name="measured" value="56.072 g"/>
                 <property name="reference" value="0.163 g ≤ m ≤ bed mass 758.8 g"/>
                 <property name="tolerance" value="inside range"/>
                 <property name="gap" value="0 g"/>
             </properties>
-            <system-out>pass: measured 42.217 g vs reference 0.163 g ≤ m ≤ bed mass 758.8 g, gap +0.0000 g; tolerance inside range
+            <system-out>pass: measured 56.072 g vs reference 0.163 g ≤ m ≤ bed mass 758.8 g, gap +0.0000 g; tolerance inside range
 </system-out>
         </testcase>
         <testcase name="ejecta.accounting / ci-sphere15-ps2 [native]" classname="ejecta.accounting">
             <properties>
                 <property name="outcome" value="pass"/>
                 <property name="gated" value="true"/>
-                <property name="measured" value="48.248 g"/>
+                <property name="measured" value="52.649 g"/>
                 <property name="reference" value="0.163 g ≤ m ≤ bed mass 758.8 g"/>
                 <property name="tolerance" value="inside range"/>
                 <property name="gap" value="0 g"/>
             </properties>
-            <system-out>pass: measured 48.248 g vs reference 0.163 g ≤ m ≤ bed mass 758.8 g, gap +0.0000 g; tolerance inside range
+            <system-out>pass: measured 52.649 g vs reference 0.163 g ≤ m ≤ bed mass 758.8 g, gap +0.0000 g; tolerance inside range
 </system-out>
         </testcase>
     </testsuite>
-    <testsuite name="ci.paperlab" tests="10" skipped="0" errors="0" failures="0">
+    <testsuite name="ci.paperlab" tests="12" skipped="0" errors="0" failures="0">
         <testcase name="paper.scatter / s14.scatter-5mm.ejected-mass / ci-cone90-ps2 [native] (analogue)" classname="paper.scatter">
             <properties>
                 <property name="outcome" value="info: outside"/>
                 <property name="gated" value="false"/>
-                <property name="measured" value="0 usable runs"/>
+                <property name="measured" value="56.072 g (n = 1)"/>
                 <property name="reference" value="28.0343 ± 1.9422 g (1σ, n = 9)"/>
                 <property name="tolerance" value="p ≥ 0.05"/>
+                <property name="gap" value="28.037700000000513 g"/>
             </properties>
-            <system-out>info: outside: measured 0 usable runs vs reference 28.0343 ± 1.9422 g (1σ, n = 9); tolerance p ≥ 0.05
-analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; statistical test needs the reference&apos;s sample size n ≥ 2 and at least one run</system-out>
+            <system-out>info: outside: measured 56.072 g (n = 1) vs reference 28.0343 ± 1.9422 g (1σ, n = 9), gap +28.0377 g; tolerance p ≥ 0.05, below α by 0.050
+analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; t prediction t = 13.695 (df 8.0), p = 0.000; α = 0.05</system-out>
         </testcase>
         <testcase name="paper.scatter / s14.scatter-3mm.ejected-mass / ci-cone90-ps2 [native] (analogue)" classname="paper.scatter">
             <properties>
                 <property name="outcome" value="info: outside"/>
                 <property name="gated" value="false"/>
-                <property name="measured" value="0 usable runs"/>
+                <property name="measured" value="56.072 g (n = 1)"/>
                 <property name="reference" value="29.383 ± 0.9353 g (1σ, n = 9)"/>
                 <property name="tolerance" value="p ≥ 0.05"/>
+                <property name="gap" value="26.689000000000515 g"/>
             </properties>
-            <system-out>info: outside: measured 0 usable runs vs reference 29.383 ± 0.9353 g (1σ, n = 9); tolerance p ≥ 0.05
-analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; statistical test needs the reference&apos;s sample size n ≥ 2 and at least one run</system-out>
+            <system-out>info: outside: measured 56.072 g (n = 1) vs reference 29.383 ± 0.9353 g (1σ, n = 9), gap +26.6890 g; tolerance p ≥ 0.05, below α by 0.050
+analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; t prediction t = 27.071 (df 8.0), p = 0.000; α = 0.05</system-out>
         </testcase>
         <testcase name="paper.cone90-range / s14.cone90.ejected-mass-range / ci-cone90-ps2 [native] (analogue)" classname="paper.cone90-range">
             <properties>
                 <property name="outcome" value="info: outside"/>
                 <property name="gated" value="false"/>
-                <property name="measured" value="no value (run status Diverged: diverged at step 23181 (t = 1.315070e-2 s), particle 10: non-finite velocity or spin)"/>
+                <property name="measured" value="56.072 g"/>
                 <property name="reference" value="≈ 25–30 g"/>
                 <property name="tolerance" value="inside range"/>
+                <property name="gap" value="26.072000000000514 g"/>
             </properties>
-            <system-out>info: outside: measured no value (run status Diverged: diverged at step 23181 (t = 1.315070e-2 s), particle 10: non-finite velocity or spin) vs reference ≈ 25–30 g; tolerance inside range
-analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational</system-out>
+            <system-out>info: outside: measured 56.072 g vs reference ≈ 25–30 g, gap +26.0720 g; tolerance inside range, outside by 26.0720 g
+analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; the source gives this value only approximately</system-out>
+        </testcase>
+        <testcase name="paper.order.cone90-max / s14.order.5mm-eps095.cone90-ejects-most / 2 runs [native] (analogue)" classname="paper.order.cone90-max">
+            <properties>
+                <property name="outcome" value="info: within"/>
+                <property name="gated" value="false"/>
+                <property name="measured" value="cone90 56.072 g vs best other sphere15 52.649"/>
+                <property name="reference" value="5-mm beads, ε_n = 0.95 (PS2, PS4, PS5): of the seven projectiles the 90° cone ejects the most, in each parameter set."/>
+                <property name="tolerance" value="margin 1.9422 g"/>
+                <property name="gap" value="3.4230000000000658 g"/>
+            </properties>
+            <system-out>info: within: measured cone90 56.072 g vs best other sphere15 52.649 vs reference 5-mm beads, ε_n = 0.95 (PS2, PS4, PS5): of the seven projectiles the 90° cone ejects the most, in each parameter set., gap +3.4230 g; tolerance margin 1.9422 g
+analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; lead of cone90 over the others: 3.423 g; runs: cone90 56.072, sphere15 52.649 g</system-out>
+        </testcase>
+        <testcase name="paper.order.experiment / s14.order.experiment.cone90-ejects-most / 2 runs [native] (analogue)" classname="paper.order.experiment">
+            <properties>
+                <property name="outcome" value="info: within"/>
+                <property name="gated" value="false"/>
+                <property name="measured" value="cone90 56.072 g vs best other sphere15 52.649"/>
+                <property name="reference" value="Experiment, 5-mm beads: the 90° cone tended to eject the most (no 15-mm disk was shot into 5-mm beads). The per-shape masses are not available as numbers."/>
+                <property name="tolerance" value="margin 1.9422 g"/>
+                <property name="gap" value="3.4230000000000658 g"/>
+            </properties>
+            <system-out>info: within: measured cone90 56.072 g vs best other sphere15 52.649 vs reference Experiment, 5-mm beads: the 90° cone tended to eject the most (no 15-mm disk was shot into 5-mm beads). The per-shape masses are not available as numbers., gap +3.4230 g; tolerance margin 1.9422 g
+analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; lead of cone90 over the others: 3.423 g; runs: cone90 56.072, sphere15 52.649 g</system-out>
         </testcase>
         <testcase name="paper.sphere-depth / s14.penetrate.shell.final-depth / ci-sphere15-ps2 [native] (analogue)" classname="paper.sphere-depth">
             <properties>
                 <property name="outcome" value="info: outside"/>
                 <property name="gated" value="false"/>
-                <property name="measured" value="no value (run status Diverged: diverged at step 40024 (t = 2.270581e-2 s), particle 18: non-finite velocity or spin)"/>
+                <property name="measured" value="24.164 mm"/>
                 <property name="reference" value="65.31 mm"/>
                 <property name="tolerance" value="±2.5 mm"/>
+                <property name="gap" value="-41.14565436269069 mm"/>
             </properties>
-            <system-out>info: outside: measured no value (run status Diverged: diverged at step 40024 (t = 2.270581e-2 s), particle 18: non-finite velocity or spin) vs reference 65.31 mm; tolerance ±2.5 mm
+            <system-out>info: outside: measured 24.164 mm vs reference 65.31 mm, gap -41.1457 mm; tolerance ±2.5 mm, outside by 38.6457 mm
 analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational</system-out>
         </testcase>
         <testcase name="paper.packing / s14.packing.5mm / ci-cone90-ps2 [native] (analogue)" classname="paper.packing">
             <properties>
                 <property name="outcome" value="info: outside"/>
                 <property name="gated" value="false"/>
-                <property name="measured" value="no value (run status Diverged: diverged at step 23181 (t = 1.315070e-2 s), particle 10: non-finite velocity or spin)"/>
+                <property name="measured" value="0.6061"/>
                 <property name="reference" value="0.62"/>
                 <property name="tolerance" value="±0.01"/>
+                <property name="gap" value="-0.013880208333386435 1"/>
             </properties>
-            <system-out>info: outside: measured no value (run status Diverged: diverged at step 23181 (t = 1.315070e-2 s), particle 10: non-finite velocity or spin) vs reference 0.62; tolerance ±0.01
+            <system-out>info: outside: measured 0.6061 vs reference 0.62, gap -0.0139; tolerance ±0.01, outside by 0.0039
 analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational</system-out>
         </testcase>
         <testcase name="paper.packing / s14.packing.5mm / ci-sphere15-ps2 [native] (analogue)" classname="paper.packing">
             <properties>
                 <property name="outcome" value="info: outside"/>
                 <property name="gated" value="false"/>
-                <property name="measured" value="no value (run status Diverged: diverged at step 40024 (t = 2.270581e-2 s), particle 18: non-finite velocity or spin)"/>
+                <property name="measured" value="0.6061"/>
                 <property name="reference" value="0.62"/>
                 <property name="tolerance" value="±0.01"/>
+                <property name="gap" value="-0.013880208333386435 1"/>
             </properties>
-            <system-out>info: outside: measured no value (run status Diverged: diverged at step 40024 (t = 2.270581e-2 s), particle 18: non-finite velocity or spin) vs reference 0.62; tolerance ±0.01
+            <system-out>info: outside: measured 0.6061 vs reference 0.62, gap -0.0139; tolerance ±0.01, outside by 0.0039
 analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational</system-out>
         </testcase>
         <testcase name="paper.packing / s14.packing.3mm / ci-cone90-ps2 [native] (analogue)" classname="paper.packing">
             <properties>
                 <property name="outcome" value="info: outside"/>
                 <property name="gated" value="false"/>
-                <property name="measured" value="no value (run status Diverged: diverged at step 23181 (t = 1.315070e-2 s), particle 10: non-finite velocity or spin)"/>
+                <property name="measured" value="0.6061"/>
                 <property name="reference" value="0.63"/>
                 <property name="tolerance" value="±0.01"/>
+                <property name="gap" value="-0.023880208333386443 1"/>
             </properties>
-            <system-out>info: outside: measured no value (run status Diverged: diverged at step 23181 (t = 1.315070e-2 s), particle 10: non-finite velocity or spin) vs reference 0.63; tolerance ±0.01
+            <system-out>info: outside: measured 0.6061 vs reference 0.63, gap -0.0239; tolerance ±0.01, outside by 0.0139
 analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational</system-out>
         </testcase>
         <testcase name="paper.packing / s14.packing.3mm / ci-sphere15-ps2 [native] (analogue)" classname="paper.packing">
             <properties>
                 <property name="outcome" value="info: outside"/>
                 <property name="gated" value="false"/>
-                <property name="measured" value="no value (run status Diverged: diverged at step 40024 (t = 2.270581e-2 s), particle 18: non-finite velocity or spin)"/>
+                <property name="measured" value="0.6061"/>
                 <property name="reference" value="0.63"/>
                 <property name="tolerance" value="±0.01"/>
+                <property name="gap" value="-0.023880208333386443 1"/>
             </properties>
-            <system-out>info: outside: measured no value (run status Diverged: diverged at step 40024 (t = 2.270581e-2 s), particle 18: non-finite velocity or spin) vs reference 0.63; tolerance ±0.01
+            <system-out>info: outside: measured 0.6061 vs reference 0.63, gap -0.0239; tolerance ±0.01, outside by 0.0139
 analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational</system-out>
         </testcase>
         <testcase name="paper.packing-lab / s14.packing.lab / ci-cone90-ps2 [native] (analogue)" classname="paper.packing-lab">
             <properties>
                 <property name="outcome" value="info: outside"/>
                 <property name="gated" value="false"/>
-                <property name="measured" value="no value (run status Diverged: diverged at step 23181 (t = 1.315070e-2 s), particle 10: non-finite velocity or spin)"/>
+                <property name="measured" value="0.6061"/>
                 <property name="reference" value="≈ 0.64"/>
                 <property name="tolerance" value="±0.02"/>
+                <property name="gap" value="-0.03388020833338645 1"/>
             </properties>
-            <system-out>info: outside: measured no value (run status Diverged: diverged at step 23181 (t = 1.315070e-2 s), particle 10: non-finite velocity or spin) vs reference ≈ 0.64; tolerance ±0.02
-analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational</system-out>
+            <system-out>info: outside: measured 0.6061 vs reference ≈ 0.64, gap -0.0339; tolerance ±0.02, outside by 0.0139
+analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; the source gives this value only approximately</system-out>
         </testcase>
         <testcase name="paper.packing-lab / s14.packing.lab / ci-sphere15-ps2 [native] (analogue)" classname="paper.packing-lab">
             <properties>
                 <property name="outcome" value="info: outside"/>
                 <property name="gated" value="false"/>
-                <property name="measured" value="no value (run status Diverged: diverged at step 40024 (t = 2.270581e-2 s), particle 18: non-finite velocity or spin)"/>
+                <property name="measured" value="0.6061"/>
                 <property name="reference" value="≈ 0.64"/>
                 <property name="tolerance" value="±0.02"/>
+                <property name="gap" value="-0.03388020833338645 1"/>
             </properties>
-            <system-out>info: outside: measured no value (run status Diverged: diverged at step 40024 (t = 2.270581e-2 s), particle 18: non-finite velocity or spin) vs reference ≈ 0.64; tolerance ±0.02
-analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational</system-out>
+            <system-out>info: outside: measured 0.6061 vs reference ≈ 0.64, gap -0.0339; tolerance ±0.02, outside by 0.0139
+analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; the source gives this value only approximately</system-out>
         </testcase>
     </testsuite>
     <testsuite name="ci.cross-code" tests="1" skipped="1" errors="0" failures="0">

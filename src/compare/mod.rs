@@ -596,6 +596,25 @@ fn invariant(inv: &Invariant, run: &RunData) -> Verdict {
             v.tolerance = "exact".into();
             v.within = r.stop_reason == "fate_decided";
         }
+        InvariantKind::EjectedSettled { window, max_change } => {
+            let t_end = run.series.last().map_or(0.0, |s| s.t_s);
+            let t0 = t_end * (1.0 - window);
+            let tail: Vec<f64> = run.series.iter().filter(|s| s.t_s >= t0).map(|s| s.ejected_g).collect();
+            let lo = tail.iter().cloned().fold(f64::INFINITY, f64::min);
+            let hi = tail.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+            let change = if tail.is_empty() { f64::NAN } else { hi - lo };
+            let allowed = max_change * r.ejected_mass_g.abs();
+            v.quantity = "drift of the ejected mass at the end".into();
+            v.reference_text = format!(
+                "≤ {}% of {} g over the last {} ms",
+                max_change * 100.0,
+                fmt_num(r.ejected_mass_g),
+                fmt_num((t_end - t0) * 1e3)
+            );
+            v.tolerance = format!("≤ {} g", fmt_num(allowed));
+            bound(&mut v, change, f64::NEG_INFINITY, allowed, "g");
+            add_detail(&mut v, &format!("ejected mass between {} and {} g in that window", fmt_num(lo), fmt_num(hi)));
+        }
         InvariantKind::DepthOrder => {
             v.quantity = "final depth / maximum depth".into();
             let (f, m) = (r.penetration_depth_mm_final, r.penetration_depth_mm_max);

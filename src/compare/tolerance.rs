@@ -157,6 +157,14 @@ pub enum InvariantKind {
     StatusOk,
     /// The run ended because every grain's fate was decided, not at `run.max_time`.
     FateDecided,
+    /// The ejected mass changed by at most `max_change` × its final value over the last `window`
+    /// fraction of the simulated time (it is final, or no longer drifting, when the run ends).
+    EjectedSettled {
+        /// Trailing fraction of the simulated time examined (dimensionless, 0–1).
+        window: f64,
+        /// Largest allowed change, fraction of the final ejected mass (dimensionless).
+        max_change: f64,
+    },
     /// 0 < final depth ≤ maximum depth.
     DepthOrder,
     /// min ≤ core packing fraction ≤ max (the core region keeps 3 grain diameters from the wall,

@@ -241,11 +241,17 @@ pub fn ejected_mass(dir: &Path, inp: &ReportInput) -> Result<Figure, String> {
         for (k, (gi, r, exact)) in marks.iter().enumerate() {
             let (Some(v), None) = (r.value, r.range) else { continue };
             let slot = marks[..k].iter().filter(|m| m.0 == *gi && m.1.range.is_none()).count();
-            let x = *gi as f64 + 0.5 * width * ns as f64 - 0.02 + 0.06 * slot as f64;
+            let x = *gi as f64 + 0.5 * width * ns as f64 - 0.02 + 0.11 * slot as f64;
             let sigma = r.uncertainty.as_ref().map_or(0.0, |u| u.sigma);
             let style = if *exact { PAPER.stroke_width(2) } else { GREY.stroke_width(2) };
             chart.draw_series(std::iter::once(ErrorBar::new_vertical(x, v - sigma, v, v + sigma, style, 10)))?;
-            let s = chart.draw_series(std::iter::once(TriangleMarker::new((x, v), 6, style.filled())))?;
+            let tag = r.setup.bed.as_ref().map(|b| b.display().replace("paper-", "")).unwrap_or_default();
+            chart.draw_series(std::iter::once(Text::new(
+                format!(" {tag}"),
+                (x + 0.012, v),
+                font(12).color(if *exact { &PAPER } else { &GREY }).pos(Pos::new(HPos::Left, VPos::Center)),
+            )))?;
+            let s = chart.draw_series(std::iter::once(Circle::new((x, v), 5, style.filled())))?;
             let k = usize::from(!*exact);
             let done = if k == 0 { &mut legend_done.0 } else { &mut legend_done.1 };
             if !*done {
@@ -255,7 +261,7 @@ pub fn ejected_mass(dir: &Path, inp: &ReportInput) -> Result<Figure, String> {
                 } else {
                     "S14 value ± 1σ (paper scale, not like for like)"
                 };
-                s.label(lab).legend(move |(x, y)| TriangleMarker::new((x + 9, y), 6, style.filled()));
+                s.label(lab).legend(move |(x, y)| Circle::new((x + 9, y), 5, style.filled()));
             }
         }
         chart
@@ -798,7 +804,7 @@ pub fn bed_section(dir: &Path, run: &RunData, stem: &str) -> Result<Figure, Stri
             .disable_mesh()
             .disable_x_axis()
             .label_style(font(12))
-            .y_label_formatter(&|v: &f64| fmt_num(*v))
+            .y_label_formatter(&|v: &f64| format!("{}", (v * 1e4).round() / 1e4))
             .draw()?;
         let n = 120;
         cb.draw_series((0..n).map(|k| {
