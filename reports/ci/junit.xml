@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<testsuites name="ejecta validate ci" tests="29" skipped="1" failures="0" errors="0" time="282.120">
+<testsuites name="ejecta validate ci" tests="29" skipped="1" failures="0" errors="0" time="326.083">
     <testsuite name="ci.invariant" tests="16" skipped="0" errors="0" failures="0">
         <testcase name="run.status / ci-cone90-ps2 [native]" classname="run.status">
             <properties>
@@ -256,7 +256,7 @@ analogue: the run matches the reference&apos;s physics set-up but not its scale 
                 <property name="measured" value="24.164 mm"/>
                 <property name="reference" value="65.31 mm"/>
                 <property name="tolerance" value="±2.5 mm"/>
-                <property name="gap" value="-41.14565436269069 mm"/>
+                <property name="gap" value="-41.145654362690706 mm"/>
             </properties>
             <system-out>info: outside: measured 24.164 mm vs reference 65.31 mm, gap -41.1457 mm; tolerance ±2.5 mm, outside by 38.6457 mm
 analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational</system-out>

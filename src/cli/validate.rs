@@ -55,6 +55,10 @@ pub struct Args {
     /// Extra reference files (e.g. your own lab measurements); repeatable.
     #[arg(long = "reference", value_name = "FILE")]
     extra_references: Vec<PathBuf>,
+    /// Write the results of the non-native engines of this validation as a cross-code reference
+    /// file (e.g. reference/cross-code/liggghts-ci.toml) for later validations to compare with.
+    #[arg(long, value_name = "FILE")]
+    record_cross_code: Option<PathBuf>,
     /// Run every case again even if a matching run directory exists.
     #[arg(long)]
     rerun: bool,
@@ -389,6 +393,27 @@ pub fn run(a: Args) -> Result<Outcome, InputError> {
     let report_dir = a.report.clone().unwrap_or_else(|| PathBuf::from("reports").join(&suite.name));
 
     let runs = run_all(&a, &suite, &engines, &mut notes)?;
+    // Other engines run in this validation are compared with the native runs like recorded values.
+    let live = compare::records_from_runs(&runs, 400);
+    if !live.is_empty() {
+        if let Some(f) = &a.record_cross_code {
+            let engines_run: Vec<String> =
+                runs.iter().filter(|r| r.engine != "native").map(|r| r.engine.clone()).collect();
+            let text = compare::record_file(
+                &format!("cross-code-{}", suite.name),
+                &format!("Results of {} on suite {}, recorded by ejecta validate", engines_run.join(", "), suite.name),
+                live.clone(),
+            );
+            std::fs::write(f, text).with_context(|| format!("cannot write {}", f.display()))?;
+            notes.push(format!("cross-code records written to {}", f.display()));
+        }
+        refs.add_entries("this validation", "results of the other engines run by this validation", live);
+        notes.retain(|n| !n.starts_with("cross-code gates were not evaluated"));
+        notes
+            .push("other engines of this validation are compared with the native runs under the xcode.* checks".into());
+    } else if a.record_cross_code.is_some() {
+        return Err(anyhow!("--record-cross-code: no run of an engine other than native finished ok").into());
+    }
     let evaluation = compare::evaluate(&runs, &refs, &tolerances);
     let restitution = restitution(&suite, &engines, &a.runs, &mut notes);
     let wall = t0.elapsed().as_secs_f64();

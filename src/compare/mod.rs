@@ -723,3 +723,69 @@ pub fn evaluate(runs: &[RunData], refs: &ReferenceSet, tol: &ToleranceFile) -> E
     }
     ev
 }
+
+/// Cross-code reference entries from finished runs of engines other than `native`: ejected mass,
+/// final and maximum depth (the final-depth entry carries the depth series, thinned to at most
+/// `max_points`, for band checks) and packing fraction, each with the engine, its version, the
+/// case hash and the bed content hash. Written with [`record_file`] they become
+/// `reference/cross-code/*.toml`.
+pub fn records_from_runs(runs: &[RunData], max_points: usize) -> Vec<Reference> {
+    let mut out = Vec::new();
+    for run in runs.iter().filter(|r| r.engine != "native" && r.result.status == Status::Ok) {
+        let p = &run.result.provenance;
+        let base = |q: Quantity, v: f64| Reference {
+            id: format!("xcode.{}.{}.{}", run.engine, run.case.name, q.key()),
+            quantity: q,
+            unit: Some(q.unit().to_string()),
+            kind: Kind::CrossCode,
+            source: format!("ejecta validate: {} run of {} ({})", run.engine, run.case.name, p.command),
+            setup: reference::Setup {
+                case: Some(reference::Match::One(reference::Scalar::Text(run.case.name.clone()))),
+                ..Default::default()
+            },
+            value: Some(v),
+            uncertainty: None,
+            range: None,
+            approximate: false,
+            at_time_s: None,
+            ordering: None,
+            statement: None,
+            series: None,
+            engine: Some(run.engine.clone()),
+            engine_version: Some(p.engine_version.clone()),
+            case_hash: Some(p.case_hash.clone()),
+            bed_content_hash: Some(p.bed_content_hash.clone()),
+            note: format!("recorded {} by ejecta {} ({})", p.started_utc, p.ejecta_version, p.git_rev),
+            file: String::new(),
+        };
+        let r = &run.result;
+        out.push(base(Quantity::EjectedMass, r.ejected_mass_g));
+        let mut d = base(Quantity::PenetrationDepthFinal, r.penetration_depth_mm_final);
+        let stride = run.series.len().div_ceil(max_points.max(2)).max(1);
+        let rows: Vec<&SeriesRow> = run.series.iter().step_by(stride).collect();
+        if rows.len() >= 2 {
+            d.series = Some(reference::Series {
+                column: "depth_mm".into(),
+                t_s: rows.iter().map(|s| s.t_s).collect(),
+                value: rows.iter().map(|s| s.depth_mm).collect(),
+            });
+        }
+        out.push(d);
+        out.push(base(Quantity::PenetrationDepthMax, r.penetration_depth_mm_max));
+        out.push(base(Quantity::PackingFraction, r.packing_fraction_global));
+    }
+    out
+}
+
+/// A reference file holding `refs` (cross-code records), as TOML text.
+pub fn record_file(name: &str, title: &str, refs: Vec<Reference>) -> String {
+    let f = reference::ReferenceFile {
+        version: 1,
+        name: name.into(),
+        title: title.into(),
+        notes: "Written by `ejecta validate --record-cross-code`; regenerate rather than edit.".into(),
+        setup: reference::Setup::default(),
+        references: refs,
+    };
+    toml::to_string(&f).expect("reference file serialises")
+}

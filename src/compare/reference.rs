@@ -554,7 +554,7 @@ pub struct Reference {
     #[serde(default)]
     pub note: String,
     /// File the entry was read from (filled in when loading).
-    #[serde(skip_deserializing, default)]
+    #[serde(skip)]
     pub file: String,
 }
 
@@ -636,6 +636,30 @@ impl ReferenceSet {
         self.files.push(f);
         self.paths.push(path.to_path_buf());
         Ok(())
+    }
+    /// Adds entries made in memory (e.g. cross-code records of this validation's own runs) as a
+    /// file named `name`; entries whose id already exists are left out.
+    pub fn add_entries(&mut self, name: &str, title: &str, refs: Vec<Reference>) {
+        let refs: Vec<Reference> = refs
+            .into_iter()
+            .filter(|r| self.get(&r.id).is_none())
+            .map(|mut r| {
+                r.file = name.to_string();
+                r
+            })
+            .collect();
+        if refs.is_empty() {
+            return;
+        }
+        self.files.push(ReferenceFile {
+            version: 1,
+            name: name.into(),
+            title: title.into(),
+            notes: String::new(),
+            setup: Setup::default(),
+            references: refs,
+        });
+        self.paths.push(PathBuf::from(format!("({name})")));
     }
     /// Adds every `*.toml` in `dir` (sorted); a missing or empty directory adds a note, not an error.
     pub fn add_dir(&mut self, dir: &Path, what: &str) -> Result<usize, CompareError> {

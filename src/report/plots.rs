@@ -302,7 +302,7 @@ pub fn depth(dir: &Path, inp: &ReportInput) -> Result<Figure, String> {
     let xseries: Vec<&Reference> = inp
         .references
         .entries()
-        .filter(|r| r.series.as_ref().is_some_and(|s| s.column == "depth_mm"))
+        .filter(|r| r.series.as_ref().is_some_and(|s| s.column == "depth_mm") && r.file != "this validation")
         .filter(|r| inp.runs.iter().any(|x| r.setup.fit(&x.case) != Fit::None))
         .collect();
     let finals: Vec<(&Reference, bool)> = inp
@@ -549,7 +549,8 @@ pub fn parity(dir: &Path, inp: &ReportInput) -> Result<Figure, String> {
         .evaluation
         .verdicts
         .iter()
-        .filter(|v| v.category == Category::CrossCode && v.reference.is_some() && v.measured.is_some())
+        .filter(|v| v.category == Category::CrossCode && v.engine == "native")
+        .filter(|v| v.reference.is_some() && v.measured.is_some())
         .filter(|v| !v.tolerance.starts_with("band"))
         .map(|v| {
             let eng = inp.references.get(&v.reference_id).and_then(|r| r.engine.clone()).unwrap_or_default();
