@@ -59,7 +59,7 @@ pub struct Args {
     /// file (e.g. reference/cross-code/liggghts-ci.toml) for later validations to compare with.
     #[arg(long, value_name = "FILE")]
     record_cross_code: Option<PathBuf>,
-    /// Run every case again even if a matching run directory exists.
+    /// Run every case again even if a run directory with the same case and bed hashes exists.
     #[arg(long)]
     rerun: bool,
     /// Threads per native run (0 = all cores).
@@ -237,13 +237,13 @@ impl Progress for SuiteBar {
     fn finish(&mut self, _stage: &str, _summary: &str) {}
 }
 
-/// A reusable run: result.json with the same case hash, bed content hash and ejecta revision
-/// (so the same engine code, deck generator and metrics produced it).
+/// A reusable run: result.json of a finished run with the same case hash and bed content hash.
+/// A run recorded by another ejecta revision is reused too (paper-scale runs take days), and the
+/// report says so; `--rerun` runs everything again.
 fn reusable(dir: &Path, case: &Case, bed_hash: &str) -> Option<RunData> {
     let result = runner::read_result(dir).ok()?;
     let p = &result.provenance;
-    let same_code = p.git_rev == ejecta::provenance::GIT_REV;
-    if p.case_hash != case.hash() || p.bed_content_hash != bed_hash || !same_code {
+    if p.case_hash != case.hash() || p.bed_content_hash != bed_hash {
         return None;
     }
     if result.stop_reason.starts_with("interrupted") {
@@ -271,7 +271,16 @@ fn run_all(
             bar.start_case(k, n, &format!("{} [{engine}]", case.name));
             let reused = if a.rerun { None } else { reusable(&dir, case, &bed.meta.content_hash) };
             if let Some(r) = reused {
-                bar.end_case(k, &format!("reused {} (case, bed and code unchanged)", dir.display()));
+                bar.end_case(k, &format!("reused {} (same case and bed)", dir.display()));
+                if r.result.provenance.git_rev != ejecta::provenance::GIT_REV {
+                    notes.push(format!(
+                        "{} [{engine}] reused from {} recorded by ejecta {} (this build: {}); pass --rerun to run it again",
+                        case.name,
+                        dir.display(),
+                        r.result.provenance.git_rev,
+                        ejecta::provenance::GIT_REV
+                    ));
+                }
                 runs.push(r);
             } else {
                 let command = std::env::args().collect::<Vec<_>>().join(" ");
@@ -462,7 +471,7 @@ pub fn run(a: Args) -> Result<Outcome, InputError> {
             println!("note: {n}");
         }
         let reused = runs.iter().filter(|r| r.reused).count();
-        println!("runs: {} run, {reused} reused (same case, bed and code)", runs.len() - reused);
+        println!("runs: {} run, {reused} reused (same case and bed)", runs.len() - reused);
         println!("report: {}", report_dir.join("index.html").display());
         println!("{pass} gates passed, {fail} failed, {info} informational ({:.0} s)", wall);
     }
