@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<testsuites name="ejecta validate ci" tests="29" skipped="1" failures="0" errors="0" time="326.083">
+<testsuites name="ejecta validate ci" tests="38" skipped="0" failures="0" errors="0" time="0.025">
     <testsuite name="ci.invariant" tests="16" skipped="0" errors="0" failures="0">
         <testcase name="run.status / ci-cone90-ps2 [native]" classname="run.status">
             <properties>
@@ -334,9 +334,126 @@ analogue: the run matches the reference&apos;s physics set-up but not its scale 
 analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; the source gives this value only approximately</system-out>
         </testcase>
     </testsuite>
-    <testsuite name="ci.cross-code" tests="1" skipped="1" errors="0" failures="0">
-        <testcase name="no cross-code values recorded" classname="xcode">
-            <skipped/>
+    <testsuite name="ci.cross-code" tests="10" skipped="0" errors="0" failures="0">
+        <testcase name="xcode.ejected-mass / xcode.liggghts.ci-cone90-ps2.ejected_mass / ci-cone90-ps2 [native]" classname="xcode.ejected-mass">
+            <properties>
+                <property name="outcome" value="pass"/>
+                <property name="gated" value="true"/>
+                <property name="measured" value="56.072 g"/>
+                <property name="reference" value="52.812 g"/>
+                <property name="tolerance" value="±20%"/>
+                <property name="gap" value="3.260000000000069 g"/>
+            </properties>
+            <system-out>pass: measured 56.072 g vs reference 52.812 g, gap +3.2600 g; tolerance ±20%
+</system-out>
+        </testcase>
+        <testcase name="xcode.depth / xcode.liggghts.ci-cone90-ps2.penetration_depth_final / ci-cone90-ps2 [native]" classname="xcode.depth">
+            <properties>
+                <property name="outcome" value="pass"/>
+                <property name="gated" value="true"/>
+                <property name="measured" value="26.941 mm"/>
+                <property name="reference" value="26.58363 mm"/>
+                <property name="tolerance" value="±2.5 mm"/>
+                <property name="gap" value="0.3571163932183943 mm"/>
+            </properties>
+            <system-out>pass: measured 26.941 mm vs reference 26.58363 mm, gap +0.3571 mm; tolerance ±2.5 mm
+</system-out>
+        </testcase>
+        <testcase name="xcode.depth-series / xcode.liggghts.ci-cone90-ps2.penetration_depth_final / ci-cone90-ps2 [native]" classname="xcode.depth-series">
+            <properties>
+                <property name="outcome" value="pass"/>
+                <property name="gated" value="true"/>
+                <property name="measured" value="largest deviation 0.5853 mm at t = 0.0225 s"/>
+                <property name="reference" value="depth_mm series, 268 points"/>
+                <property name="tolerance" value="band ±2.5 mm"/>
+                <property name="gap" value="0.5852705347550327 mm"/>
+            </properties>
+            <system-out>pass: measured largest deviation 0.5853 mm at t = 0.0225 s vs reference depth_mm series, 268 points, gap +0.5853 mm; tolerance band ±2.5 mm
+268 of 268 reference points inside the run&apos;s time span</system-out>
+        </testcase>
+        <testcase name="xcode.depth / xcode.liggghts.ci-cone90-ps2.penetration_depth_max / ci-cone90-ps2 [native]" classname="xcode.depth">
+            <properties>
+                <property name="outcome" value="pass"/>
+                <property name="gated" value="true"/>
+                <property name="measured" value="27.034 mm"/>
+                <property name="reference" value="26.79593 mm"/>
+                <property name="tolerance" value="±2.5 mm"/>
+                <property name="gap" value="0.23789482537845785 mm"/>
+            </properties>
+            <system-out>pass: measured 27.034 mm vs reference 26.79593 mm, gap +0.2379 mm; tolerance ±2.5 mm
+</system-out>
+        </testcase>
+        <testcase name="xcode.packing / xcode.liggghts.ci-cone90-ps2.packing_fraction / ci-cone90-ps2 [native]" classname="xcode.packing">
+            <properties>
+                <property name="outcome" value="pass"/>
+                <property name="gated" value="true"/>
+                <property name="measured" value="0.6061"/>
+                <property name="reference" value="0.6061198"/>
+                <property name="tolerance" value="±0.000000001"/>
+                <property name="gap" value="0 1"/>
+            </properties>
+            <system-out>pass: measured 0.6061 vs reference 0.6061198, gap +0.0000; tolerance ±0.000000001
+</system-out>
+        </testcase>
+        <testcase name="xcode.ejected-mass / xcode.liggghts.ci-sphere15-ps2.ejected_mass / ci-sphere15-ps2 [native]" classname="xcode.ejected-mass">
+            <properties>
+                <property name="outcome" value="pass"/>
+                <property name="gated" value="true"/>
+                <property name="measured" value="52.649 g"/>
+                <property name="reference" value="48.737 g"/>
+                <property name="tolerance" value="±20%"/>
+                <property name="gap" value="3.912000000000077 g"/>
+            </properties>
+            <system-out>pass: measured 52.649 g vs reference 48.737 g, gap +3.9120 g; tolerance ±20%
+</system-out>
+        </testcase>
+        <testcase name="xcode.depth / xcode.liggghts.ci-sphere15-ps2.penetration_depth_final / ci-sphere15-ps2 [native]" classname="xcode.depth">
+            <properties>
+                <property name="outcome" value="pass"/>
+                <property name="gated" value="true"/>
+                <property name="measured" value="24.164 mm"/>
+                <property name="reference" value="24.98135 mm"/>
+                <property name="tolerance" value="±2.5 mm"/>
+                <property name="gap" value="-0.8170074022647569 mm"/>
+            </properties>
+            <system-out>pass: measured 24.164 mm vs reference 24.98135 mm, gap -0.8170 mm; tolerance ±2.5 mm
+</system-out>
+        </testcase>
+        <testcase name="xcode.depth-series / xcode.liggghts.ci-sphere15-ps2.penetration_depth_final / ci-sphere15-ps2 [native]" classname="xcode.depth-series">
+            <properties>
+                <property name="outcome" value="pass"/>
+                <property name="gated" value="true"/>
+                <property name="measured" value="largest deviation -1.308 mm at t = 0.0464 s"/>
+                <property name="reference" value="depth_mm series, 268 points"/>
+                <property name="tolerance" value="band ±2.5 mm"/>
+                <property name="gap" value="-1.3084367659997618 mm"/>
+            </properties>
+            <system-out>pass: measured largest deviation -1.308 mm at t = 0.0464 s vs reference depth_mm series, 268 points, gap -1.3084 mm; tolerance band ±2.5 mm
+268 of 268 reference points inside the run&apos;s time span</system-out>
+        </testcase>
+        <testcase name="xcode.depth / xcode.liggghts.ci-sphere15-ps2.penetration_depth_max / ci-sphere15-ps2 [native]" classname="xcode.depth">
+            <properties>
+                <property name="outcome" value="pass"/>
+                <property name="gated" value="true"/>
+                <property name="measured" value="24.469 mm"/>
+                <property name="reference" value="25.4681 mm"/>
+                <property name="tolerance" value="±2.5 mm"/>
+                <property name="gap" value="-0.9991934149781443 mm"/>
+            </properties>
+            <system-out>pass: measured 24.469 mm vs reference 25.4681 mm, gap -0.9992 mm; tolerance ±2.5 mm
+</system-out>
+        </testcase>
+        <testcase name="xcode.packing / xcode.liggghts.ci-sphere15-ps2.packing_fraction / ci-sphere15-ps2 [native]" classname="xcode.packing">
+            <properties>
+                <property name="outcome" value="pass"/>
+                <property name="gated" value="true"/>
+                <property name="measured" value="0.6061"/>
+                <property name="reference" value="0.6061198"/>
+                <property name="tolerance" value="±0.000000001"/>
+                <property name="gap" value="0 1"/>
+            </properties>
+            <system-out>pass: measured 0.6061 vs reference 0.6061198, gap +0.0000; tolerance ±0.000000001
+</system-out>
         </testcase>
     </testsuite>
 </testsuites>

@@ -406,8 +406,10 @@ pub fn run(a: Args) -> Result<Outcome, InputError> {
     let live = compare::records_from_runs(&runs, 400);
     if !live.is_empty() {
         if let Some(f) = &a.record_cross_code {
-            let engines_run: Vec<String> =
+            let mut engines_run: Vec<String> =
                 runs.iter().filter(|r| r.engine != "native").map(|r| r.engine.clone()).collect();
+            engines_run.sort();
+            engines_run.dedup();
             let text = compare::record_file(
                 &format!("cross-code-{}", suite.name),
                 &format!("Results of {} on suite {}, recorded by ejecta validate", engines_run.join(", "), suite.name),
@@ -424,6 +426,8 @@ pub fn run(a: Args) -> Result<Outcome, InputError> {
         return Err(anyhow!("--record-cross-code: no run of an engine other than native finished ok").into());
     }
     let evaluation = compare::evaluate(&runs, &refs, &tolerances);
+    let mut seen_notes = std::collections::HashSet::new();
+    notes.retain(|n| seen_notes.insert(n.clone()));
     let restitution = restitution(&suite, &engines, &a.runs, &mut notes);
     let wall = t0.elapsed().as_secs_f64();
     let input = ReportInput {

@@ -558,6 +558,16 @@ pub struct Reference {
     pub file: String,
 }
 
+/// `v` rounded to 7 significant digits, printed without trailing noise (28.0343, 52.812).
+pub fn sig7(v: f64) -> String {
+    if v == 0.0 || !v.is_finite() {
+        return format!("{v}");
+    }
+    let e = v.abs().log10().floor() as i32;
+    let scale = 10f64.powi(6 - e);
+    format!("{}", (v * scale).round() / scale)
+}
+
 impl Reference {
     /// The value in words: `28.0343 ± 1.9422 g (1σ, n = 9)`, `25–30 g (approx.)`, a statement.
     pub fn display(&self) -> String {
@@ -565,10 +575,11 @@ impl Reference {
         let u = if unit == "1" { String::new() } else { format!(" {unit}") };
         let approx = if self.approximate { "≈ " } else { "" };
         if let Some(v) = self.value {
+            let v = sig7(v);
             match &self.uncertainty {
                 Some(s) => format!(
                     "{approx}{v} ± {}{u} (1σ{})",
-                    s.sigma,
+                    sig7(s.sigma),
                     s.n.map(|n| format!(", n = {n}")).unwrap_or_default()
                 ),
                 None => format!("{approx}{v}{u}"),

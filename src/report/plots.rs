@@ -308,7 +308,7 @@ pub fn depth(dir: &Path, inp: &ReportInput) -> Result<Figure, String> {
     let finals: Vec<(&Reference, bool)> = inp
         .references
         .entries()
-        .filter(|r| r.quantity == Quantity::PenetrationDepthFinal && r.value.is_some())
+        .filter(|r| r.quantity == Quantity::PenetrationDepthFinal && r.value.is_some() && r.kind != Kind::CrossCode)
         .filter_map(|r| {
             let f = inp
                 .runs
@@ -363,11 +363,17 @@ pub fn depth(dir: &Path, inp: &ReportInput) -> Result<Figure, String> {
         }
         for (k, r) in xseries.iter().enumerate() {
             let s = r.series.as_ref().expect("filtered");
-            let c = color(inp.runs.len() + k);
+            // The colour of the run it is recorded for, dashed.
+            let c = inp
+                .runs
+                .iter()
+                .position(|x| r.setup.fit(&x.case) != Fit::None && x.engine == "native")
+                .map_or(color(inp.runs.len() + k), color);
+            let case = r.setup.case.as_ref().map(Match::display).unwrap_or_default();
             let pts: Vec<(f64, f64)> = s.t_s.iter().zip(&s.value).map(|(t, v)| (t * 1e3, *v)).collect();
             chart
                 .draw_series(DashedLineSeries::new(pts, 6, 4, c.stroke_width(2)))?
-                .label(format!("{} (recorded)", r.engine.clone().unwrap_or_default()))
+                .label(format!("{case} [{}, recorded]", r.engine.clone().unwrap_or_default()))
                 .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(1)));
         }
         for (r, exact) in &finals {

@@ -10,7 +10,14 @@ fn every_ci_case_resolves() {
     for e in std::fs::read_dir(root().join("cases/ci")).unwrap() {
         let p = e.unwrap().path();
         if p.extension().is_some_and(|x| x == "toml") {
-            Case::from_file(&p).unwrap_or_else(|e| panic!("{}: {e}", p.display()));
+            // cases/ci/suite.toml (the `ejecta validate` default) is a suite: it must expand.
+            let text = std::fs::read_to_string(&p).unwrap();
+            if text.lines().any(|l| l.trim_start().starts_with("base =")) {
+                let s = Suite::from_file(&p).unwrap_or_else(|e| panic!("{}: {e}", p.display()));
+                assert!(!s.cases.is_empty(), "{}: no cases", p.display());
+            } else {
+                Case::from_file(&p).unwrap_or_else(|e| panic!("{}: {e}", p.display()));
+            }
             n += 1;
         }
     }
