@@ -396,9 +396,6 @@ pub fn run(a: Args) -> Result<Outcome, InputError> {
     }
     let mut notes: Vec<String> = suite.notes.clone();
     notes.extend(refs.notes.iter().cloned());
-    if n_cross == 0 {
-        notes.push("cross-code gates were not evaluated: there are no recorded LIGGGHTS/YADE results yet (issue #4 records them under reference/cross-code/)".into());
-    }
     let report_dir = a.report.clone().unwrap_or_else(|| PathBuf::from("reports").join(&suite.name));
 
     let runs = run_all(&a, &suite, &engines, &mut notes)?;
@@ -419,13 +416,19 @@ pub fn run(a: Args) -> Result<Outcome, InputError> {
             notes.push(format!("cross-code records written to {}", f.display()));
         }
         refs.add_entries("this validation", "results of the other engines run by this validation", live);
-        notes.retain(|n| !n.starts_with("cross-code gates were not evaluated"));
         notes
             .push("other engines of this validation are compared with the native runs under the xcode.* checks".into());
     } else if a.record_cross_code.is_some() {
         return Err(anyhow!("--record-cross-code: no run of an engine other than native finished ok").into());
     }
     let evaluation = compare::evaluate(&runs, &refs, &tolerances);
+    if !evaluation.verdicts.iter().any(|v| v.category == compare::Category::CrossCode) {
+        notes.push(if n_cross == 0 {
+            "cross-code gates were not evaluated: there are no recorded LIGGGHTS/YADE results (reference/cross-code/ is empty; record them with --engines native,liggghts,yade --record-cross-code FILE)".into()
+        } else {
+            format!("cross-code gates were not evaluated: none of the {n_cross} files in reference/cross-code/ records a case of this suite")
+        });
+    }
     let mut seen_notes = std::collections::HashSet::new();
     notes.retain(|n| seen_notes.insert(n.clone()));
     let restitution = restitution(&suite, &engines, &a.runs, &mut notes);
