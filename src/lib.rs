@@ -21,6 +21,7 @@ pub mod engine;
 pub mod external;
 pub mod metrics;
 pub mod model;
+pub mod nan_null;
 pub mod progress;
 pub mod provenance;
 pub mod report;

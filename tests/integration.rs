@@ -3,6 +3,7 @@
 
 mod integration {
     mod bad_input;
+    mod beds;
     mod cases;
     mod cli;
     pub mod common;

@@ -104,7 +104,9 @@ pub struct StageLog {
 pub struct Packing {
     /// N V_grain / V_container (dimensionless).
     pub global: f64,
-    /// Grain-centre count × V_grain / V_core in the core region (dimensionless).
+    /// Grain-centre count × V_grain / V_core in the core region (dimensionless); NaN (`null` in
+    /// JSON) when the bed is too small to have a core.
+    #[serde(with = "crate::nan_null")]
     pub core: f64,
     /// Core region: radius (m).
     pub core_radius: f64,

@@ -19,11 +19,15 @@ use crate::engine::{MaterialTable, PairLaw, PairMaterial, Particles, World, Worl
 use crate::model::Oscillator;
 use crate::progress::Progress;
 use glam::DVec3;
-use std::time::Instant;
+use serde::{Deserialize, Serialize};
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
 
-/// Version of this procedure, recorded in every recipe: 3 = pour, remove spill, shake, remove spill,
-/// settle, trim, settle, re-settle.
-pub const PROCEDURE_VERSION: u32 = 6;
+/// Version of this procedure, recorded in every recipe: pour, remove spill, shake, remove spill,
+/// settle ("unshake"), trim, settle, re-settle. Version 7 fixed the shaking motion of version 6,
+/// which displaced the container by A sin(ω t_start) in one step when the shaking started and
+/// again when it ended (grains were thrown out of the container).
+pub const PROCEDURE_VERSION: u32 = 7;
 
 /// Steps per contact duration while pouring and shaking (S12 Eq. 39 allows 10–20 as a minimum).
 const PREP_STEPS_PER_CONTACT: f64 = 20.0;
@@ -125,37 +129,173 @@ fn inside_ke(w: &World, rc: f64) -> f64 {
     ke / n.max(1) as f64
 }
 
-struct Stage<'a> {
-    rc: f64,
-    world: &'a mut World,
-    progress: &'a mut dyn Progress,
-    logs: Vec<StageLog>,
+/// How a preparation is run: threads, checkpoints and a wall-clock budget.
+#[derive(Clone, Debug, Default)]
+pub struct PrepOptions {
+    /// Threads (0 = all cores).
+    pub threads: usize,
+    /// Checkpoint file. Written at every stage boundary, every `checkpoint_every` of wall time
+    /// within a stage and when the wall limit stops the preparation; if it exists when a
+    /// preparation of the same recipe starts, the preparation continues from it, bit for bit as
+    /// if it had not stopped. Removed when the bed is complete.
+    pub checkpoint: Option<PathBuf>,
+    /// Wall time between checkpoints within a stage (default 10 min).
+    pub checkpoint_every: Option<Duration>,
+    /// Stop with a checkpoint once this much wall time has passed (checked every stage check
+    /// interval, i.e. every 2–10 ms of simulated time).
+    pub wall_limit: Option<Duration>,
 }
 
-impl Stage<'_> {
-    /// Runs until `done` says why it should stop (checked every `check` seconds) or `max_time`.
-    fn run(
+/// The result of [`prepare_with`].
+#[derive(Debug)]
+pub enum Prepared {
+    /// The bed is complete.
+    Done(Box<Bed>),
+    /// The wall limit stopped the preparation; it continues from `checkpoint`.
+    Interrupted {
+        /// Stage that was running.
+        stage: String,
+        /// Simulated time of the preparation so far (s).
+        sim_time: f64,
+        /// The checkpoint written.
+        checkpoint: PathBuf,
+    },
+}
+
+/// The default checkpoint file of a recipe's preparation in the bed cache `dir`:
+/// `<stem>.prep.ckpt`.
+pub fn checkpoint_path(dir: &Path, recipe: &BedRecipe) -> PathBuf {
+    dir.join(format!("{}.prep.ckpt", super::cache_stem(recipe)))
+}
+
+/// Stages of the procedure, in order.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Serialize, Deserialize)]
+enum Phase {
+    Pour,
+    Shake,
+    Unshake,
+    Settle,
+    Resettle,
+    Done,
+}
+
+impl Phase {
+    fn name(self) -> &'static str {
+        match self {
+            Phase::Pour => "pour",
+            Phase::Shake => "shake",
+            Phase::Unshake => "unshake",
+            Phase::Settle => "settle",
+            Phase::Resettle => "resettle",
+            Phase::Done => "done",
+        }
+    }
+}
+
+/// Where a stage that was stopped mid-way stood.
+#[derive(Clone, Copy, Debug, Serialize, Deserialize)]
+struct InStage {
+    /// Simulated time at the start of the stage (s).
+    t0: f64,
+    /// Step at the start of the stage.
+    s0: u64,
+    /// Wall time spent in the stage before the checkpoint (s).
+    wall_before: f64,
+}
+
+/// Everything needed to continue a preparation: the checkpoint file's content.
+#[derive(Serialize, Deserialize)]
+struct PrepState {
+    recipe_hash: String,
+    ejecta_version: String,
+    phase: Phase,
+    in_stage: Option<InStage>,
+    logs: Vec<StageLog>,
+    spilled: usize,
+    removed: usize,
+    /// Invocations of [`prepare_with`] that worked on this preparation.
+    invocations: u32,
+    world: World,
+}
+
+fn io_err(path: &Path) -> impl FnOnce(std::io::Error) -> BedError + '_ {
+    move |e| BedError::Io { path: path.to_path_buf(), source: e }
+}
+
+impl PrepState {
+    fn save(&self, path: &Path) -> Result<(), BedError> {
+        let bytes = postcard::to_stdvec(self)
+            .map_err(|e| BedError::Format { path: path.to_path_buf(), message: e.to_string() })?;
+        crate::atomic::write(path, &bytes).map_err(io_err(path))
+    }
+
+    fn load(path: &Path, recipe: &BedRecipe) -> Result<PrepState, BedError> {
+        let bytes = std::fs::read(path).map_err(io_err(path))?;
+        let mut st: PrepState = postcard::from_bytes(&bytes).map_err(|e| BedError::Format {
+            path: path.to_path_buf(),
+            message: format!("not a bed-preparation checkpoint of this ejecta version ({e}); delete it to start over"),
+        })?;
+        if st.recipe_hash != recipe.hash() {
+            return Err(BedError::RecipeMismatch {
+                path: path.to_path_buf(),
+                found: st.recipe_hash,
+                expected: recipe.hash(),
+            });
+        }
+        st.world.refresh_shapes();
+        Ok(st)
+    }
+}
+
+/// Why [`run_stage`] returned.
+enum StageEnd {
+    Finished,
+    Interrupted,
+}
+
+struct Runner<'a> {
+    opts: &'a PrepOptions,
+    progress: &'a mut dyn Progress,
+    started: Instant,
+    last_checkpoint: Instant,
+}
+
+impl Runner<'_> {
+    /// Runs the current stage of `st` until `done` says why it should stop (checked every `check`
+    /// seconds of simulated time) or `max_time`, checkpointing on the way.
+    fn run_stage(
         &mut self,
-        name: &str,
+        st: &mut PrepState,
+        (rc, hc): (f64, f64),
         max_time: f64,
         check: f64,
         done: &dyn Fn(&World, f64) -> Option<String>,
-    ) -> Result<(), BedError> {
-        let w = &mut *self.world;
-        let t0 = w.time;
-        let s0 = w.step;
+    ) -> Result<StageEnd, BedError> {
+        let name = st.phase.name();
+        let pos = *st.in_stage.get_or_insert(InStage { t0: st.world.time, s0: st.world.step, wall_before: 0.0 });
         let start = Instant::now();
-        let every = ((check / w.cfg.h).round() as u64).max(1);
+        let every = ((check / st.world.cfg.h).round() as u64).max(1);
         let ended_by;
         loop {
+            let w = &mut st.world;
             w.run_steps(every).map_err(|e| BedError::Diverged { stage: name.to_string(), source: e })?;
-            let elapsed = w.time - t0;
-            let ke = inside_ke(w, self.rc);
+            let elapsed = w.time - pos.t0;
+            let ke = inside_ke(w, rc);
+            let (mut inside, mut above, mut outside) = (0usize, 0usize, 0usize);
+            for x in &w.particles.pos {
+                match (x.x * x.x + x.y * x.y <= rc * rc, x.z <= hc) {
+                    (true, true) => inside += 1,
+                    (_, false) => above += 1,
+                    (false, true) => outside += 1,
+                }
+            }
             self.progress.update(
                 name,
                 elapsed,
                 max_time,
-                &format!("{} grains, translational KE/grain {ke:.2e} J", w.particles.len()),
+                &format!(
+                    "{inside} grains in the container, {above} above the rim, {outside} on the floor outside; translational KE/grain inside {ke:.2e} J"
+                ),
             );
             if let Some(why) = done(w, elapsed) {
                 ended_by = why;
@@ -165,27 +305,70 @@ impl Stage<'_> {
                 ended_by = format!("max_stage_time {max_time} s reached");
                 break;
             }
+            let out_of_time = self.opts.wall_limit.is_some_and(|l| self.started.elapsed() >= l);
+            let due = self.last_checkpoint.elapsed() >= self.opts.checkpoint_every.unwrap_or(Duration::from_secs(600));
+            if let Some(path) = &self.opts.checkpoint
+                && (due || out_of_time)
+            {
+                st.in_stage = Some(InStage { wall_before: pos.wall_before + start.elapsed().as_secs_f64(), ..pos });
+                st.save(path)?;
+                self.last_checkpoint = Instant::now();
+                if out_of_time {
+                    return Ok(StageEnd::Interrupted);
+                }
+            }
         }
+        let w = &st.world;
         let log = StageLog {
             name: name.to_string(),
-            sim_time: w.time - t0,
-            steps: w.step - s0,
+            sim_time: w.time - pos.t0,
+            steps: w.step - pos.s0,
             h: w.cfg.h,
             kn: w.materials.laws[0].kn,
-            wall_s: start.elapsed().as_secs_f64(),
+            wall_s: pos.wall_before + start.elapsed().as_secs_f64(),
             n_grains: w.particles.len(),
-            ke_per_grain: inside_ke(w, self.rc),
+            ke_per_grain: inside_ke(w, rc),
             ended_by,
         };
         self.progress
             .finish(name, &format!("{:.3} s simulated in {:.0} s wall; {}", log.sim_time, log.wall_s, log.ended_by));
-        self.logs.push(log);
-        Ok(())
+        st.logs.push(log);
+        st.in_stage = None;
+        Ok(StageEnd::Finished)
     }
 }
 
-/// Prepares the bed of `recipe` on `threads` threads (0 = all).
+/// Removes the grains for which `keep` is false; returns how many.
+fn remove(w: &mut World, keep: impl Fn(DVec3) -> bool) -> usize {
+    let before = w.particles.len();
+    let k: Vec<bool> = w.particles.pos.iter().map(|&x| keep(x)).collect();
+    w.particles.retain(&k);
+    w.invalidate();
+    before - w.particles.len()
+}
+
+/// The shaking motion of the container: z(t) = A sin(ω (t − t_start)), at rest in its placement
+/// at `t_start` (s) and again after every whole cycle.
+pub fn shake_motion(recipe: &BedRecipe, t_start: f64) -> Prescribed {
+    Prescribed {
+        amplitude: recipe.shake_amplitude,
+        angular_frequency: 2.0 * std::f64::consts::PI * recipe.shake_frequency,
+        direction: DVec3::Z,
+        start_time: t_start,
+        ..Prescribed::default()
+    }
+}
+
+/// Prepares the bed of `recipe` on `threads` threads (0 = all), without checkpoints.
 pub fn prepare(recipe: &BedRecipe, threads: usize, progress: &mut dyn Progress) -> Result<Bed, BedError> {
+    match prepare_with(recipe, &PrepOptions { threads, ..PrepOptions::default() }, progress)? {
+        Prepared::Done(b) => Ok(*b),
+        Prepared::Interrupted { .. } => unreachable!("no wall limit was set"),
+    }
+}
+
+/// The world at the start of the preparation: the lattice above the hopper, in the container.
+fn initial_world(recipe: &BedRecipe) -> World {
     let d = recipe.grain_diameter;
     let hc = recipe.container_height;
     let rc = recipe.container_radius;
@@ -193,88 +376,150 @@ pub fn prepare(recipe: &BedRecipe, threads: usize, progress: &mut dyn Progress) 
     let z_lattice = z_funnel + (rc - recipe.funnel_outlet_radius) + d;
     let particles = initial_lattice(recipe, z_lattice);
     let z_top = particles.pos.iter().map(|x| x.z).fold(0.0, f64::max) + d;
-    let h_prep = prep_time_step(recipe);
     let g = DVec3::new(0.0, 0.0, -recipe.gravity);
-    let cfg = WorldConfig { h: h_prep, gravity: g, skin: 0.1 * d, ..WorldConfig::default() };
-    let mut world = World::new(
+    let cfg = WorldConfig { h: prep_time_step(recipe), gravity: g, skin: 0.1 * d, ..WorldConfig::default() };
+    World::new(
         particles,
         vec![container_body(recipe, Prescribed::default()), hopper(recipe, z_funnel, z_top)],
         prep_materials(recipe, recipe.prep_kn),
         cfg,
-    );
-    world.set_threads(threads);
+    )
+}
+
+/// Prepares the bed of `recipe` with checkpoints and a wall-clock budget (see [`PrepOptions`]).
+pub fn prepare_with(recipe: &BedRecipe, opts: &PrepOptions, progress: &mut dyn Progress) -> Result<Prepared, BedError> {
+    let d = recipe.grain_diameter;
+    let hc = recipe.container_height;
+    let rc = recipe.container_radius;
+    let z_funnel = 1.6 * hc + d;
+    let mut st = match &opts.checkpoint {
+        Some(p) if p.exists() => {
+            let st = PrepState::load(p, recipe)?;
+            progress.finish(
+                "resume",
+                &format!(
+                    "continuing from {} at stage {}, {:.4} s simulated",
+                    p.display(),
+                    st.phase.name(),
+                    st.world.time
+                ),
+            );
+            st
+        }
+        _ => PrepState {
+            recipe_hash: recipe.hash(),
+            ejecta_version: crate::provenance::VERSION.to_string(),
+            phase: Phase::Pour,
+            in_stage: None,
+            logs: Vec::new(),
+            spilled: 0,
+            removed: 0,
+            invocations: 0,
+            world: initial_world(recipe),
+        },
+    };
+    st.invocations += 1;
+    st.world.set_threads(opts.threads);
+    let now = Instant::now();
+    let mut runner = Runner { opts, progress, started: now, last_checkpoint: now };
     let settle = recipe.settle_ke_per_grain;
     let max_t = recipe.max_stage_time;
-    let mut st = Stage { rc, world: &mut world, progress, logs: Vec::new() };
-
-    // 1. Pour through the funnel. Grains that spill over the rim roll on the lab floor without
-    //    dissipation (μ_r = 0), so only grains inside the container count for the end test.
-    let pour_done = 1000.0 * settle;
-    // The pour ends when the grains inside the container radius (the bed and whatever still sits
-    // in the funnel: once the heap reaches the outlet the funnel stands full on it) are nearly at
-    // rest, after at least the free-fall time from the top of the lattice to the floor.
-    let fall = (2.0 * z_top / recipe.gravity).sqrt();
-    st.run("pour", max_t, 0.01, &|w, t| {
-        let in_funnel = w.particles.pos.iter().filter(|x| x.z >= z_funnel).count();
-        (t > fall && inside_ke(w, rc) < pour_done).then(|| {
-            format!("translational KE/grain inside the container below {pour_done:.1e} J ({in_funnel} grains left in the funnel)")
-        })
-    })?;
-    st.world.bodies.truncate(1); // remove the hopper
-    let spilled_before = st.world.particles.len();
-    let keep: Vec<bool> = st.world.particles.pos.iter().map(|x| x.x * x.x + x.y * x.y <= rc * rc || x.z > hc).collect();
-    st.world.particles.retain(&keep);
-    let mut spilled = spilled_before - st.world.particles.len();
-    st.world.invalidate();
-
-    // 2. Shake the container vertically.
-    if recipe.shake_amplitude > 0.0 && recipe.shake_cycles > 0 {
-        let omega = 2.0 * std::f64::consts::PI * recipe.shake_frequency;
-        let t_start = st.world.time;
-        let motion = Prescribed {
-            amplitude: recipe.shake_amplitude,
-            angular_frequency: omega,
-            phase: -(omega * t_start) / (2.0 * std::f64::consts::PI),
-            direction: DVec3::Z,
-            ..Prescribed::default()
-        };
-        st.world.bodies[0] = container_body(recipe, motion);
-        st.world.invalidate();
-        let duration = recipe.shake_cycles as f64 / recipe.shake_frequency;
-        let cycles = recipe.shake_cycles;
-        st.run("shake", 2.0 * duration, duration / (20.0 * cycles as f64), &|_, t| {
-            (t >= duration * (1.0 - 1e-9)).then(|| format!("{cycles} cycles completed"))
-        })?;
-        st.world.bodies[0] = container_body(recipe, Prescribed::default());
-        // Grains thrown over the rim roll on the lab floor for ever (μ_r = 0): remove them.
-        let before = st.world.particles.len();
-        let keep: Vec<bool> =
-            st.world.particles.pos.iter().map(|x| x.x * x.x + x.y * x.y <= rc * rc || x.z > hc).collect();
-        st.world.particles.retain(&keep);
-        spilled += before - st.world.particles.len();
-        st.world.invalidate();
-        // Let the dilated bed come down before trimming, or it keeps compacting below the rim.
-        st.run("unshake", max_t, 0.005, &|w, _| {
-            let ke = inside_ke(w, rc);
-            (ke < settle).then(|| format!("translational KE/grain below {settle:.1e} J"))
-        })?;
-    }
-
-    // 3. Trim at the rim and remove grains spilled outside.
-    let before = st.world.particles.len();
-    let keep: Vec<bool> =
-        st.world.particles.pos.iter().map(|x| x.z <= hc && x.x * x.x + x.y * x.y <= rc * rc).collect();
-    st.world.particles.retain(&keep);
-    st.world.invalidate();
-    let removed = before - st.world.particles.len();
-
-    // 4. Settle at the preparation stiffness.
-    st.run("settle", max_t, 0.005, &|w, _| {
+    let settled = move |w: &World, _: f64| {
         let ke = inside_ke(w, rc);
         (ke < settle).then(|| format!("translational KE/grain below {settle:.1e} J"))
-    })?;
+    };
+    let in_container = move |x: DVec3| x.x * x.x + x.y * x.y <= rc * rc || x.z > hc;
+    let shaking = recipe.shake_amplitude > 0.0 && recipe.shake_cycles > 0;
+    let resettle = recipe.final_kn != recipe.prep_kn;
+    while st.phase != Phase::Done {
+        let entering = st.in_stage.is_none();
+        let end = match st.phase {
+            // 1. Pour through the funnel. Grains that spill over the rim roll on the lab floor
+            //    without dissipation (μ_r = 0), so only grains inside the container count for the
+            //    end test. The pour ends when the grains inside the container radius (the bed and
+            //    whatever still sits in the funnel: once the heap reaches the outlet the funnel
+            //    stands full on it) are nearly at rest, after at least the free-fall time from the
+            //    top of the lattice to the floor.
+            Phase::Pour => {
+                let pour_done = 1000.0 * settle;
+                let z_top = initial_world(recipe).particles.pos.iter().map(|x| x.z).fold(0.0, f64::max) + d;
+                let fall = (2.0 * z_top / recipe.gravity).sqrt();
+                runner.run_stage(&mut st, (rc, hc), max_t, 0.01, &|w, t| {
+                    let in_funnel = w.particles.pos.iter().filter(|x| x.z >= z_funnel).count();
+                    (t > fall && inside_ke(w, rc) < pour_done).then(|| {
+                        format!("translational KE/grain inside the container below {pour_done:.1e} J ({in_funnel} grains left in the funnel)")
+                    })
+                })?
+            }
+            // 2. Shake the container vertically.
+            Phase::Shake => {
+                if entering {
+                    let t = st.world.time;
+                    st.world.bodies[0] = container_body(recipe, shake_motion(recipe, t));
+                    st.world.invalidate();
+                }
+                let duration = recipe.shake_cycles as f64 / recipe.shake_frequency;
+                let cycles = recipe.shake_cycles;
+                runner.run_stage(&mut st, (rc, hc), 2.0 * duration, duration / (20.0 * cycles as f64), &|_, t| {
+                    (t >= duration * (1.0 - 1e-9)).then(|| format!("{cycles} cycles completed"))
+                })?
+            }
+            // Let the dilated bed come down before trimming, or it keeps compacting below the rim.
+            Phase::Unshake => runner.run_stage(&mut st, (rc, hc), max_t, 0.005, &settled)?,
+            // 4. Settle at the preparation stiffness.
+            Phase::Settle => {
+                if entering {
+                    // 3. Trim at the rim and remove grains spilled outside.
+                    st.removed += remove(&mut st.world, |x| x.z <= hc && x.x * x.x + x.y * x.y <= rc * rc);
+                }
+                runner.run_stage(&mut st, (rc, hc), max_t, 0.005, &settled)?
+            }
+            // 5. Re-settle at the impact stiffness.
+            Phase::Resettle => {
+                if entering {
+                    st.world.materials = prep_materials(recipe, recipe.final_kn);
+                    st.world.cfg.h = final_time_step(recipe);
+                    st.world.cfg.skin = 0.05 * d;
+                    st.world.nl.skin = 0.05 * d;
+                    st.world.invalidate();
+                }
+                runner.run_stage(&mut st, (rc, hc), max_t.min(0.5), 0.002, &settled)?
+            }
+            Phase::Done => unreachable!(),
+        };
+        if let StageEnd::Interrupted = end {
+            let checkpoint = opts.checkpoint.clone().expect("interrupted only with a checkpoint");
+            return Ok(Prepared::Interrupted {
+                stage: st.phase.name().to_string(),
+                sim_time: st.world.time,
+                checkpoint,
+            });
+        }
+        // Leave the stage.
+        st.phase = match st.phase {
+            Phase::Pour => {
+                st.world.bodies.truncate(1); // remove the hopper
+                st.spilled += remove(&mut st.world, in_container);
+                if shaking { Phase::Shake } else { Phase::Settle }
+            }
+            Phase::Shake => {
+                st.world.bodies[0] = container_body(recipe, Prescribed::default());
+                // Grains thrown over the rim roll on the lab floor for ever (μ_r = 0): remove them.
+                st.spilled += remove(&mut st.world, in_container);
+                Phase::Unshake
+            }
+            Phase::Unshake => Phase::Settle,
+            Phase::Settle if resettle => Phase::Resettle,
+            _ => Phase::Done,
+        };
+        if let Some(p) = &opts.checkpoint
+            && st.phase != Phase::Done
+        {
+            st.save(p)?;
+            runner.last_checkpoint = Instant::now();
+        }
+    }
 
-    // 5. Re-settle at the impact stiffness.
     let mut notes = vec![format!(
         "poured {} grains from a lattice (spacing {} d, jitter {} d, seed {}) through a 45° funnel with outlet radius {} m; removed {} grains spilled over the rim while pouring and shaking, and trimmed {} grains above the rim or outside the container after shaking",
         recipe.n_poured,
@@ -282,26 +527,26 @@ pub fn prepare(recipe: &BedRecipe, threads: usize, progress: &mut dyn Progress) 
         recipe.jitter,
         recipe.seed,
         recipe.funnel_outlet_radius,
-        spilled,
-        removed
+        st.spilled,
+        st.removed
     )];
-    if recipe.final_kn != recipe.prep_kn {
-        st.world.materials = prep_materials(recipe, recipe.final_kn);
-        st.world.cfg.h = final_time_step(recipe);
-        st.world.cfg.skin = 0.05 * d;
-        st.world.nl.skin = 0.05 * d;
-        st.world.invalidate();
-        st.run("resettle", max_t.min(0.5), 0.002, &|w, _| {
-            let ke = inside_ke(w, rc);
-            (ke < settle).then(|| format!("translational KE/grain below {settle:.1e} J"))
-        })?;
+    if resettle {
         notes.push(format!(
             "prepared at softer springs (k_n = {:e} N/m, h = {:e} s) and re-settled at the final k_n = {:e} N/m, h = {:e} s",
-            recipe.prep_kn, h_prep, recipe.final_kn, final_time_step(recipe)
+            recipe.prep_kn,
+            prep_time_step(recipe),
+            recipe.final_kn,
+            final_time_step(recipe)
         ));
     }
-    let logs = std::mem::take(&mut st.logs);
+    if st.invocations > 1 {
+        notes.push(format!(
+            "prepared in {} invocations continued from checkpoints (bit-identical to one invocation; stage wall times are summed)",
+            st.invocations
+        ));
+    }
     let _ = PROJECTILE_MATERIAL;
+    let world = &st.world;
 
     // Output in id order, renumbered 0..N so bed files are compact and stable.
     let order = world.particles.order_by_id();
@@ -312,7 +557,12 @@ pub fn prepare(recipe: &BedRecipe, threads: usize, progress: &mut dyn Progress) 
         *p.omega.last_mut().expect("pushed") = wp.omega[i];
     }
     let packing = packing(&p, recipe);
-    Ok(Bed {
+    if let Some(path) = &opts.checkpoint
+        && path.exists()
+    {
+        std::fs::remove_file(path).map_err(io_err(path))?;
+    }
+    Ok(Prepared::Done(Box::new(Bed {
         meta: BedMeta {
             format: 1,
             recipe: recipe.clone(),
@@ -320,11 +570,39 @@ pub fn prepare(recipe: &BedRecipe, threads: usize, progress: &mut dyn Progress) 
             content_hash: String::new(),
             n_grains: p.len(),
             packing,
-            stages: logs,
+            stages: std::mem::take(&mut st.logs),
             ejecta_version: crate::provenance::VERSION.to_string(),
-            threads: if threads == 0 { rayon::current_num_threads() } else { threads },
+            threads: if opts.threads == 0 { rayon::current_num_threads() } else { opts.threads },
             notes,
         },
         particles: p,
-    })
+    })))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::case::Case;
+
+    fn recipe() -> BedRecipe {
+        Case::from_file(Path::new("tests/cases/bed-tiny.toml")).expect("tiny bed case").bed
+    }
+
+    /// Regression (procedure 6): the container jumped by A sin(ω t_start) in one step when the
+    /// shaking started at t_start ≠ 0, and back when it ended, throwing grains out.
+    #[test]
+    fn shaking_starts_and_ends_at_the_containers_placement() {
+        let r = recipe();
+        for t0 in [0.0, 0.21, 0.47, 1.234_567] {
+            let m = shake_motion(&r, t0);
+            assert!(m.displacement(t0).length() < 1e-15, "t0 = {t0}: {:?}", m.displacement(t0));
+            let period = 1.0 / r.shake_frequency;
+            for n in 1..=r.shake_cycles {
+                let d = m.displacement(t0 + n as f64 * period).length();
+                assert!(d < 1e-12 * r.shake_amplitude.max(1e-3) * 1e3, "after {n} cycles: {d} m");
+            }
+            let peak = m.displacement(t0 + period / 4.0).z;
+            assert!((peak - r.shake_amplitude).abs() < 1e-12, "peak {peak} m vs A = {} m", r.shake_amplitude);
+        }
+    }
 }

@@ -1,8 +1,9 @@
 //! `ejecta bed CASE`: prepare or fetch the cached bed, print its packing fraction.
 
 use super::progress::Bar;
+use super::run::secs;
 use super::{InputError, Outcome};
-use ejecta::bed::{self, Bed};
+use ejecta::bed::{self, Bed, prepare};
 use ejecta::case::Case;
 use std::path::PathBuf;
 
@@ -26,12 +27,54 @@ pub struct Args {
     /// No progress output.
     #[arg(long)]
     quiet: bool,
+    /// Write a preparation checkpoint every this many wall-clock seconds (default 600). A
+    /// preparation that stops (wall limit, crash, killed) continues from its checkpoint,
+    /// `<cache>/<stem>.prep.ckpt`, when the same command runs again.
+    #[arg(long)]
+    checkpoint_every: Option<f64>,
+    /// Stop after this many wall-clock seconds with a checkpoint (exit code 1); run the same
+    /// command again to continue.
+    #[arg(long)]
+    wall_limit: Option<f64>,
+    /// Neither read nor write a preparation checkpoint.
+    #[arg(long)]
+    no_checkpoint: bool,
+}
+
+/// Prepares the bed of `case` into the cache `dir`, continuing from and writing the
+/// preparation checkpoint unless `opts.checkpoint` is `None`. `Ok(None)`: stopped by the wall limit.
+pub fn prepare_into_cache(
+    case: &Case,
+    dir: &std::path::Path,
+    opts: &prepare::PrepOptions,
+    quiet: bool,
+) -> Result<Option<Bed>, InputError> {
+    let (csv, json) = bed::cache_paths(dir, &case.bed);
+    std::fs::create_dir_all(dir).map_err(|e| anyhow::anyhow!("cannot create bed cache {}: {e}", dir.display()))?;
+    match &opts.checkpoint {
+        Some(c) if c.exists() => eprintln!("continuing the preparation of {} from {}", csv.display(), c.display()),
+        _ => eprintln!("preparing bed {} ({} grains poured)", csv.display(), case.bed.n_poured),
+    }
+    let mut bar = Bar::new(quiet);
+    match prepare::prepare_with(&case.bed, opts, &mut bar).map_err(|e| anyhow::anyhow!(e))? {
+        prepare::Prepared::Done(mut b) => {
+            b.write(&csv, &json)?;
+            Ok(Some(*b))
+        }
+        prepare::Prepared::Interrupted { stage, sim_time, checkpoint } => {
+            eprintln!(
+                "stopped by the wall limit in stage {stage} at {sim_time:.4} s simulated; checkpoint {}; run the same command again to continue",
+                checkpoint.display()
+            );
+            Ok(None)
+        }
+    }
 }
 
 pub fn run(a: Args) -> Result<Outcome, InputError> {
     let case = Case::from_file(&a.case)?;
     let dir = a.beds.unwrap_or_else(bed::cache_dir);
-    let (csv, json) = bed::cache_paths(&dir, &case.bed);
+    let (csv, _) = bed::cache_paths(&dir, &case.bed);
     let cached = if a.force { None } else { Bed::load_cached(&dir, &case.bed)? };
     let b = match cached {
         Some(b) => {
@@ -39,11 +82,22 @@ pub fn run(a: Args) -> Result<Outcome, InputError> {
             b
         }
         None => {
-            eprintln!("preparing bed {} ({} grains poured)", csv.display(), case.bed.n_poured);
-            let mut bar = Bar::new(a.quiet);
-            let mut b = bed::prepare::prepare(&case.bed, a.threads, &mut bar).map_err(|e| anyhow::anyhow!(e))?;
-            b.write(&csv, &json)?;
-            b
+            let opts = prepare::PrepOptions {
+                threads: a.threads,
+                checkpoint: (!a.no_checkpoint).then(|| prepare::checkpoint_path(&dir, &case.bed)),
+                checkpoint_every: secs("--checkpoint-every", a.checkpoint_every)?,
+                wall_limit: secs("--wall-limit", a.wall_limit)?,
+            };
+            if a.force
+                && let Some(c) = &opts.checkpoint
+                && c.exists()
+            {
+                std::fs::remove_file(c).map_err(|e| anyhow::anyhow!("cannot remove {}: {e}", c.display()))?;
+            }
+            match prepare_into_cache(&case, &dir, &opts, a.quiet)? {
+                Some(b) => b,
+                None => return Ok(Outcome::Failed),
+            }
         }
     };
     if a.json {

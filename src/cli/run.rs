@@ -51,7 +51,7 @@ pub struct Args {
     quiet: bool,
 }
 
-fn secs(name: &str, v: Option<f64>) -> Result<Option<Duration>, InputError> {
+pub(crate) fn secs(name: &str, v: Option<f64>) -> Result<Option<Duration>, InputError> {
     match v {
         None => Ok(None),
         Some(s) if s.is_finite() && s >= 0.0 => Ok(Some(Duration::from_secs_f64(s))),
@@ -75,12 +75,13 @@ pub fn load_bed(
     if let Some(b) = Bed::load_cached(&dir, &case.bed)? {
         return Ok(b);
     }
-    let (csv, json) = bed::cache_paths(&dir, &case.bed);
-    eprintln!("bed not cached; preparing {} (once; later runs reuse it)", csv.display());
-    let mut bar = Bar::new(quiet);
-    let mut b = bed::prepare::prepare(&case.bed, threads, &mut bar)?;
-    b.write(&csv, &json)?;
-    Ok(b)
+    eprintln!("bed not cached; preparing it once (later runs reuse it)");
+    let opts = bed::prepare::PrepOptions {
+        threads,
+        checkpoint: Some(bed::prepare::checkpoint_path(&dir, &case.bed)),
+        ..Default::default()
+    };
+    Ok(super::bed::prepare_into_cache(case, &dir, &opts, quiet)?.expect("no wall limit was set"))
 }
 
 pub fn run(a: Args) -> Result<Outcome, InputError> {

@@ -12,8 +12,9 @@ use super::walls::{Shape, Shell};
 use glam::{DMat3, DQuat, DVec3};
 use serde::{Deserialize, Serialize};
 
-/// Prescribed kinematics of a wall body: X(t) = X₀ + v t + A sin(ω t + 2π φ) ô, with t the
-/// simulation time (S12 Appendix; pkdgrav walls doc).
+/// Prescribed kinematics of a wall body: X(t) = X₀ + v τ + A [sin(ω τ + 2π φ) − sin(2π φ)] ô with
+/// τ = t − t₀, t the simulation time and t₀ the start time, so that the body sits at its
+/// placement X₀ at t₀ (S12 Appendix; pkdgrav walls doc).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct Prescribed {
@@ -27,11 +28,14 @@ pub struct Prescribed {
     pub phase: f64,
     /// Oscillation direction ô (unit vector; normalised on use).
     pub direction: DVec3,
+    /// Start time t₀ (s): the simulation time at which the body is at its placement X₀.
+    pub start_time: f64,
 }
 
 impl Prescribed {
     /// Displacement from the initial placement at time `t` (m).
     pub fn displacement(&self, t: f64) -> DVec3 {
+        let t = t - self.start_time;
         let mut d = self.velocity * t;
         if self.amplitude != 0.0 {
             let arg = self.angular_frequency * t + 2.0 * std::f64::consts::PI * self.phase;
@@ -43,6 +47,7 @@ impl Prescribed {
     }
     /// Velocity at time `t` (m/s).
     pub fn velocity_at(&self, t: f64) -> DVec3 {
+        let t = t - self.start_time;
         let mut v = self.velocity;
         if self.amplitude != 0.0 {
             let arg = self.angular_frequency * t + 2.0 * std::f64::consts::PI * self.phase;

@@ -134,13 +134,16 @@ pub struct RunResult {
     pub ejected_mass_g: f64,
     /// Ejected grains.
     pub ejected_grains: usize,
-    /// Final penetration depth of the tip below the initial surface (mm).
+    /// Final penetration depth of the tip below the initial surface (mm); NaN (`null`) if no
+    /// sample was taken.
+    #[serde(with = "crate::nan_null")]
     pub penetration_depth_mm_final: f64,
     /// Largest penetration depth (mm).
     pub penetration_depth_mm_max: f64,
     /// Global packing fraction of the bed before impact.
     pub packing_fraction_global: f64,
-    /// Core packing fraction before impact.
+    /// Core packing fraction before impact; NaN (`null`) for a bed too small to have a core.
+    #[serde(with = "crate::nan_null")]
     pub packing_fraction_core: f64,
     /// Initial surface height (m).
     pub surface_height_m: f64,
