@@ -445,6 +445,25 @@ fn band(ctx: &Ctx, run: &RunData, abs: f64, rel: f64) -> Option<Verdict> {
     Some(v)
 }
 
+/// How the contact conventions of a native run differ from those `other` (an external engine)
+/// always applies: LIGGGHTS and YADE truncate the tangential spring at the Coulomb limit, and YADE
+/// always clips tensile normal forces (LIGGGHTS clips when the case does). `None` if they match or
+/// neither side is native.
+fn convention_difference(other: &str, engine: &str, o: &crate::engine::ContactOptions) -> Option<String> {
+    use crate::engine::SlipRule;
+    if engine != "native" || !matches!(other, "liggghts" | "yade") {
+        return None;
+    }
+    let mut d = Vec::new();
+    if o.slip_rule != SlipRule::Truncate {
+        d.push(format!("slip rule: native {:?}, {other} truncates the spring", o.slip_rule).to_lowercase());
+    }
+    if other == "yade" && !o.clip_tensile {
+        d.push("tensile clipping: native off, always on in yade".to_string());
+    }
+    (!d.is_empty()).then(|| d.join("; "))
+}
+
 /// The runs an entry describes, with their fit. Cross-code entries compare against runs of other
 /// engines; when the entry records a case hash, only runs of that exact case count.
 fn candidates<'a>(r: &Reference, runs: &'a [RunData]) -> Vec<(&'a RunData, Fit, Option<String>)> {
@@ -471,6 +490,15 @@ fn candidates<'a>(r: &Reference, runs: &'a [RunData]) -> Vec<(&'a RunData, Fit, 
             && *h != run.result.provenance.bed_content_hash
         {
             note = Some("recorded on another bed file than this run's".into());
+        }
+        if r.kind == Kind::CrossCode
+            && note.is_none()
+            && let Some(other) = r.engine.as_deref()
+            && let Some(diff) = convention_difference(other, &run.engine, &run.case.options)
+        {
+            note = Some(format!(
+                "conventions differ ({diff}): a model difference, not a code disagreement; switch the native case to the other code's convention to compare the codes"
+            ));
         }
         out.push((run, fit, note));
     }
@@ -512,7 +540,13 @@ fn evaluate_check(r: &Reference, c: &Check, runs: &[RunData], out: &mut Vec<Verd
                 }
                 (Tolerance::Band { abs, rel }, _) => {
                     for x in &sel {
-                        made.extend(band(&ctx, x.0, *abs, *rel));
+                        made.extend(band(&ctx, x.0, *abs, *rel).map(|mut v| {
+                            if let Some(note) = &x.2 {
+                                v.gated = false;
+                                add_detail(&mut v, note);
+                            }
+                            v
+                        }));
                     }
                 }
                 (t, _) if r.value.is_some() || r.range.is_some() => {
@@ -788,4 +822,23 @@ pub fn record_file(name: &str, title: &str, refs: Vec<Reference>) -> String {
         references: refs,
     };
     toml::to_string(&f).expect("reference file serialises")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::convention_difference;
+    use crate::engine::{ContactOptions, SlipRule};
+
+    #[test]
+    fn conventions_of_native_runs_are_compared_with_the_mesh_codes_fixed_ones() {
+        let pkdgrav = ContactOptions::default();
+        let truncate = ContactOptions { slip_rule: SlipRule::Truncate, ..ContactOptions::default() };
+        let clipped = ContactOptions { clip_tensile: true, ..truncate };
+        assert!(convention_difference("liggghts", "native", &pkdgrav).unwrap().contains("slip rule"));
+        assert_eq!(convention_difference("liggghts", "native", &truncate), None, "LIGGGHTS clips as the case says");
+        assert!(convention_difference("yade", "native", &truncate).unwrap().contains("tensile clipping"));
+        assert_eq!(convention_difference("yade", "native", &clipped), None);
+        assert_eq!(convention_difference("liggghts", "yade", &pkdgrav), None, "only native runs have options");
+        assert_eq!(convention_difference("my-lab", "native", &pkdgrav), None);
+    }
 }

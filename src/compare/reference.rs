@@ -649,11 +649,16 @@ impl ReferenceSet {
         Ok(())
     }
     /// Adds entries made in memory (e.g. cross-code records of this validation's own runs) as a
-    /// file named `name`; entries whose id already exists are left out.
+    /// file named `name`; they replace loaded entries with the same id.
     pub fn add_entries(&mut self, name: &str, title: &str, refs: Vec<Reference>) {
+        // Entries made by this validation replace recorded entries with the same id: they come
+        // from runs on this validation's own bed and build.
+        let ids: std::collections::HashSet<&str> = refs.iter().map(|r| r.id.as_str()).collect();
+        for f in &mut self.files {
+            f.references.retain(|r| !ids.contains(r.id.as_str()));
+        }
         let refs: Vec<Reference> = refs
             .into_iter()
-            .filter(|r| self.get(&r.id).is_none())
             .map(|mut r| {
                 r.file = name.to_string();
                 r

@@ -111,6 +111,10 @@ fn a_broken_tolerance_fails_with_a_clear_verdict() {
 
 /// A cross-code record of this case, built from the native result with the given ejected mass.
 fn cross_code_file(dir: &Path, runs: &Path, mass: f64, hash_override: Option<&str>) {
+    cross_code_file_of(dir, runs, mass, hash_override, "liggghts")
+}
+
+fn cross_code_file_of(dir: &Path, runs: &Path, mass: f64, hash_override: Option<&str>, engine: &str) {
     let r: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(runs.join("test-cone90-short/native/result.json")).unwrap())
             .unwrap();
@@ -130,8 +134,8 @@ quantity = "ejected_mass"
 unit = "g"
 kind = "cross_code"
 source = "test"
-engine = "liggghts"
-engine_version = "LIGGGHTS 3.8.0 (test)"
+engine = "{engine}"
+engine_version = "{engine} (test)"
 case_hash = "{hash}"
 bed_content_hash = "{bed}"
 value = {mass}
@@ -142,7 +146,7 @@ quantity = "penetration_depth_final"
 unit = "mm"
 kind = "cross_code"
 source = "test"
-engine = "liggghts"
+engine = "{engine}"
 case_hash = "{hash}"
 value = {depth}
 setup = {{ case = "test-cone90-short" }}
@@ -190,6 +194,14 @@ fn cross_code_records_gate_and_stale_ones_do_not() {
     assert_eq!(code, Some(0), "{stdout}");
     let v = std::fs::read_to_string(stale.join("report/verdicts.json")).unwrap();
     assert!(v.contains("stale record"), "{v}");
+    // A YADE record of this case: YADE always clips tensile forces, the case does not, so the
+    // disagreement is a model difference: reported with the conventions, never gated.
+    let yade = shared().join("xcode-yade");
+    cross_code_file_of(&yade, runs, mass * 3.0 + 10.0, None, "yade");
+    let (code, stdout) = run(&yade);
+    assert_eq!(code, Some(0), "{stdout}");
+    let v = std::fs::read_to_string(yade.join("report/verdicts.json")).unwrap();
+    assert!(v.contains("conventions differ (tensile clipping: native off, always on in yade)"), "{v}");
 }
 
 #[test]
