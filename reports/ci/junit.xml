@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<testsuites name="ejecta validate ci" tests="38" skipped="0" failures="0" errors="0" time="162.520">
-    <testsuite name="ci.invariant" tests="16" skipped="0" errors="0" failures="0">
+<testsuites name="ejecta validate ci" tests="82" skipped="0" failures="0" errors="0" time="0.022">
+    <testsuite name="ci.invariant" tests="24" skipped="0" errors="0" failures="0">
         <testcase name="run.status / ci-cone90-ps2 [native]" classname="run.status">
             <properties>
                 <property name="outcome" value="pass"/>
@@ -13,6 +13,17 @@
 </system-out>
         </testcase>
         <testcase name="run.status / ci-sphere15-ps2 [native]" classname="run.status">
+            <properties>
+                <property name="outcome" value="pass"/>
+                <property name="gated" value="true"/>
+                <property name="measured" value="Ok"/>
+                <property name="reference" value="Ok"/>
+                <property name="tolerance" value="exact"/>
+            </properties>
+            <system-out>pass: measured Ok vs reference Ok; tolerance exact
+</system-out>
+        </testcase>
+        <testcase name="run.status / ci-cone90-ps2-matched [native]" classname="run.status">
             <properties>
                 <property name="outcome" value="pass"/>
                 <property name="gated" value="true"/>
@@ -45,415 +56,929 @@ exact condition not met</system-out>
             <system-out>info: outside: measured max_time at t = 0.0800 s vs reference fate_decided before run.max_time = 0.08 s; tolerance exact
 exact condition not met</system-out>
         </testcase>
+        <testcase name="run.fate-decided / ci-cone90-ps2-matched [native]" classname="run.fate-decided">
+            <properties>
+                <property name="outcome" value="info: outside"/>
+                <property name="gated" value="false"/>
+                <property name="measured" value="max_time at t = 0.0800 s"/>
+                <property name="reference" value="fate_decided before run.max_time = 0.08 s"/>
+                <property name="tolerance" value="exact"/>
+            </properties>
+            <system-out>info: outside: measured max_time at t = 0.0800 s vs reference fate_decided before run.max_time = 0.08 s; tolerance exact
+exact condition not met</system-out>
+        </testcase>
         <testcase name="ejecta.settled / ci-cone90-ps2 [native]" classname="ejecta.settled">
             <properties>
                 <property name="outcome" value="pass"/>
                 <property name="gated" value="true"/>
-                <property name="measured" value="0.3260 g"/>
-                <property name="reference" value="≤ 2% of 56.561 g over the last 10.000 ms"/>
-                <property name="tolerance" value="≤ 1.131 g"/>
+                <property name="measured" value="0.1630 g"/>
+                <property name="reference" value="≤ 2% of 59.169 g over the last 10.000 ms"/>
+                <property name="tolerance" value="≤ 1.183 g"/>
                 <property name="gap" value="0 g"/>
             </properties>
-            <system-out>pass: measured 0.3260 g vs reference ≤ 2% of 56.561 g over the last 10.000 ms, gap +0.0000 g; tolerance ≤ 1.131 g
-ejected mass between 56.235 and 56.561 g in that window</system-out>
+            <system-out>pass: measured 0.1630 g vs reference ≤ 2% of 59.169 g over the last 10.000 ms, gap +0.0000 g; tolerance ≤ 1.183 g
+ejected mass between 59.169 and 59.332 g in that window</system-out>
         </testcase>
         <testcase name="ejecta.settled / ci-sphere15-ps2 [native]" classname="ejecta.settled">
             <properties>
                 <property name="outcome" value="pass"/>
                 <property name="gated" value="true"/>
                 <property name="measured" value="0.0000 g"/>
-                <property name="reference" value="≤ 2% of 56.072 g over the last 10.000 ms"/>
-                <property name="tolerance" value="≤ 1.121 g"/>
+                <property name="reference" value="≤ 2% of 60.799 g over the last 10.000 ms"/>
+                <property name="tolerance" value="≤ 1.216 g"/>
                 <property name="gap" value="0 g"/>
             </properties>
-            <system-out>pass: measured 0.0000 g vs reference ≤ 2% of 56.072 g over the last 10.000 ms, gap +0.0000 g; tolerance ≤ 1.121 g
-ejected mass between 56.072 and 56.072 g in that window</system-out>
+            <system-out>pass: measured 0.0000 g vs reference ≤ 2% of 60.799 g over the last 10.000 ms, gap +0.0000 g; tolerance ≤ 1.216 g
+ejected mass between 60.799 and 60.799 g in that window</system-out>
+        </testcase>
+        <testcase name="ejecta.settled / ci-cone90-ps2-matched [native]" classname="ejecta.settled">
+            <properties>
+                <property name="outcome" value="pass"/>
+                <property name="gated" value="true"/>
+                <property name="measured" value="0.0000 g"/>
+                <property name="reference" value="≤ 2% of 57.213 g over the last 10.000 ms"/>
+                <property name="tolerance" value="≤ 1.144 g"/>
+                <property name="gap" value="0 g"/>
+            </properties>
+            <system-out>pass: measured 0.0000 g vs reference ≤ 2% of 57.213 g over the last 10.000 ms, gap +0.0000 g; tolerance ≤ 1.144 g
+ejected mass between 57.213 and 57.213 g in that window</system-out>
         </testcase>
         <testcase name="run.depth-order / ci-cone90-ps2 [native]" classname="run.depth-order">
             <properties>
                 <property name="outcome" value="pass"/>
                 <property name="gated" value="true"/>
-                <property name="measured" value="final 26.954 mm, max 26.969 mm"/>
+                <property name="measured" value="final 25.582 mm, max 26.060 mm"/>
                 <property name="reference" value="0 &lt; final ≤ max"/>
                 <property name="tolerance" value="exact"/>
             </properties>
-            <system-out>pass: measured final 26.954 mm, max 26.969 mm vs reference 0 &lt; final ≤ max; tolerance exact
+            <system-out>pass: measured final 25.582 mm, max 26.060 mm vs reference 0 &lt; final ≤ max; tolerance exact
 </system-out>
         </testcase>
         <testcase name="run.depth-order / ci-sphere15-ps2 [native]" classname="run.depth-order">
             <properties>
                 <property name="outcome" value="pass"/>
                 <property name="gated" value="true"/>
-                <property name="measured" value="final 25.412 mm, max 25.600 mm"/>
+                <property name="measured" value="final 27.003 mm, max 27.368 mm"/>
                 <property name="reference" value="0 &lt; final ≤ max"/>
                 <property name="tolerance" value="exact"/>
             </properties>
-            <system-out>pass: measured final 25.412 mm, max 25.600 mm vs reference 0 &lt; final ≤ max; tolerance exact
+            <system-out>pass: measured final 27.003 mm, max 27.368 mm vs reference 0 &lt; final ≤ max; tolerance exact
+</system-out>
+        </testcase>
+        <testcase name="run.depth-order / ci-cone90-ps2-matched [native]" classname="run.depth-order">
+            <properties>
+                <property name="outcome" value="pass"/>
+                <property name="gated" value="true"/>
+                <property name="measured" value="final 26.911 mm, max 27.006 mm"/>
+                <property name="reference" value="0 &lt; final ≤ max"/>
+                <property name="tolerance" value="exact"/>
+            </properties>
+            <system-out>pass: measured final 26.911 mm, max 27.006 mm vs reference 0 &lt; final ≤ max; tolerance exact
 </system-out>
         </testcase>
         <testcase name="bed.core-packing / ci-cone90-ps2 [native]" classname="bed.core-packing">
             <properties>
                 <property name="outcome" value="pass"/>
                 <property name="gated" value="true"/>
-                <property name="measured" value="0.6430"/>
+                <property name="measured" value="0.6315"/>
                 <property name="reference" value="0.55–0.66"/>
                 <property name="tolerance" value="inside range"/>
                 <property name="gap" value="0 1"/>
             </properties>
-            <system-out>pass: measured 0.6430 vs reference 0.55–0.66, gap +0.0000; tolerance inside range
-global 0.5996</system-out>
+            <system-out>pass: measured 0.6315 vs reference 0.55–0.66, gap +0.0000; tolerance inside range
+global 0.6185</system-out>
         </testcase>
         <testcase name="bed.core-packing / ci-sphere15-ps2 [native]" classname="bed.core-packing">
             <properties>
                 <property name="outcome" value="pass"/>
                 <property name="gated" value="true"/>
-                <property name="measured" value="0.6430"/>
+                <property name="measured" value="0.6315"/>
                 <property name="reference" value="0.55–0.66"/>
                 <property name="tolerance" value="inside range"/>
                 <property name="gap" value="0 1"/>
             </properties>
-            <system-out>pass: measured 0.6430 vs reference 0.55–0.66, gap +0.0000; tolerance inside range
-global 0.5996</system-out>
+            <system-out>pass: measured 0.6315 vs reference 0.55–0.66, gap +0.0000; tolerance inside range
+global 0.6185</system-out>
+        </testcase>
+        <testcase name="bed.core-packing / ci-cone90-ps2-matched [native]" classname="bed.core-packing">
+            <properties>
+                <property name="outcome" value="pass"/>
+                <property name="gated" value="true"/>
+                <property name="measured" value="0.6315"/>
+                <property name="reference" value="0.55–0.66"/>
+                <property name="tolerance" value="inside range"/>
+                <property name="gap" value="0 1"/>
+            </properties>
+            <system-out>pass: measured 0.6315 vs reference 0.55–0.66, gap +0.0000; tolerance inside range
+global 0.6185</system-out>
         </testcase>
         <testcase name="contact.overlap / ci-cone90-ps2 [native]" classname="contact.overlap">
             <properties>
                 <property name="outcome" value="pass"/>
                 <property name="gated" value="true"/>
-                <property name="measured" value="4.506 %"/>
+                <property name="measured" value="5.942 %"/>
                 <property name="reference" value="2 × v√(m/k_n)/R = 2 × 5.618 % (k_n = 1e6 N/m)"/>
                 <property name="tolerance" value="≤ 11.235 %"/>
                 <property name="gap" value="0 %"/>
             </properties>
-            <system-out>pass: measured 4.506 % vs reference 2 × v√(m/k_n)/R = 2 × 5.618 % (k_n = 1e6 N/m), gap +0.0000 %; tolerance ≤ 11.235 %
-304 contact-steps above 3 %</system-out>
+            <system-out>pass: measured 5.942 % vs reference 2 × v√(m/k_n)/R = 2 × 5.618 % (k_n = 1e6 N/m), gap +0.0000 %; tolerance ≤ 11.235 %
+771 contact-steps above 3 %</system-out>
         </testcase>
         <testcase name="contact.overlap / ci-sphere15-ps2 [native]" classname="contact.overlap">
             <properties>
                 <property name="outcome" value="pass"/>
                 <property name="gated" value="true"/>
-                <property name="measured" value="6.816 %"/>
+                <property name="measured" value="6.013 %"/>
                 <property name="reference" value="2 × v√(m/k_n)/R = 2 × 5.618 % (k_n = 1e6 N/m)"/>
                 <property name="tolerance" value="≤ 11.235 %"/>
                 <property name="gap" value="0 %"/>
             </properties>
-            <system-out>pass: measured 6.816 % vs reference 2 × v√(m/k_n)/R = 2 × 5.618 % (k_n = 1e6 N/m), gap +0.0000 %; tolerance ≤ 11.235 %
-413 contact-steps above 3 %</system-out>
+            <system-out>pass: measured 6.013 % vs reference 2 × v√(m/k_n)/R = 2 × 5.618 % (k_n = 1e6 N/m), gap +0.0000 %; tolerance ≤ 11.235 %
+1110 contact-steps above 3 %</system-out>
+        </testcase>
+        <testcase name="contact.overlap / ci-cone90-ps2-matched [native]" classname="contact.overlap">
+            <properties>
+                <property name="outcome" value="pass"/>
+                <property name="gated" value="true"/>
+                <property name="measured" value="5.987 %"/>
+                <property name="reference" value="2 × v√(m/k_n)/R = 2 × 5.618 % (k_n = 1e6 N/m)"/>
+                <property name="tolerance" value="≤ 11.235 %"/>
+                <property name="gap" value="0 %"/>
+            </properties>
+            <system-out>pass: measured 5.987 % vs reference 2 × v√(m/k_n)/R = 2 × 5.618 % (k_n = 1e6 N/m), gap +0.0000 %; tolerance ≤ 11.235 %
+819 contact-steps above 3 %</system-out>
         </testcase>
         <testcase name="energy.budget / ci-cone90-ps2 [native]" classname="energy.budget">
             <properties>
                 <property name="outcome" value="pass"/>
                 <property name="gated" value="true"/>
-                <property name="measured" value="0.1060 J"/>
-                <property name="reference" value="≤ 0.3756 J = (½Mv² 0.2843 J + M g d_max + m_ej g H) × 1.1"/>
+                <property name="measured" value="0.1078 J"/>
+                <property name="reference" value="≤ 0.3782 J = (½Mv² 0.2843 J + M g d_max + m_ej g H) × 1.1"/>
                 <property name="tolerance" value="margin 10%"/>
                 <property name="gap" value="0 J"/>
             </properties>
-            <system-out>pass: measured 0.1060 J vs reference ≤ 0.3756 J = (½Mv² 0.2843 J + M g d_max + m_ej g H) × 1.1, gap +0.0000 J; tolerance margin 10%
-28.2 % of the budget</system-out>
+            <system-out>pass: measured 0.1078 J vs reference ≤ 0.3782 J = (½Mv² 0.2843 J + M g d_max + m_ej g H) × 1.1, gap +0.0000 J; tolerance margin 10%
+28.5 % of the budget</system-out>
         </testcase>
         <testcase name="energy.budget / ci-sphere15-ps2 [native]" classname="energy.budget">
             <properties>
                 <property name="outcome" value="pass"/>
                 <property name="gated" value="true"/>
-                <property name="measured" value="0.1025 J"/>
-                <property name="reference" value="≤ 0.3746 J = (½Mv² 0.2843 J + M g d_max + m_ej g H) × 1.1"/>
+                <property name="measured" value="0.1156 J"/>
+                <property name="reference" value="≤ 0.3800 J = (½Mv² 0.2843 J + M g d_max + m_ej g H) × 1.1"/>
                 <property name="tolerance" value="margin 10%"/>
                 <property name="gap" value="0 J"/>
             </properties>
-            <system-out>pass: measured 0.1025 J vs reference ≤ 0.3746 J = (½Mv² 0.2843 J + M g d_max + m_ej g H) × 1.1, gap +0.0000 J; tolerance margin 10%
-27.4 % of the budget</system-out>
+            <system-out>pass: measured 0.1156 J vs reference ≤ 0.3800 J = (½Mv² 0.2843 J + M g d_max + m_ej g H) × 1.1, gap +0.0000 J; tolerance margin 10%
+30.4 % of the budget</system-out>
+        </testcase>
+        <testcase name="energy.budget / ci-cone90-ps2-matched [native]" classname="energy.budget">
+            <properties>
+                <property name="outcome" value="pass"/>
+                <property name="gated" value="true"/>
+                <property name="measured" value="0.1072 J"/>
+                <property name="reference" value="≤ 0.3761 J = (½Mv² 0.2843 J + M g d_max + m_ej g H) × 1.1"/>
+                <property name="tolerance" value="margin 10%"/>
+                <property name="gap" value="0 J"/>
+            </properties>
+            <system-out>pass: measured 0.1072 J vs reference ≤ 0.3761 J = (½Mv² 0.2843 J + M g d_max + m_ej g H) × 1.1, gap +0.0000 J; tolerance margin 10%
+28.5 % of the budget</system-out>
         </testcase>
         <testcase name="ejecta.accounting / ci-cone90-ps2 [native]" classname="ejecta.accounting">
             <properties>
                 <property name="outcome" value="pass"/>
                 <property name="gated" value="true"/>
-                <property name="measured" value="56.561 g"/>
-                <property name="reference" value="0.163 g ≤ m ≤ bed mass 750.6 g"/>
+                <property name="measured" value="59.169 g"/>
+                <property name="reference" value="0.163 g ≤ m ≤ bed mass 774.4 g"/>
                 <property name="tolerance" value="inside range"/>
                 <property name="gap" value="0 g"/>
             </properties>
-            <system-out>pass: measured 56.561 g vs reference 0.163 g ≤ m ≤ bed mass 750.6 g, gap +0.0000 g; tolerance inside range
+            <system-out>pass: measured 59.169 g vs reference 0.163 g ≤ m ≤ bed mass 774.4 g, gap +0.0000 g; tolerance inside range
 </system-out>
         </testcase>
         <testcase name="ejecta.accounting / ci-sphere15-ps2 [native]" classname="ejecta.accounting">
             <properties>
                 <property name="outcome" value="pass"/>
                 <property name="gated" value="true"/>
-                <property name="measured" value="56.072 g"/>
-                <property name="reference" value="0.163 g ≤ m ≤ bed mass 750.6 g"/>
+                <property name="measured" value="60.799 g"/>
+                <property name="reference" value="0.163 g ≤ m ≤ bed mass 774.4 g"/>
                 <property name="tolerance" value="inside range"/>
                 <property name="gap" value="0 g"/>
             </properties>
-            <system-out>pass: measured 56.072 g vs reference 0.163 g ≤ m ≤ bed mass 750.6 g, gap +0.0000 g; tolerance inside range
+            <system-out>pass: measured 60.799 g vs reference 0.163 g ≤ m ≤ bed mass 774.4 g, gap +0.0000 g; tolerance inside range
+</system-out>
+        </testcase>
+        <testcase name="ejecta.accounting / ci-cone90-ps2-matched [native]" classname="ejecta.accounting">
+            <properties>
+                <property name="outcome" value="pass"/>
+                <property name="gated" value="true"/>
+                <property name="measured" value="57.213 g"/>
+                <property name="reference" value="0.163 g ≤ m ≤ bed mass 774.4 g"/>
+                <property name="tolerance" value="inside range"/>
+                <property name="gap" value="0 g"/>
+            </properties>
+            <system-out>pass: measured 57.213 g vs reference 0.163 g ≤ m ≤ bed mass 774.4 g, gap +0.0000 g; tolerance inside range
 </system-out>
         </testcase>
     </testsuite>
-    <testsuite name="ci.paperlab" tests="12" skipped="0" errors="0" failures="0">
-        <testcase name="paper.scatter / s14.scatter-5mm.ejected-mass / ci-cone90-ps2 [native] (analogue)" classname="paper.scatter">
+    <testsuite name="ci.paperlab" tests="16" skipped="0" errors="0" failures="0">
+        <testcase name="paper.scatter / s14.scatter-5mm.ejected-mass / 2 runs [native] (analogue)" classname="paper.scatter">
             <properties>
                 <property name="outcome" value="info: outside"/>
                 <property name="gated" value="false"/>
-                <property name="measured" value="56.561 g (n = 1)"/>
+                <property name="measured" value="58.191 ± 1.383 g (1σ, n = 2)"/>
                 <property name="reference" value="28.0343 ± 1.9422 g (1σ, n = 9)"/>
                 <property name="tolerance" value="p ≥ 0.05"/>
-                <property name="gap" value="28.526700000000524 g"/>
+                <property name="gap" value="30.156700000000555 g"/>
             </properties>
-            <system-out>info: outside: measured 56.561 g (n = 1) vs reference 28.0343 ± 1.9422 g (1σ, n = 9), gap +28.5267 g; tolerance p ≥ 0.05, below α by 0.050
-analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; t prediction t = 13.934 (df 8.0), p = 0.000; α = 0.05</system-out>
+            <system-out>info: outside: measured 58.191 ± 1.383 g (1σ, n = 2) vs reference 28.0343 ± 1.9422 g (1σ, n = 9), gap +30.1567 g; tolerance p ≥ 0.05, below α by 0.049
+analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; Welch t = 25.712 (df 2.0), p = 0.001; F-test F = s²/σ² = 0.507 (df 1, 8), p = 0.993; α = 0.05</system-out>
         </testcase>
-        <testcase name="paper.scatter / s14.scatter-3mm.ejected-mass / ci-cone90-ps2 [native] (analogue)" classname="paper.scatter">
+        <testcase name="paper.scatter / s14.scatter-3mm.ejected-mass / 2 runs [native] (analogue)" classname="paper.scatter">
             <properties>
                 <property name="outcome" value="info: outside"/>
                 <property name="gated" value="false"/>
-                <property name="measured" value="56.561 g (n = 1)"/>
+                <property name="measured" value="58.191 ± 1.383 g (1σ, n = 2)"/>
                 <property name="reference" value="29.383 ± 0.9353 g (1σ, n = 9)"/>
                 <property name="tolerance" value="p ≥ 0.05"/>
-                <property name="gap" value="27.178000000000527 g"/>
+                <property name="gap" value="28.808000000000558 g"/>
             </properties>
-            <system-out>info: outside: measured 56.561 g (n = 1) vs reference 29.383 ± 0.9353 g (1σ, n = 9), gap +27.1780 g; tolerance p ≥ 0.05, below α by 0.050
-analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; t prediction t = 27.567 (df 8.0), p = 0.000; α = 0.05</system-out>
+            <system-out>info: outside: measured 58.191 ± 1.383 g (1σ, n = 2) vs reference 29.383 ± 0.9353 g (1σ, n = 9), gap +28.8080 g; tolerance p ≥ 0.05, below α by 0.038
+analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; Welch t = 28.065 (df 1.2), p = 0.012; F-test F = s²/σ² = 2.187 (df 1, 8), p = 0.355; α = 0.05</system-out>
         </testcase>
         <testcase name="paper.cone90-range / s14.cone90.ejected-mass-range / ci-cone90-ps2 [native] (analogue)" classname="paper.cone90-range">
             <properties>
                 <property name="outcome" value="info: outside"/>
                 <property name="gated" value="false"/>
-                <property name="measured" value="56.561 g"/>
+                <property name="measured" value="59.169 g"/>
                 <property name="reference" value="≈ 25–30 g"/>
                 <property name="tolerance" value="inside range"/>
-                <property name="gap" value="26.561000000000526 g"/>
+                <property name="gap" value="29.16900000000058 g"/>
             </properties>
-            <system-out>info: outside: measured 56.561 g vs reference ≈ 25–30 g, gap +26.5610 g; tolerance inside range, outside by 26.5610 g
+            <system-out>info: outside: measured 59.169 g vs reference ≈ 25–30 g, gap +29.1690 g; tolerance inside range, outside by 29.1690 g
 analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; the source gives this value only approximately</system-out>
         </testcase>
-        <testcase name="paper.order.cone90-max / s14.order.5mm-eps095.cone90-ejects-most / 2 runs [native] (analogue)" classname="paper.order.cone90-max">
+        <testcase name="paper.cone90-range / s14.cone90.ejected-mass-range / ci-cone90-ps2-matched [native] (analogue)" classname="paper.cone90-range">
+            <properties>
+                <property name="outcome" value="info: outside"/>
+                <property name="gated" value="false"/>
+                <property name="measured" value="57.213 g"/>
+                <property name="reference" value="≈ 25–30 g"/>
+                <property name="tolerance" value="inside range"/>
+                <property name="gap" value="27.21300000000054 g"/>
+            </properties>
+            <system-out>info: outside: measured 57.213 g vs reference ≈ 25–30 g, gap +27.2130 g; tolerance inside range, outside by 27.2130 g
+analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; the source gives this value only approximately</system-out>
+        </testcase>
+        <testcase name="paper.order.cone90-max / s14.order.5mm-eps095.cone90-ejects-most / 3 runs [native] (analogue)" classname="paper.order.cone90-max">
             <properties>
                 <property name="outcome" value="info: within"/>
                 <property name="gated" value="false"/>
-                <property name="measured" value="cone90 56.561 g vs best other sphere15 56.072"/>
+                <property name="measured" value="cone90 59.169 g vs best other sphere15 60.799"/>
                 <property name="reference" value="5-mm beads, ε_n = 0.95 (PS2, PS4, PS5): of the seven projectiles the 90° cone ejects the most, in each parameter set."/>
                 <property name="tolerance" value="margin 1.9422 g"/>
-                <property name="gap" value="0.4890000000000114 g"/>
+                <property name="gap" value="-1.630000000000038 g"/>
             </properties>
-            <system-out>info: within: measured cone90 56.561 g vs best other sphere15 56.072 vs reference 5-mm beads, ε_n = 0.95 (PS2, PS4, PS5): of the seven projectiles the 90° cone ejects the most, in each parameter set., gap +0.4890 g; tolerance margin 1.9422 g
-analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; lead of cone90 over the others: 0.4890 g; runs: cone90 56.561, sphere15 56.072 g</system-out>
+            <system-out>info: within: measured cone90 59.169 g vs best other sphere15 60.799 vs reference 5-mm beads, ε_n = 0.95 (PS2, PS4, PS5): of the seven projectiles the 90° cone ejects the most, in each parameter set., gap -1.6300 g; tolerance margin 1.9422 g
+analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; lead of cone90 over the others: -1.630 g; runs: cone90 59.169, cone90 57.213, sphere15 60.799 g</system-out>
         </testcase>
-        <testcase name="paper.order.experiment / s14.order.experiment.cone90-ejects-most / 2 runs [native] (analogue)" classname="paper.order.experiment">
+        <testcase name="paper.order.experiment / s14.order.experiment.cone90-ejects-most / 3 runs [native] (analogue)" classname="paper.order.experiment">
             <properties>
                 <property name="outcome" value="info: within"/>
                 <property name="gated" value="false"/>
-                <property name="measured" value="cone90 56.561 g vs best other sphere15 56.072"/>
+                <property name="measured" value="cone90 59.169 g vs best other sphere15 60.799"/>
                 <property name="reference" value="Experiment, 5-mm beads: the 90° cone tended to eject the most (no 15-mm disk was shot into 5-mm beads). The per-shape masses are not available as numbers."/>
                 <property name="tolerance" value="margin 1.9422 g"/>
-                <property name="gap" value="0.4890000000000114 g"/>
+                <property name="gap" value="-1.630000000000038 g"/>
             </properties>
-            <system-out>info: within: measured cone90 56.561 g vs best other sphere15 56.072 vs reference Experiment, 5-mm beads: the 90° cone tended to eject the most (no 15-mm disk was shot into 5-mm beads). The per-shape masses are not available as numbers., gap +0.4890 g; tolerance margin 1.9422 g
-analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; lead of cone90 over the others: 0.4890 g; runs: cone90 56.561, sphere15 56.072 g</system-out>
+            <system-out>info: within: measured cone90 59.169 g vs best other sphere15 60.799 vs reference Experiment, 5-mm beads: the 90° cone tended to eject the most (no 15-mm disk was shot into 5-mm beads). The per-shape masses are not available as numbers., gap -1.6300 g; tolerance margin 1.9422 g
+analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; lead of cone90 over the others: -1.630 g; runs: cone90 59.169, cone90 57.213, sphere15 60.799 g</system-out>
         </testcase>
         <testcase name="paper.sphere-depth / s14.penetrate.shell.final-depth / ci-sphere15-ps2 [native] (analogue)" classname="paper.sphere-depth">
             <properties>
                 <property name="outcome" value="info: outside"/>
                 <property name="gated" value="false"/>
-                <property name="measured" value="25.412 mm"/>
+                <property name="measured" value="27.003 mm"/>
                 <property name="reference" value="65.31 mm"/>
                 <property name="tolerance" value="±2.5 mm"/>
-                <property name="gap" value="-39.897957357535354 mm"/>
+                <property name="gap" value="-38.30743333254152 mm"/>
             </properties>
-            <system-out>info: outside: measured 25.412 mm vs reference 65.31 mm, gap -39.8980 mm; tolerance ±2.5 mm, outside by 37.3980 mm
+            <system-out>info: outside: measured 27.003 mm vs reference 65.31 mm, gap -38.3074 mm; tolerance ±2.5 mm, outside by 35.8074 mm
 analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational</system-out>
         </testcase>
         <testcase name="paper.packing / s14.packing.5mm / ci-cone90-ps2 [native] (analogue)" classname="paper.packing">
             <properties>
-                <property name="outcome" value="info: outside"/>
+                <property name="outcome" value="info: within"/>
                 <property name="gated" value="false"/>
-                <property name="measured" value="0.5996"/>
+                <property name="measured" value="0.6185"/>
                 <property name="reference" value="0.62"/>
                 <property name="tolerance" value="±0.01"/>
-                <property name="gap" value="-0.020390625000052065 1"/>
+                <property name="gap" value="-0.0015104166667216923 1"/>
             </properties>
-            <system-out>info: outside: measured 0.5996 vs reference 0.62, gap -0.0204; tolerance ±0.01, outside by 0.0104
+            <system-out>info: within: measured 0.6185 vs reference 0.62, gap -0.0015; tolerance ±0.01
 analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational</system-out>
         </testcase>
         <testcase name="paper.packing / s14.packing.5mm / ci-sphere15-ps2 [native] (analogue)" classname="paper.packing">
             <properties>
-                <property name="outcome" value="info: outside"/>
+                <property name="outcome" value="info: within"/>
                 <property name="gated" value="false"/>
-                <property name="measured" value="0.5996"/>
+                <property name="measured" value="0.6185"/>
                 <property name="reference" value="0.62"/>
                 <property name="tolerance" value="±0.01"/>
-                <property name="gap" value="-0.020390625000052065 1"/>
+                <property name="gap" value="-0.0015104166667216923 1"/>
             </properties>
-            <system-out>info: outside: measured 0.5996 vs reference 0.62, gap -0.0204; tolerance ±0.01, outside by 0.0104
+            <system-out>info: within: measured 0.6185 vs reference 0.62, gap -0.0015; tolerance ±0.01
+analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational</system-out>
+        </testcase>
+        <testcase name="paper.packing / s14.packing.5mm / ci-cone90-ps2-matched [native] (analogue)" classname="paper.packing">
+            <properties>
+                <property name="outcome" value="info: within"/>
+                <property name="gated" value="false"/>
+                <property name="measured" value="0.6185"/>
+                <property name="reference" value="0.62"/>
+                <property name="tolerance" value="±0.01"/>
+                <property name="gap" value="-0.0015104166667216923 1"/>
+            </properties>
+            <system-out>info: within: measured 0.6185 vs reference 0.62, gap -0.0015; tolerance ±0.01
 analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational</system-out>
         </testcase>
         <testcase name="paper.packing / s14.packing.3mm / ci-cone90-ps2 [native] (analogue)" classname="paper.packing">
             <properties>
                 <property name="outcome" value="info: outside"/>
                 <property name="gated" value="false"/>
-                <property name="measured" value="0.5996"/>
+                <property name="measured" value="0.6185"/>
                 <property name="reference" value="0.63"/>
                 <property name="tolerance" value="±0.01"/>
-                <property name="gap" value="-0.030390625000052074 1"/>
+                <property name="gap" value="-0.011510416666721701 1"/>
             </properties>
-            <system-out>info: outside: measured 0.5996 vs reference 0.63, gap -0.0304; tolerance ±0.01, outside by 0.0204
+            <system-out>info: outside: measured 0.6185 vs reference 0.63, gap -0.0115; tolerance ±0.01, outside by 0.0015
 analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational</system-out>
         </testcase>
         <testcase name="paper.packing / s14.packing.3mm / ci-sphere15-ps2 [native] (analogue)" classname="paper.packing">
             <properties>
                 <property name="outcome" value="info: outside"/>
                 <property name="gated" value="false"/>
-                <property name="measured" value="0.5996"/>
+                <property name="measured" value="0.6185"/>
                 <property name="reference" value="0.63"/>
                 <property name="tolerance" value="±0.01"/>
-                <property name="gap" value="-0.030390625000052074 1"/>
+                <property name="gap" value="-0.011510416666721701 1"/>
             </properties>
-            <system-out>info: outside: measured 0.5996 vs reference 0.63, gap -0.0304; tolerance ±0.01, outside by 0.0204
+            <system-out>info: outside: measured 0.6185 vs reference 0.63, gap -0.0115; tolerance ±0.01, outside by 0.0015
+analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational</system-out>
+        </testcase>
+        <testcase name="paper.packing / s14.packing.3mm / ci-cone90-ps2-matched [native] (analogue)" classname="paper.packing">
+            <properties>
+                <property name="outcome" value="info: outside"/>
+                <property name="gated" value="false"/>
+                <property name="measured" value="0.6185"/>
+                <property name="reference" value="0.63"/>
+                <property name="tolerance" value="±0.01"/>
+                <property name="gap" value="-0.011510416666721701 1"/>
+            </properties>
+            <system-out>info: outside: measured 0.6185 vs reference 0.63, gap -0.0115; tolerance ±0.01, outside by 0.0015
 analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational</system-out>
         </testcase>
         <testcase name="paper.packing-lab / s14.packing.lab / ci-cone90-ps2 [native] (analogue)" classname="paper.packing-lab">
             <properties>
                 <property name="outcome" value="info: outside"/>
                 <property name="gated" value="false"/>
-                <property name="measured" value="0.5996"/>
+                <property name="measured" value="0.6185"/>
                 <property name="reference" value="≈ 0.64"/>
                 <property name="tolerance" value="±0.02"/>
-                <property name="gap" value="-0.04039062500005208 1"/>
+                <property name="gap" value="-0.02151041666672171 1"/>
             </properties>
-            <system-out>info: outside: measured 0.5996 vs reference ≈ 0.64, gap -0.0404; tolerance ±0.02, outside by 0.0204
+            <system-out>info: outside: measured 0.6185 vs reference ≈ 0.64, gap -0.0215; tolerance ±0.02, outside by 0.0015
 analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; the source gives this value only approximately</system-out>
         </testcase>
         <testcase name="paper.packing-lab / s14.packing.lab / ci-sphere15-ps2 [native] (analogue)" classname="paper.packing-lab">
             <properties>
                 <property name="outcome" value="info: outside"/>
                 <property name="gated" value="false"/>
-                <property name="measured" value="0.5996"/>
+                <property name="measured" value="0.6185"/>
                 <property name="reference" value="≈ 0.64"/>
                 <property name="tolerance" value="±0.02"/>
-                <property name="gap" value="-0.04039062500005208 1"/>
+                <property name="gap" value="-0.02151041666672171 1"/>
             </properties>
-            <system-out>info: outside: measured 0.5996 vs reference ≈ 0.64, gap -0.0404; tolerance ±0.02, outside by 0.0204
+            <system-out>info: outside: measured 0.6185 vs reference ≈ 0.64, gap -0.0215; tolerance ±0.02, outside by 0.0015
+analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; the source gives this value only approximately</system-out>
+        </testcase>
+        <testcase name="paper.packing-lab / s14.packing.lab / ci-cone90-ps2-matched [native] (analogue)" classname="paper.packing-lab">
+            <properties>
+                <property name="outcome" value="info: outside"/>
+                <property name="gated" value="false"/>
+                <property name="measured" value="0.6185"/>
+                <property name="reference" value="≈ 0.64"/>
+                <property name="tolerance" value="±0.02"/>
+                <property name="gap" value="-0.02151041666672171 1"/>
+            </properties>
+            <system-out>info: outside: measured 0.6185 vs reference ≈ 0.64, gap -0.0215; tolerance ±0.02, outside by 0.0015
 analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; the source gives this value only approximately</system-out>
         </testcase>
     </testsuite>
-    <testsuite name="ci.cross-code" tests="10" skipped="0" errors="0" failures="0">
+    <testsuite name="ci.cross-code" tests="42" skipped="0" errors="0" failures="0">
         <testcase name="xcode.ejected-mass / xcode.liggghts.ci-cone90-ps2.ejected_mass / ci-cone90-ps2 [native]" classname="xcode.ejected-mass">
             <properties>
                 <property name="outcome" value="info: within"/>
                 <property name="gated" value="false"/>
-                <property name="measured" value="56.561 g"/>
-                <property name="reference" value="52.812 g"/>
-                <property name="tolerance" value="±20%"/>
-                <property name="gap" value="3.7490000000000805 g"/>
+                <property name="measured" value="59.169 g"/>
+                <property name="reference" value="57.05 g"/>
+                <property name="tolerance" value="±10%"/>
+                <property name="gap" value="2.1190000000000495 g"/>
             </properties>
-            <system-out>info: within: measured 56.561 g vs reference 52.812 g, gap +3.7490 g; tolerance ±20%
-recorded on another bed file than this run&apos;s</system-out>
+            <system-out>info: within: measured 59.169 g vs reference 57.05 g, gap +2.1190 g; tolerance ±10%
+conventions differ (slip rule: native pkdgrav, liggghts truncate): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth / xcode.liggghts.ci-cone90-ps2.penetration_depth_final / ci-cone90-ps2 [native]" classname="xcode.depth">
             <properties>
                 <property name="outcome" value="info: within"/>
                 <property name="gated" value="false"/>
-                <property name="measured" value="26.954 mm"/>
-                <property name="reference" value="26.58363 mm"/>
+                <property name="measured" value="25.582 mm"/>
+                <property name="reference" value="25.00824 mm"/>
                 <property name="tolerance" value="±2.5 mm"/>
-                <property name="gap" value="0.36992310167119413 mm"/>
+                <property name="gap" value="0.5738631498128548 mm"/>
             </properties>
-            <system-out>info: within: measured 26.954 mm vs reference 26.58363 mm, gap +0.3699 mm; tolerance ±2.5 mm
-recorded on another bed file than this run&apos;s</system-out>
+            <system-out>info: within: measured 25.582 mm vs reference 25.00824 mm, gap +0.5739 mm; tolerance ±2.5 mm
+conventions differ (slip rule: native pkdgrav, liggghts truncate): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth-series / xcode.liggghts.ci-cone90-ps2.penetration_depth_final / ci-cone90-ps2 [native]" classname="xcode.depth-series">
             <properties>
-                <property name="outcome" value="pass"/>
-                <property name="gated" value="true"/>
-                <property name="measured" value="largest deviation 1.193 mm at t = 0.0021 s"/>
+                <property name="outcome" value="info: within"/>
+                <property name="gated" value="false"/>
+                <property name="measured" value="largest deviation 1.038 mm at t = 0.0300 s"/>
                 <property name="reference" value="depth_mm series, 268 points"/>
                 <property name="tolerance" value="band ±2.5 mm"/>
-                <property name="gap" value="1.1925460096899538 mm"/>
+                <property name="gap" value="1.0375676920869097 mm"/>
             </properties>
-            <system-out>pass: measured largest deviation 1.193 mm at t = 0.0021 s vs reference depth_mm series, 268 points, gap +1.1925 mm; tolerance band ±2.5 mm
-268 of 268 reference points inside the run&apos;s time span</system-out>
+            <system-out>info: within: measured largest deviation 1.038 mm at t = 0.0300 s vs reference depth_mm series, 268 points, gap +1.0376 mm; tolerance band ±2.5 mm
+268 of 268 reference points inside the run&apos;s time span; conventions differ (slip rule: native pkdgrav, liggghts truncate): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+        </testcase>
+        <testcase name="xcode.depth-target / xcode.liggghts.ci-cone90-ps2.penetration_depth_final / ci-cone90-ps2 [native]" classname="xcode.depth-target">
+            <properties>
+                <property name="outcome" value="info: within"/>
+                <property name="gated" value="false"/>
+                <property name="measured" value="25.582 mm"/>
+                <property name="reference" value="25.00824 mm"/>
+                <property name="tolerance" value="±5%"/>
+                <property name="gap" value="0.5738631498128548 mm"/>
+            </properties>
+            <system-out>info: within: measured 25.582 mm vs reference 25.00824 mm, gap +0.5739 mm; tolerance ±5%
+conventions differ (slip rule: native pkdgrav, liggghts truncate): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+        </testcase>
+        <testcase name="xcode.depth-series-target / xcode.liggghts.ci-cone90-ps2.penetration_depth_final / ci-cone90-ps2 [native]" classname="xcode.depth-series-target">
+            <properties>
+                <property name="outcome" value="info: outside"/>
+                <property name="gated" value="false"/>
+                <property name="measured" value="largest deviation 1.037 mm at t = 0.0297 s"/>
+                <property name="reference" value="depth_mm series, 268 points"/>
+                <property name="tolerance" value="band ±(0 mm + 3%)"/>
+                <property name="gap" value="1.0366563148737171 mm"/>
+            </properties>
+            <system-out>info: outside: measured largest deviation 1.037 mm at t = 0.0297 s vs reference depth_mm series, 268 points, gap +1.0367 mm; tolerance band ±(0 mm + 3%), outside by 0.3260 mm
+268 of 268 reference points inside the run&apos;s time span; conventions differ (slip rule: native pkdgrav, liggghts truncate): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth / xcode.liggghts.ci-cone90-ps2.penetration_depth_max / ci-cone90-ps2 [native]" classname="xcode.depth">
             <properties>
                 <property name="outcome" value="info: within"/>
                 <property name="gated" value="false"/>
-                <property name="measured" value="26.969 mm"/>
-                <property name="reference" value="26.79593 mm"/>
+                <property name="measured" value="26.060 mm"/>
+                <property name="reference" value="25.23446 mm"/>
                 <property name="tolerance" value="±2.5 mm"/>
-                <property name="gap" value="0.17299295154670702 mm"/>
+                <property name="gap" value="0.8256114428984738 mm"/>
             </properties>
-            <system-out>info: within: measured 26.969 mm vs reference 26.79593 mm, gap +0.1730 mm; tolerance ±2.5 mm
-recorded on another bed file than this run&apos;s</system-out>
+            <system-out>info: within: measured 26.060 mm vs reference 25.23446 mm, gap +0.8256 mm; tolerance ±2.5 mm
+conventions differ (slip rule: native pkdgrav, liggghts truncate): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.packing / xcode.liggghts.ci-cone90-ps2.packing_fraction / ci-cone90-ps2 [native]" classname="xcode.packing">
             <properties>
+                <property name="outcome" value="info: within"/>
+                <property name="gated" value="false"/>
+                <property name="measured" value="0.6185"/>
+                <property name="reference" value="0.6184896"/>
+                <property name="tolerance" value="±0.000000001"/>
+                <property name="gap" value="0 1"/>
+            </properties>
+            <system-out>info: within: measured 0.6185 vs reference 0.6184896, gap +0.0000; tolerance ±0.000000001
+conventions differ (slip rule: native pkdgrav, liggghts truncate): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+        </testcase>
+        <testcase name="xcode.ejected-mass / xcode.yade.ci-cone90-ps2.ejected_mass / ci-cone90-ps2 [native]" classname="xcode.ejected-mass">
+            <properties>
+                <property name="outcome" value="info: within"/>
+                <property name="gated" value="false"/>
+                <property name="measured" value="59.169 g"/>
+                <property name="reference" value="56.561 g"/>
+                <property name="tolerance" value="±10%"/>
+                <property name="gap" value="2.608000000000054 g"/>
+            </properties>
+            <system-out>info: within: measured 59.169 g vs reference 56.561 g, gap +2.6080 g; tolerance ±10%
+conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+        </testcase>
+        <testcase name="xcode.depth / xcode.yade.ci-cone90-ps2.penetration_depth_final / ci-cone90-ps2 [native]" classname="xcode.depth">
+            <properties>
+                <property name="outcome" value="info: within"/>
+                <property name="gated" value="false"/>
+                <property name="measured" value="25.582 mm"/>
+                <property name="reference" value="25.01288 mm"/>
+                <property name="tolerance" value="±2.5 mm"/>
+                <property name="gap" value="0.5692243484911224 mm"/>
+            </properties>
+            <system-out>info: within: measured 25.582 mm vs reference 25.01288 mm, gap +0.5692 mm; tolerance ±2.5 mm
+conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+        </testcase>
+        <testcase name="xcode.depth-series / xcode.yade.ci-cone90-ps2.penetration_depth_final / ci-cone90-ps2 [native]" classname="xcode.depth-series">
+            <properties>
                 <property name="outcome" value="info: outside"/>
                 <property name="gated" value="false"/>
-                <property name="measured" value="0.5996"/>
-                <property name="reference" value="0.6061198"/>
-                <property name="tolerance" value="±0.000000001"/>
-                <property name="gap" value="-0.0065104166666656305 1"/>
+                <property name="measured" value="largest deviation 2.654 mm at t = 0.0231 s"/>
+                <property name="reference" value="depth_mm series, 268 points"/>
+                <property name="tolerance" value="band ±2.5 mm"/>
+                <property name="gap" value="2.65387242718322 mm"/>
             </properties>
-            <system-out>info: outside: measured 0.5996 vs reference 0.6061198, gap -0.0065; tolerance ±0.000000001, outside by 0.0065
-recorded on another bed file than this run&apos;s</system-out>
+            <system-out>info: outside: measured largest deviation 2.654 mm at t = 0.0231 s vs reference depth_mm series, 268 points, gap +2.6539 mm; tolerance band ±2.5 mm, outside by 0.1539 mm
+268 of 268 reference points inside the run&apos;s time span; conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+        </testcase>
+        <testcase name="xcode.depth-target / xcode.yade.ci-cone90-ps2.penetration_depth_final / ci-cone90-ps2 [native]" classname="xcode.depth-target">
+            <properties>
+                <property name="outcome" value="info: within"/>
+                <property name="gated" value="false"/>
+                <property name="measured" value="25.582 mm"/>
+                <property name="reference" value="25.01288 mm"/>
+                <property name="tolerance" value="±5%"/>
+                <property name="gap" value="0.5692243484911224 mm"/>
+            </properties>
+            <system-out>info: within: measured 25.582 mm vs reference 25.01288 mm, gap +0.5692 mm; tolerance ±5%
+conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+        </testcase>
+        <testcase name="xcode.depth-series-target / xcode.yade.ci-cone90-ps2.penetration_depth_final / ci-cone90-ps2 [native]" classname="xcode.depth-series-target">
+            <properties>
+                <property name="outcome" value="info: outside"/>
+                <property name="gated" value="false"/>
+                <property name="measured" value="largest deviation 2.654 mm at t = 0.0231 s"/>
+                <property name="reference" value="depth_mm series, 268 points"/>
+                <property name="tolerance" value="band ±(0 mm + 3%)"/>
+                <property name="gap" value="2.65387242718322 mm"/>
+            </properties>
+            <system-out>info: outside: measured largest deviation 2.654 mm at t = 0.0231 s vs reference depth_mm series, 268 points, gap +2.6539 mm; tolerance band ±(0 mm + 3%), outside by 2.0539 mm
+268 of 268 reference points inside the run&apos;s time span; conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+        </testcase>
+        <testcase name="xcode.depth / xcode.yade.ci-cone90-ps2.penetration_depth_max / ci-cone90-ps2 [native]" classname="xcode.depth">
+            <properties>
+                <property name="outcome" value="info: within"/>
+                <property name="gated" value="false"/>
+                <property name="measured" value="26.060 mm"/>
+                <property name="reference" value="25.28163 mm"/>
+                <property name="tolerance" value="±2.5 mm"/>
+                <property name="gap" value="0.7784456005491691 mm"/>
+            </properties>
+            <system-out>info: within: measured 26.060 mm vs reference 25.28163 mm, gap +0.7784 mm; tolerance ±2.5 mm
+conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+        </testcase>
+        <testcase name="xcode.packing / xcode.yade.ci-cone90-ps2.packing_fraction / ci-cone90-ps2 [native]" classname="xcode.packing">
+            <properties>
+                <property name="outcome" value="info: within"/>
+                <property name="gated" value="false"/>
+                <property name="measured" value="0.6185"/>
+                <property name="reference" value="0.6184896"/>
+                <property name="tolerance" value="±0.000000001"/>
+                <property name="gap" value="0 1"/>
+            </properties>
+            <system-out>info: within: measured 0.6185 vs reference 0.6184896, gap +0.0000; tolerance ±0.000000001
+conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.ejected-mass / xcode.liggghts.ci-sphere15-ps2.ejected_mass / ci-sphere15-ps2 [native]" classname="xcode.ejected-mass">
             <properties>
                 <property name="outcome" value="info: within"/>
                 <property name="gated" value="false"/>
-                <property name="measured" value="56.072 g"/>
-                <property name="reference" value="48.737 g"/>
-                <property name="tolerance" value="±20%"/>
-                <property name="gap" value="7.335000000000143 g"/>
+                <property name="measured" value="60.799 g"/>
+                <property name="reference" value="57.376 g"/>
+                <property name="tolerance" value="±10%"/>
+                <property name="gap" value="3.423000000000073 g"/>
             </properties>
-            <system-out>info: within: measured 56.072 g vs reference 48.737 g, gap +7.3350 g; tolerance ±20%
-recorded on another bed file than this run&apos;s</system-out>
+            <system-out>info: within: measured 60.799 g vs reference 57.376 g, gap +3.4230 g; tolerance ±10%
+conventions differ (slip rule: native pkdgrav, liggghts truncate): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth / xcode.liggghts.ci-sphere15-ps2.penetration_depth_final / ci-sphere15-ps2 [native]" classname="xcode.depth">
             <properties>
-                <property name="outcome" value="info: within"/>
+                <property name="outcome" value="info: outside"/>
                 <property name="gated" value="false"/>
-                <property name="measured" value="25.412 mm"/>
-                <property name="reference" value="24.98135 mm"/>
+                <property name="measured" value="27.003 mm"/>
+                <property name="reference" value="24.46089 mm"/>
                 <property name="tolerance" value="±2.5 mm"/>
-                <property name="gap" value="0.4306896028905989 mm"/>
+                <property name="gap" value="2.541673416359565 mm"/>
             </properties>
-            <system-out>info: within: measured 25.412 mm vs reference 24.98135 mm, gap +0.4307 mm; tolerance ±2.5 mm
-recorded on another bed file than this run&apos;s</system-out>
+            <system-out>info: outside: measured 27.003 mm vs reference 24.46089 mm, gap +2.5417 mm; tolerance ±2.5 mm, outside by 0.0417 mm
+conventions differ (slip rule: native pkdgrav, liggghts truncate): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth-series / xcode.liggghts.ci-sphere15-ps2.penetration_depth_final / ci-sphere15-ps2 [native]" classname="xcode.depth-series">
             <properties>
-                <property name="outcome" value="pass"/>
-                <property name="gated" value="true"/>
-                <property name="measured" value="largest deviation 0.9727 mm at t = 0.0015 s"/>
+                <property name="outcome" value="info: outside"/>
+                <property name="gated" value="false"/>
+                <property name="measured" value="largest deviation 2.885 mm at t = 0.0608 s"/>
                 <property name="reference" value="depth_mm series, 268 points"/>
                 <property name="tolerance" value="band ±2.5 mm"/>
-                <property name="gap" value="0.9726906478448498 mm"/>
+                <property name="gap" value="2.8846855712905644 mm"/>
             </properties>
-            <system-out>pass: measured largest deviation 0.9727 mm at t = 0.0015 s vs reference depth_mm series, 268 points, gap +0.9727 mm; tolerance band ±2.5 mm
-268 of 268 reference points inside the run&apos;s time span</system-out>
+            <system-out>info: outside: measured largest deviation 2.885 mm at t = 0.0608 s vs reference depth_mm series, 268 points, gap +2.8847 mm; tolerance band ±2.5 mm, outside by 0.3847 mm
+268 of 268 reference points inside the run&apos;s time span; conventions differ (slip rule: native pkdgrav, liggghts truncate): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
-        <testcase name="xcode.depth / xcode.liggghts.ci-sphere15-ps2.penetration_depth_max / ci-sphere15-ps2 [native]" classname="xcode.depth">
-            <properties>
-                <property name="outcome" value="info: within"/>
-                <property name="gated" value="false"/>
-                <property name="measured" value="25.600 mm"/>
-                <property name="reference" value="25.4681 mm"/>
-                <property name="tolerance" value="±2.5 mm"/>
-                <property name="gap" value="0.13179680686271666 mm"/>
-            </properties>
-            <system-out>info: within: measured 25.600 mm vs reference 25.4681 mm, gap +0.1318 mm; tolerance ±2.5 mm
-recorded on another bed file than this run&apos;s</system-out>
-        </testcase>
-        <testcase name="xcode.packing / xcode.liggghts.ci-sphere15-ps2.packing_fraction / ci-sphere15-ps2 [native]" classname="xcode.packing">
+        <testcase name="xcode.depth-target / xcode.liggghts.ci-sphere15-ps2.penetration_depth_final / ci-sphere15-ps2 [native]" classname="xcode.depth-target">
             <properties>
                 <property name="outcome" value="info: outside"/>
                 <property name="gated" value="false"/>
-                <property name="measured" value="0.5996"/>
-                <property name="reference" value="0.6061198"/>
-                <property name="tolerance" value="±0.000000001"/>
-                <property name="gap" value="-0.0065104166666656305 1"/>
+                <property name="measured" value="27.003 mm"/>
+                <property name="reference" value="24.46089 mm"/>
+                <property name="tolerance" value="±5%"/>
+                <property name="gap" value="2.541673416359565 mm"/>
             </properties>
-            <system-out>info: outside: measured 0.5996 vs reference 0.6061198, gap -0.0065; tolerance ±0.000000001, outside by 0.0065
-recorded on another bed file than this run&apos;s</system-out>
+            <system-out>info: outside: measured 27.003 mm vs reference 24.46089 mm, gap +2.5417 mm; tolerance ±5%, outside by 1.3186 mm
+conventions differ (slip rule: native pkdgrav, liggghts truncate): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+        </testcase>
+        <testcase name="xcode.depth-series-target / xcode.liggghts.ci-sphere15-ps2.penetration_depth_final / ci-sphere15-ps2 [native]" classname="xcode.depth-series-target">
+            <properties>
+                <property name="outcome" value="info: outside"/>
+                <property name="gated" value="false"/>
+                <property name="measured" value="largest deviation 2.884 mm at t = 0.0602 s"/>
+                <property name="reference" value="depth_mm series, 268 points"/>
+                <property name="tolerance" value="band ±(0 mm + 3%)"/>
+                <property name="gap" value="2.8841784034582147 mm"/>
+            </properties>
+            <system-out>info: outside: measured largest deviation 2.884 mm at t = 0.0602 s vs reference depth_mm series, 268 points, gap +2.8842 mm; tolerance band ±(0 mm + 3%), outside by 2.1549 mm
+268 of 268 reference points inside the run&apos;s time span; conventions differ (slip rule: native pkdgrav, liggghts truncate): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+        </testcase>
+        <testcase name="xcode.depth / xcode.liggghts.ci-sphere15-ps2.penetration_depth_max / ci-sphere15-ps2 [native]" classname="xcode.depth">
+            <properties>
+                <property name="outcome" value="info: outside"/>
+                <property name="gated" value="false"/>
+                <property name="measured" value="27.368 mm"/>
+                <property name="reference" value="24.52122 mm"/>
+                <property name="tolerance" value="±2.5 mm"/>
+                <property name="gap" value="2.8463090863485405 mm"/>
+            </properties>
+            <system-out>info: outside: measured 27.368 mm vs reference 24.52122 mm, gap +2.8463 mm; tolerance ±2.5 mm, outside by 0.3463 mm
+conventions differ (slip rule: native pkdgrav, liggghts truncate): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+        </testcase>
+        <testcase name="xcode.packing / xcode.liggghts.ci-sphere15-ps2.packing_fraction / ci-sphere15-ps2 [native]" classname="xcode.packing">
+            <properties>
+                <property name="outcome" value="info: within"/>
+                <property name="gated" value="false"/>
+                <property name="measured" value="0.6185"/>
+                <property name="reference" value="0.6184896"/>
+                <property name="tolerance" value="±0.000000001"/>
+                <property name="gap" value="0 1"/>
+            </properties>
+            <system-out>info: within: measured 0.6185 vs reference 0.6184896, gap +0.0000; tolerance ±0.000000001
+conventions differ (slip rule: native pkdgrav, liggghts truncate): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+        </testcase>
+        <testcase name="xcode.ejected-mass / xcode.yade.ci-sphere15-ps2.ejected_mass / ci-sphere15-ps2 [native]" classname="xcode.ejected-mass">
+            <properties>
+                <property name="outcome" value="info: within"/>
+                <property name="gated" value="false"/>
+                <property name="measured" value="60.799 g"/>
+                <property name="reference" value="59.821 g"/>
+                <property name="tolerance" value="±10%"/>
+                <property name="gap" value="0.9780000000000229 g"/>
+            </properties>
+            <system-out>info: within: measured 60.799 g vs reference 59.821 g, gap +0.9780 g; tolerance ±10%
+conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+        </testcase>
+        <testcase name="xcode.depth / xcode.yade.ci-sphere15-ps2.penetration_depth_final / ci-sphere15-ps2 [native]" classname="xcode.depth">
+            <properties>
+                <property name="outcome" value="info: outside"/>
+                <property name="gated" value="false"/>
+                <property name="measured" value="27.003 mm"/>
+                <property name="reference" value="21.38273 mm"/>
+                <property name="tolerance" value="±2.5 mm"/>
+                <property name="gap" value="5.619836697888985 mm"/>
+            </properties>
+            <system-out>info: outside: measured 27.003 mm vs reference 21.38273 mm, gap +5.6198 mm; tolerance ±2.5 mm, outside by 3.1198 mm
+conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+        </testcase>
+        <testcase name="xcode.depth-series / xcode.yade.ci-sphere15-ps2.penetration_depth_final / ci-sphere15-ps2 [native]" classname="xcode.depth-series">
+            <properties>
+                <property name="outcome" value="info: outside"/>
+                <property name="gated" value="false"/>
+                <property name="measured" value="largest deviation 5.940 mm at t = 0.0653 s"/>
+                <property name="reference" value="depth_mm series, 268 points"/>
+                <property name="tolerance" value="band ±2.5 mm"/>
+                <property name="gap" value="5.939517742336072 mm"/>
+            </properties>
+            <system-out>info: outside: measured largest deviation 5.940 mm at t = 0.0653 s vs reference depth_mm series, 268 points, gap +5.9395 mm; tolerance band ±2.5 mm, outside by 3.4395 mm
+268 of 268 reference points inside the run&apos;s time span; conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+        </testcase>
+        <testcase name="xcode.depth-target / xcode.yade.ci-sphere15-ps2.penetration_depth_final / ci-sphere15-ps2 [native]" classname="xcode.depth-target">
+            <properties>
+                <property name="outcome" value="info: outside"/>
+                <property name="gated" value="false"/>
+                <property name="measured" value="27.003 mm"/>
+                <property name="reference" value="21.38273 mm"/>
+                <property name="tolerance" value="±5%"/>
+                <property name="gap" value="5.619836697888985 mm"/>
+            </properties>
+            <system-out>info: outside: measured 27.003 mm vs reference 21.38273 mm, gap +5.6198 mm; tolerance ±5%, outside by 4.5507 mm
+conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+        </testcase>
+        <testcase name="xcode.depth-series-target / xcode.yade.ci-sphere15-ps2.penetration_depth_final / ci-sphere15-ps2 [native]" classname="xcode.depth-series-target">
+            <properties>
+                <property name="outcome" value="info: outside"/>
+                <property name="gated" value="false"/>
+                <property name="measured" value="largest deviation 5.940 mm at t = 0.0653 s"/>
+                <property name="reference" value="depth_mm series, 268 points"/>
+                <property name="tolerance" value="band ±(0 mm + 3%)"/>
+                <property name="gap" value="5.939517742336072 mm"/>
+            </properties>
+            <system-out>info: outside: measured largest deviation 5.940 mm at t = 0.0653 s vs reference depth_mm series, 268 points, gap +5.9395 mm; tolerance band ±(0 mm + 3%), outside by 5.2967 mm
+268 of 268 reference points inside the run&apos;s time span; conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+        </testcase>
+        <testcase name="xcode.depth / xcode.yade.ci-sphere15-ps2.penetration_depth_max / ci-sphere15-ps2 [native]" classname="xcode.depth">
+            <properties>
+                <property name="outcome" value="info: outside"/>
+                <property name="gated" value="false"/>
+                <property name="measured" value="27.368 mm"/>
+                <property name="reference" value="21.4405 mm"/>
+                <property name="tolerance" value="±2.5 mm"/>
+                <property name="gap" value="5.927029079106607 mm"/>
+            </properties>
+            <system-out>info: outside: measured 27.368 mm vs reference 21.4405 mm, gap +5.9270 mm; tolerance ±2.5 mm, outside by 3.4270 mm
+conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+        </testcase>
+        <testcase name="xcode.packing / xcode.yade.ci-sphere15-ps2.packing_fraction / ci-sphere15-ps2 [native]" classname="xcode.packing">
+            <properties>
+                <property name="outcome" value="info: within"/>
+                <property name="gated" value="false"/>
+                <property name="measured" value="0.6185"/>
+                <property name="reference" value="0.6184896"/>
+                <property name="tolerance" value="±0.000000001"/>
+                <property name="gap" value="0 1"/>
+            </properties>
+            <system-out>info: within: measured 0.6185 vs reference 0.6184896, gap +0.0000; tolerance ±0.000000001
+conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+        </testcase>
+        <testcase name="xcode.ejected-mass / xcode.liggghts.ci-cone90-ps2-matched.ejected_mass / ci-cone90-ps2-matched [native]" classname="xcode.ejected-mass">
+            <properties>
+                <property name="outcome" value="pass"/>
+                <property name="gated" value="true"/>
+                <property name="measured" value="57.213 g"/>
+                <property name="reference" value="57.213 g"/>
+                <property name="tolerance" value="±10%"/>
+                <property name="gap" value="0.000000000000007105427357601002 g"/>
+            </properties>
+            <system-out>pass: measured 57.213 g vs reference 57.213 g, gap +0.0000 g; tolerance ±10%
+</system-out>
+        </testcase>
+        <testcase name="xcode.depth / xcode.liggghts.ci-cone90-ps2-matched.penetration_depth_final / ci-cone90-ps2-matched [native]" classname="xcode.depth">
+            <properties>
+                <property name="outcome" value="pass"/>
+                <property name="gated" value="true"/>
+                <property name="measured" value="26.911 mm"/>
+                <property name="reference" value="25.18898 mm"/>
+                <property name="tolerance" value="±2.5 mm"/>
+                <property name="gap" value="1.7217113201444683 mm"/>
+            </properties>
+            <system-out>pass: measured 26.911 mm vs reference 25.18898 mm, gap +1.7217 mm; tolerance ±2.5 mm
+</system-out>
+        </testcase>
+        <testcase name="xcode.depth-series / xcode.liggghts.ci-cone90-ps2-matched.penetration_depth_final / ci-cone90-ps2-matched [native]" classname="xcode.depth-series">
+            <properties>
+                <property name="outcome" value="pass"/>
+                <property name="gated" value="true"/>
+                <property name="measured" value="largest deviation 1.756 mm at t = 0.0734 s"/>
+                <property name="reference" value="depth_mm series, 268 points"/>
+                <property name="tolerance" value="band ±2.5 mm"/>
+                <property name="gap" value="1.7556911528597752 mm"/>
+            </properties>
+            <system-out>pass: measured largest deviation 1.756 mm at t = 0.0734 s vs reference depth_mm series, 268 points, gap +1.7557 mm; tolerance band ±2.5 mm
+268 of 268 reference points inside the run&apos;s time span</system-out>
+        </testcase>
+        <testcase name="xcode.depth-target / xcode.liggghts.ci-cone90-ps2-matched.penetration_depth_final / ci-cone90-ps2-matched [native]" classname="xcode.depth-target">
+            <properties>
+                <property name="outcome" value="info: outside"/>
+                <property name="gated" value="false"/>
+                <property name="measured" value="26.911 mm"/>
+                <property name="reference" value="25.18898 mm"/>
+                <property name="tolerance" value="±5%"/>
+                <property name="gap" value="1.7217113201444683 mm"/>
+            </properties>
+            <system-out>info: outside: measured 26.911 mm vs reference 25.18898 mm, gap +1.7217 mm; tolerance ±5%, outside by 0.4623 mm
+</system-out>
+        </testcase>
+        <testcase name="xcode.depth-series-target / xcode.liggghts.ci-cone90-ps2-matched.penetration_depth_final / ci-cone90-ps2-matched [native]" classname="xcode.depth-series-target">
+            <properties>
+                <property name="outcome" value="info: outside"/>
+                <property name="gated" value="false"/>
+                <property name="measured" value="largest deviation 1.756 mm at t = 0.0734 s"/>
+                <property name="reference" value="depth_mm series, 268 points"/>
+                <property name="tolerance" value="band ±(0 mm + 3%)"/>
+                <property name="gap" value="1.7556911528597752 mm"/>
+            </properties>
+            <system-out>info: outside: measured largest deviation 1.756 mm at t = 0.0734 s vs reference depth_mm series, 268 points, gap +1.7557 mm; tolerance band ±(0 mm + 3%), outside by 0.9988 mm
+268 of 268 reference points inside the run&apos;s time span</system-out>
+        </testcase>
+        <testcase name="xcode.depth / xcode.liggghts.ci-cone90-ps2-matched.penetration_depth_max / ci-cone90-ps2-matched [native]" classname="xcode.depth">
+            <properties>
+                <property name="outcome" value="pass"/>
+                <property name="gated" value="true"/>
+                <property name="measured" value="27.006 mm"/>
+                <property name="reference" value="25.55723 mm"/>
+                <property name="tolerance" value="±2.5 mm"/>
+                <property name="gap" value="1.449125353144094 mm"/>
+            </properties>
+            <system-out>pass: measured 27.006 mm vs reference 25.55723 mm, gap +1.4491 mm; tolerance ±2.5 mm
+</system-out>
+        </testcase>
+        <testcase name="xcode.packing / xcode.liggghts.ci-cone90-ps2-matched.packing_fraction / ci-cone90-ps2-matched [native]" classname="xcode.packing">
+            <properties>
+                <property name="outcome" value="pass"/>
+                <property name="gated" value="true"/>
+                <property name="measured" value="0.6185"/>
+                <property name="reference" value="0.6184896"/>
+                <property name="tolerance" value="±0.000000001"/>
+                <property name="gap" value="0 1"/>
+            </properties>
+            <system-out>pass: measured 0.6185 vs reference 0.6184896, gap +0.0000; tolerance ±0.000000001
+</system-out>
+        </testcase>
+        <testcase name="xcode.ejected-mass / xcode.yade.ci-cone90-ps2-matched.ejected_mass / ci-cone90-ps2-matched [native]" classname="xcode.ejected-mass">
+            <properties>
+                <property name="outcome" value="pass"/>
+                <property name="gated" value="true"/>
+                <property name="measured" value="57.213 g"/>
+                <property name="reference" value="56.561 g"/>
+                <property name="tolerance" value="±10%"/>
+                <property name="gap" value="0.6520000000000152 g"/>
+            </properties>
+            <system-out>pass: measured 57.213 g vs reference 56.561 g, gap +0.6520 g; tolerance ±10%
+</system-out>
+        </testcase>
+        <testcase name="xcode.depth / xcode.yade.ci-cone90-ps2-matched.penetration_depth_final / ci-cone90-ps2-matched [native]" classname="xcode.depth">
+            <properties>
+                <property name="outcome" value="pass"/>
+                <property name="gated" value="true"/>
+                <property name="measured" value="26.911 mm"/>
+                <property name="reference" value="25.01288 mm"/>
+                <property name="tolerance" value="±2.5 mm"/>
+                <property name="gap" value="1.8978098299951434 mm"/>
+            </properties>
+            <system-out>pass: measured 26.911 mm vs reference 25.01288 mm, gap +1.8978 mm; tolerance ±2.5 mm
+</system-out>
+        </testcase>
+        <testcase name="xcode.depth-series / xcode.yade.ci-cone90-ps2-matched.penetration_depth_final / ci-cone90-ps2-matched [native]" classname="xcode.depth-series">
+            <properties>
+                <property name="outcome" value="pass"/>
+                <property name="gated" value="true"/>
+                <property name="measured" value="largest deviation 2.157 mm at t = 0.0228 s"/>
+                <property name="reference" value="depth_mm series, 268 points"/>
+                <property name="tolerance" value="band ±2.5 mm"/>
+                <property name="gap" value="2.1565688013494224 mm"/>
+            </properties>
+            <system-out>pass: measured largest deviation 2.157 mm at t = 0.0228 s vs reference depth_mm series, 268 points, gap +2.1566 mm; tolerance band ±2.5 mm
+268 of 268 reference points inside the run&apos;s time span</system-out>
+        </testcase>
+        <testcase name="xcode.depth-target / xcode.yade.ci-cone90-ps2-matched.penetration_depth_final / ci-cone90-ps2-matched [native]" classname="xcode.depth-target">
+            <properties>
+                <property name="outcome" value="info: outside"/>
+                <property name="gated" value="false"/>
+                <property name="measured" value="26.911 mm"/>
+                <property name="reference" value="25.01288 mm"/>
+                <property name="tolerance" value="±5%"/>
+                <property name="gap" value="1.8978098299951434 mm"/>
+            </properties>
+            <system-out>info: outside: measured 26.911 mm vs reference 25.01288 mm, gap +1.8978 mm; tolerance ±5%, outside by 0.6472 mm
+</system-out>
+        </testcase>
+        <testcase name="xcode.depth-series-target / xcode.yade.ci-cone90-ps2-matched.penetration_depth_final / ci-cone90-ps2-matched [native]" classname="xcode.depth-series-target">
+            <properties>
+                <property name="outcome" value="info: outside"/>
+                <property name="gated" value="false"/>
+                <property name="measured" value="largest deviation 2.125 mm at t = 0.0195 s"/>
+                <property name="reference" value="depth_mm series, 268 points"/>
+                <property name="tolerance" value="band ±(0 mm + 3%)"/>
+                <property name="gap" value="2.125370867476075 mm"/>
+            </properties>
+            <system-out>info: outside: measured largest deviation 2.125 mm at t = 0.0195 s vs reference depth_mm series, 268 points, gap +2.1254 mm; tolerance band ±(0 mm + 3%), outside by 1.5740 mm
+268 of 268 reference points inside the run&apos;s time span</system-out>
+        </testcase>
+        <testcase name="xcode.depth / xcode.yade.ci-cone90-ps2-matched.penetration_depth_max / ci-cone90-ps2-matched [native]" classname="xcode.depth">
+            <properties>
+                <property name="outcome" value="pass"/>
+                <property name="gated" value="true"/>
+                <property name="measured" value="27.006 mm"/>
+                <property name="reference" value="25.28163 mm"/>
+                <property name="tolerance" value="±2.5 mm"/>
+                <property name="gap" value="1.724724209005199 mm"/>
+            </properties>
+            <system-out>pass: measured 27.006 mm vs reference 25.28163 mm, gap +1.7247 mm; tolerance ±2.5 mm
+</system-out>
+        </testcase>
+        <testcase name="xcode.packing / xcode.yade.ci-cone90-ps2-matched.packing_fraction / ci-cone90-ps2-matched [native]" classname="xcode.packing">
+            <properties>
+                <property name="outcome" value="pass"/>
+                <property name="gated" value="true"/>
+                <property name="measured" value="0.6185"/>
+                <property name="reference" value="0.6184896"/>
+                <property name="tolerance" value="±0.000000001"/>
+                <property name="gap" value="0 1"/>
+            </properties>
+            <system-out>pass: measured 0.6185 vs reference 0.6184896, gap +0.0000; tolerance ±0.000000001
+</system-out>
         </testcase>
     </testsuite>
 </testsuites>

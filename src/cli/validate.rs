@@ -56,7 +56,7 @@ pub struct Args {
     #[arg(long = "reference", value_name = "FILE")]
     extra_references: Vec<PathBuf>,
     /// Write the results of the non-native engines of this validation as a cross-code reference
-    /// file (e.g. reference/cross-code/liggghts-ci.toml) for later validations to compare with.
+    /// file (e.g. reference/cross-code/ci.toml) for later validations to compare with.
     #[arg(long, value_name = "FILE")]
     record_cross_code: Option<PathBuf>,
     /// Run every case again even if a run directory with the same case and bed hashes exists.

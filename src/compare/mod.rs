@@ -445,21 +445,31 @@ fn band(ctx: &Ctx, run: &RunData, abs: f64, rel: f64) -> Option<Verdict> {
     Some(v)
 }
 
-/// How the contact conventions of a native run differ from those `other` (an external engine)
-/// always applies: LIGGGHTS and YADE truncate the tangential spring at the Coulomb limit, and YADE
-/// always clips tensile normal forces (LIGGGHTS clips when the case does). `None` if they match or
-/// neither side is native.
-fn convention_difference(other: &str, engine: &str, o: &crate::engine::ContactOptions) -> Option<String> {
+/// The contact conventions (slip rule, tensile clipping) an engine applies to a case: native
+/// follows the case's options; LIGGGHTS truncates the tangential spring and clips when the case
+/// does (`limitForce on`); YADE truncates and always clips. `None` for an engine ejecta does not
+/// know (a user's lab record).
+fn conventions(engine: &str, o: &crate::engine::ContactOptions) -> Option<(crate::engine::SlipRule, bool)> {
     use crate::engine::SlipRule;
-    if engine != "native" || !matches!(other, "liggghts" | "yade") {
-        return None;
+    match engine {
+        "native" => Some((o.slip_rule, o.clip_tensile)),
+        "liggghts" => Some((SlipRule::Truncate, o.clip_tensile)),
+        "yade" => Some((SlipRule::Truncate, true)),
+        _ => None,
     }
+}
+
+/// How the conventions of `engine`'s run of a case with options `o` differ from those `other`
+/// applies to the same case, or `None` if they match or either engine is unknown.
+fn convention_difference(other: &str, engine: &str, o: &crate::engine::ContactOptions) -> Option<String> {
+    let (a, b) = (conventions(engine, o)?, conventions(other, o)?);
     let mut d = Vec::new();
-    if o.slip_rule != SlipRule::Truncate {
-        d.push(format!("slip rule: native {:?}, {other} truncates the spring", o.slip_rule).to_lowercase());
+    if a.0 != b.0 {
+        d.push(format!("slip rule: {engine} {:?}, {other} {:?}", a.0, b.0).to_lowercase());
     }
-    if other == "yade" && !o.clip_tensile {
-        d.push("tensile clipping: native off, always on in yade".to_string());
+    if a.1 != b.1 {
+        let on = |c: bool| if c { "on" } else { "off" };
+        d.push(format!("tensile clipping: {engine} {}, {other} {}", on(a.1), on(b.1)));
     }
     (!d.is_empty()).then(|| d.join("; "))
 }
@@ -834,11 +844,18 @@ mod tests {
         let pkdgrav = ContactOptions::default();
         let truncate = ContactOptions { slip_rule: SlipRule::Truncate, ..ContactOptions::default() };
         let clipped = ContactOptions { clip_tensile: true, ..truncate };
-        assert!(convention_difference("liggghts", "native", &pkdgrav).unwrap().contains("slip rule"));
+        assert_eq!(
+            convention_difference("liggghts", "native", &pkdgrav).unwrap(),
+            "slip rule: native pkdgrav, liggghts truncate"
+        );
         assert_eq!(convention_difference("liggghts", "native", &truncate), None, "LIGGGHTS clips as the case says");
-        assert!(convention_difference("yade", "native", &truncate).unwrap().contains("tensile clipping"));
+        assert_eq!(
+            convention_difference("yade", "native", &truncate).unwrap(),
+            "tensile clipping: native off, yade on"
+        );
         assert_eq!(convention_difference("yade", "native", &clipped), None);
-        assert_eq!(convention_difference("liggghts", "yade", &pkdgrav), None, "only native runs have options");
-        assert_eq!(convention_difference("my-lab", "native", &pkdgrav), None);
+        assert!(convention_difference("yade", "liggghts", &pkdgrav).unwrap().contains("tensile clipping"));
+        assert_eq!(convention_difference("yade", "liggghts", &clipped), None);
+        assert_eq!(convention_difference("my-lab", "native", &pkdgrav), None, "unknown engines are not judged");
     }
 }

@@ -390,7 +390,7 @@ pub fn depth(dir: &Path, inp: &ReportInput) -> Result<Figure, String> {
         }
         chart
             .configure_series_labels()
-            .position(SeriesLabelPosition::LowerRight)
+            .position(SeriesLabelPosition::UpperLeft)
             .background_style(WHITE.mix(0.85))
             .border_style(GREY)
             .label_font(font(13))

@@ -201,7 +201,7 @@ fn cross_code_records_gate_and_stale_ones_do_not() {
     let (code, stdout) = run(&yade);
     assert_eq!(code, Some(0), "{stdout}");
     let v = std::fs::read_to_string(yade.join("report/verdicts.json")).unwrap();
-    assert!(v.contains("conventions differ (tensile clipping: native off, always on in yade)"), "{v}");
+    assert!(v.contains("conventions differ (tensile clipping: native off, yade on)"), "{v}");
 }
 
 #[test]

@@ -73,12 +73,15 @@ pub fn loop_time(log: &str) -> Option<(f64, u64)> {
         let Some(rest) = line.trim().strip_prefix("Loop time of ") else { continue };
         let w: Vec<&str> = rest.split_whitespace().collect();
         // T on P procs for S steps with N atoms
-        if w.len() >= 6 && w[1] == "on" && w[3] == "procs" && w[4] == "for" {
-            if let (Ok(t), Ok(s)) = (w[0].parse::<f64>(), w[5].parse::<u64>()) {
-                total.0 += t;
-                total.1 += s;
-                any = true;
-            }
+        if w.len() >= 6
+            && w[1] == "on"
+            && w[3] == "procs"
+            && w[4] == "for"
+            && let (Ok(t), Ok(s)) = (w[0].parse::<f64>(), w[5].parse::<u64>())
+        {
+            total.0 += t;
+            total.1 += s;
+            any = true;
         }
     }
     any.then_some(total)
