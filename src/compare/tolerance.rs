@@ -244,6 +244,12 @@ struct RawFile {
     version: u32,
     #[serde(default)]
     description: String,
+    /// Another tolerance file (path relative to this one) whose rules this file starts from.
+    #[serde(default)]
+    base: Option<String>,
+    /// Ids of the base file's rules to leave out.
+    #[serde(default)]
+    drop: Vec<String>,
     #[serde(default)]
     check: Vec<Check>,
     #[serde(default)]
@@ -284,9 +290,30 @@ pub fn parse_tolerances(text: &str, path: &Path) -> Result<ToleranceFile, Compar
         }
         invariants.push(Invariant { id, kind, gate, reason });
     }
-    let f = ToleranceFile { version: raw.version, description: raw.description, checks: raw.check, invariants };
+    let mut f = ToleranceFile { version: raw.version, description: raw.description, checks: raw.check, invariants };
     if f.version != 1 {
         return Err(invalid(format!("version must be 1, got {}", f.version)));
+    }
+    if let Some(base) = &raw.base {
+        let base_path = path.parent().unwrap_or(Path::new(".")).join(base);
+        if base_path == path {
+            return Err(invalid("base names the file itself".into()));
+        }
+        let mut b = read_tolerances(&base_path)?;
+        for id in &raw.drop {
+            let n = b.checks.len() + b.invariants.len();
+            b.checks.retain(|c| c.id != *id);
+            b.invariants.retain(|i| i.id != *id);
+            if b.checks.len() + b.invariants.len() == n {
+                return Err(invalid(format!("drop: {id:?} is not a rule of the base file {}", base_path.display())));
+            }
+        }
+        b.checks.append(&mut f.checks);
+        b.invariants.append(&mut f.invariants);
+        f.checks = b.checks;
+        f.invariants = b.invariants;
+    } else if !raw.drop.is_empty() {
+        return Err(invalid("drop needs a base file".into()));
     }
     let mut ids = std::collections::HashSet::new();
     for c in &f.checks {
@@ -307,4 +334,26 @@ pub fn parse_tolerances(text: &str, path: &Path) -> Result<ToleranceFile, Compar
         }
     }
     Ok(f)
+}
+
+#[cfg(test)]
+mod base_tests {
+    use super::read_tolerances;
+
+    #[test]
+    fn a_tolerance_file_can_start_from_a_base_and_drop_rules() {
+        let dir = tempfile::tempdir().unwrap();
+        let base = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/reference/tolerances.toml")).unwrap();
+        std::fs::write(dir.path().join("tolerances.toml"), base).unwrap();
+        let full = read_tolerances(&dir.path().join("tolerances.toml")).unwrap();
+        let child = dir.path().join("child.toml");
+        std::fs::write(&child, "version = 1\nbase = \"tolerances.toml\"\ndrop = [\"ejecta.settled\"]\n").unwrap();
+        let t = read_tolerances(&child).unwrap();
+        assert_eq!(t.invariants.len() + 1, full.invariants.len());
+        assert_eq!(t.checks.len(), full.checks.len());
+        assert!(t.invariants.iter().all(|i| i.id != "ejecta.settled"));
+        std::fs::write(&child, "version = 1\nbase = \"tolerances.toml\"\ndrop = [\"no.such.rule\"]\n").unwrap();
+        let e = read_tolerances(&child).unwrap_err().to_string();
+        assert!(e.contains("\"no.such.rule\" is not a rule of the base file"), "{e}");
+    }
 }
