@@ -5,9 +5,10 @@ use ejecta::case::Case;
 use ejecta::case::suite::Suite;
 
 #[test]
-fn every_ci_case_resolves() {
+fn every_ci_and_bench_case_resolves() {
     let mut n = 0;
-    for e in std::fs::read_dir(root().join("cases/ci")).unwrap() {
+    let files = ["cases/ci", "cases/bench"].into_iter().flat_map(|d| std::fs::read_dir(root().join(d)).unwrap());
+    for e in files {
         let p = e.unwrap().path();
         if p.extension().is_some_and(|x| x == "toml") {
             // cases/ci/suite.toml (the `ejecta validate` default) is a suite: it must expand.
@@ -21,7 +22,7 @@ fn every_ci_case_resolves() {
             n += 1;
         }
     }
-    assert!(n >= 1);
+    assert!(n >= 5, "{n} case and suite files");
 }
 
 #[test]
