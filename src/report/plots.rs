@@ -551,7 +551,7 @@ pub fn parity(dir: &Path, inp: &ReportInput) -> Result<Figure, String> {
     let size = (1000, 460);
     let stem = "fig-parity";
     let title = "Cross-code parity: native against LIGGGHTS and YADE";
-    let pts: Vec<(String, String, f64, f64, bool)> = inp
+    let pts: Vec<(String, String, f64, f64, bool, bool)> = inp
         .evaluation
         .verdicts
         .iter()
@@ -560,7 +560,14 @@ pub fn parity(dir: &Path, inp: &ReportInput) -> Result<Figure, String> {
         .filter(|v| !v.tolerance.starts_with("band"))
         .map(|v| {
             let eng = inp.references.get(&v.reference_id).and_then(|r| r.engine.clone()).unwrap_or_default();
-            (v.quantity.clone(), eng, v.reference.unwrap_or(f64::NAN), v.measured.unwrap_or(f64::NAN), v.within)
+            (
+                v.quantity.clone(),
+                eng,
+                v.reference.unwrap_or(f64::NAN),
+                v.measured.unwrap_or(f64::NAN),
+                v.within,
+                v.gated,
+            )
         })
         .collect();
     let has_data = !pts.is_empty();
@@ -583,7 +590,7 @@ pub fn parity(dir: &Path, inp: &ReportInput) -> Result<Figure, String> {
         }
         let panels = root.split_evenly((1, quantities.len()));
         for (panel, q) in panels.iter().zip(&quantities) {
-            let sel: Vec<&(String, String, f64, f64, bool)> = pts.iter().filter(|p| &p.0 == q).collect();
+            let sel: Vec<&(String, String, f64, f64, bool, bool)> = pts.iter().filter(|p| &p.0 == q).collect();
             let hi = sel.iter().map(|p| p.2.max(p.3)).fold(1e-9, f64::max) * 1.15;
             let mut chart = ChartBuilder::on(panel)
                 .caption(q.clone(), font(16))
@@ -606,10 +613,11 @@ pub fn parity(dir: &Path, inp: &ReportInput) -> Result<Figure, String> {
                 let c = color(k);
                 chart
                     .draw_series(sel.iter().filter(|p| &p.1 == *e).map(|p| {
-                        if p.4 {
-                            Circle::new((p.2, p.3), 6, c.filled())
-                        } else {
-                            Circle::new((p.2, p.3), 6, RED.stroke_width(2))
+                        match (p.5, p.4) {
+                            (true, true) => Circle::new((p.2, p.3), 6, c.filled()),
+                            (true, false) => Circle::new((p.2, p.3), 6, RED.stroke_width(2)),
+                            // Informational (conventions differ, other bed, stale record).
+                            (false, _) => Circle::new((p.2, p.3), 6, c.stroke_width(2)),
                         }
                     }))?
                     .label((*e).clone())
@@ -627,7 +635,7 @@ pub fn parity(dir: &Path, inp: &ReportInput) -> Result<Figure, String> {
     })?;
     let caption = if has_data {
         format!(
-            "Each point is one case and metric: the native value against the recorded value of the other engine on the same case and bed; the grey line is equality. Open red circles are outside tolerance. {} points.",
+            "Each point is one case and metric: the native value against the recorded value of the other engine on the same case and bed; the grey line is equality. Filled: gated comparisons within tolerance; open red: gated comparisons outside tolerance; open in the engine colour: informational comparisons (different contact conventions, another bed or a stale record), whatever their gap. {} points.",
             pts.len()
         )
     } else {
