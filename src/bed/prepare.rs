@@ -9,9 +9,7 @@
 //! friction are not given in the paper; they are recipe parameters.
 
 use super::rng::SplitMix64;
-use super::{
-    Bed, BedError, BedMeta, GRAIN_MATERIAL, PROJECTILE_MATERIAL, StageLog, WALL_MATERIAL, container_body, packing,
-};
+use super::{Bed, BedError, BedMeta, GRAIN_MATERIAL, StageLog, WALL_MATERIAL, container_body, packing};
 use crate::case::BedRecipe;
 use crate::engine::body::{Body, BodyPart, Prescribed};
 use crate::engine::walls::{Cylinder, Shape};
@@ -142,7 +140,7 @@ pub struct PrepOptions {
     /// Wall time between checkpoints within a stage (default 10 min).
     pub checkpoint_every: Option<Duration>,
     /// Stop with a checkpoint once this much wall time has passed (checked every stage check
-    /// interval, i.e. every 2–10 ms of simulated time).
+    /// interval, i.e. every 2–10 ms of simulated time). Needs `checkpoint`; ignored without one.
     pub wall_limit: Option<Duration>,
 }
 
@@ -169,7 +167,7 @@ pub fn checkpoint_path(dir: &Path, recipe: &BedRecipe) -> PathBuf {
 }
 
 /// Stages of the procedure, in order.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 enum Phase {
     Pour,
     Shake,
@@ -367,20 +365,22 @@ pub fn prepare(recipe: &BedRecipe, threads: usize, progress: &mut dyn Progress) 
     }
 }
 
-/// The world at the start of the preparation: the lattice above the hopper, in the container.
-fn initial_world(recipe: &BedRecipe) -> World {
+/// Heights of the funnel outlet and of the lowest lattice layer above it (m).
+fn hopper_heights(recipe: &BedRecipe) -> (f64, f64) {
     let d = recipe.grain_diameter;
-    let hc = recipe.container_height;
-    let rc = recipe.container_radius;
-    let z_funnel = 1.6 * hc + d;
-    let z_lattice = z_funnel + (rc - recipe.funnel_outlet_radius) + d;
-    let particles = initial_lattice(recipe, z_lattice);
-    let z_top = particles.pos.iter().map(|x| x.z).fold(0.0, f64::max) + d;
+    let z_funnel = 1.6 * recipe.container_height + d;
+    (z_funnel, z_funnel + (recipe.container_radius - recipe.funnel_outlet_radius) + d)
+}
+
+/// The world at the start of the preparation: the lattice `particles` (whose top is `z_top`, m)
+/// above the hopper, in the container.
+fn initial_world(recipe: &BedRecipe, particles: Particles, z_top: f64) -> World {
+    let d = recipe.grain_diameter;
     let g = DVec3::new(0.0, 0.0, -recipe.gravity);
     let cfg = WorldConfig { h: prep_time_step(recipe), gravity: g, skin: 0.1 * d, ..WorldConfig::default() };
     World::new(
         particles,
-        vec![container_body(recipe, Prescribed::default()), hopper(recipe, z_funnel, z_top)],
+        vec![container_body(recipe, Prescribed::default()), hopper(recipe, hopper_heights(recipe).0, z_top)],
         prep_materials(recipe, recipe.prep_kn),
         cfg,
     )
@@ -391,15 +391,19 @@ pub fn prepare_with(recipe: &BedRecipe, opts: &PrepOptions, progress: &mut dyn P
     let d = recipe.grain_diameter;
     let hc = recipe.container_height;
     let rc = recipe.container_radius;
-    let z_funnel = 1.6 * hc + d;
+    let (z_funnel, z_lattice) = hopper_heights(recipe);
+    // The lattice is rebuilt on resume too (it is cheap): its top sets the pour's minimum time.
+    let lattice = initial_lattice(recipe, z_lattice);
+    let z_top = lattice.pos.iter().map(|x| x.z).fold(0.0, f64::max) + d;
     let mut st = match &opts.checkpoint {
         Some(p) if p.exists() => {
             let st = PrepState::load(p, recipe)?;
             progress.finish(
                 "resume",
                 &format!(
-                    "continuing from {} at stage {}, {:.4} s simulated",
+                    "continuing from {} (written by ejecta {}) at stage {}, {:.4} s simulated",
                     p.display(),
+                    st.ejecta_version,
                     st.phase.name(),
                     st.world.time
                 ),
@@ -415,7 +419,7 @@ pub fn prepare_with(recipe: &BedRecipe, opts: &PrepOptions, progress: &mut dyn P
             spilled: 0,
             removed: 0,
             invocations: 0,
-            world: initial_world(recipe),
+            world: initial_world(recipe, lattice, z_top),
         },
     };
     st.invocations += 1;
@@ -442,7 +446,6 @@ pub fn prepare_with(recipe: &BedRecipe, opts: &PrepOptions, progress: &mut dyn P
             //    top of the lattice to the floor.
             Phase::Pour => {
                 let pour_done = 1000.0 * settle;
-                let z_top = initial_world(recipe).particles.pos.iter().map(|x| x.z).fold(0.0, f64::max) + d;
                 let fall = (2.0 * z_top / recipe.gravity).sqrt();
                 runner.run_stage(&mut st, (rc, hc), max_t, 0.01, &|w, t| {
                     let in_funnel = w.particles.pos.iter().filter(|x| x.z >= z_funnel).count();
@@ -545,7 +548,6 @@ pub fn prepare_with(recipe: &BedRecipe, opts: &PrepOptions, progress: &mut dyn P
             st.invocations
         ));
     }
-    let _ = PROJECTILE_MATERIAL;
     let world = &st.world;
 
     // Output in id order, renumbered 0..N so bed files are compact and stable.

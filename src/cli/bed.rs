@@ -34,7 +34,7 @@ pub struct Args {
     checkpoint_every: Option<f64>,
     /// Stop after this many wall-clock seconds with a checkpoint (exit code 1); run the same
     /// command again to continue.
-    #[arg(long)]
+    #[arg(long, conflicts_with = "no_checkpoint")]
     wall_limit: Option<f64>,
     /// Neither read nor write a preparation checkpoint.
     #[arg(long)]

@@ -220,14 +220,7 @@ fn scalar(ctx: &Ctx, run: &RunData, tol: &Tolerance) -> Verdict {
             Tolerance::Range { slack } => *slack,
             _ => 0.0,
         };
-        let (lo, hi) = (lo - slack, hi + slack);
-        let gap = if x < lo {
-            x - lo
-        } else if x > hi {
-            x - hi
-        } else {
-            0.0
-        };
+        let gap = gap_outside(x, lo - slack, hi + slack);
         v.gap = Some(gap);
         v.within = gap == 0.0;
         if !v.within {
@@ -445,6 +438,17 @@ fn band(ctx: &Ctx, run: &RunData, abs: f64, rel: f64) -> Option<Verdict> {
     Some(v)
 }
 
+/// Signed distance of `x` outside [`lo`, `hi`]: negative below, positive above, 0 inside.
+fn gap_outside(x: f64, lo: f64, hi: f64) -> f64 {
+    if x < lo {
+        x - lo
+    } else if x > hi {
+        x - hi
+    } else {
+        0.0
+    }
+}
+
 /// The contact conventions (slip rule, tensile clipping) an engine applies to a case: native
 /// follows the case's options; LIGGGHTS truncates the tangential spring and clips when the case
 /// does (`limitForce on`); YADE truncates and always clips. `None` for an engine ejecta does not
@@ -611,13 +615,7 @@ fn invariant(inv: &Invariant, run: &RunData) -> Verdict {
         v.unit = unit.into();
         v.measured = Some(x);
         v.measured_text = with_unit(x, unit);
-        let gap = if x < lo {
-            x - lo
-        } else if x > hi {
-            x - hi
-        } else {
-            0.0
-        };
+        let gap = gap_outside(x, lo, hi);
         v.gap = x.is_finite().then_some(gap);
         v.within = gap == 0.0 && x.is_finite();
         if !v.within {

@@ -84,6 +84,21 @@ const PALETTE: [RGBColor; 8] = [
 const GREY: RGBColor = RGBColor(110, 110, 110);
 const PAPER: RGBColor = RGBColor(20, 20, 20);
 
+/// Draws the series legend of `chart` at `pos` in the report's style.
+fn legend<'a, DB: DrawingBackend + 'a, CT: plotters::coord::CoordTranslate>(
+    chart: &mut ChartContext<'a, DB, CT>,
+    pos: SeriesLabelPosition,
+    size: u32,
+) -> DrawResult<DB> {
+    chart
+        .configure_series_labels()
+        .position(pos)
+        .label_font(font(size))
+        .border_style(GREY)
+        .background_style(WHITE.mix(0.85))
+        .draw()
+}
+
 fn color(k: usize) -> RGBColor {
     PALETTE[k % PALETTE.len()]
 }
@@ -264,13 +279,7 @@ pub fn ejected_mass(dir: &Path, inp: &ReportInput) -> Result<Figure, String> {
                 s.label(lab).legend(move |(x, y)| Circle::new((x + 9, y), 5, style.filled()));
             }
         }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperLeft)
-            .background_style(WHITE.mix(0.85))
-            .border_style(GREY)
-            .label_font(font(13))
-            .draw()?;
+        legend(&mut chart, SeriesLabelPosition::UpperLeft, 13)?;
         Ok(())
     })?;
     let exp: Vec<&Reference> = inp
@@ -388,13 +397,7 @@ pub fn depth(dir: &Path, inp: &ReportInput) -> Result<Figure, String> {
                 ))
                 .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(1)));
         }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperLeft)
-            .background_style(WHITE.mix(0.85))
-            .border_style(GREY)
-            .label_font(font(13))
-            .draw()?;
+        legend(&mut chart, SeriesLabelPosition::UpperLeft, 13)?;
         Ok(())
     })?;
     let engines: Vec<&str> = {
@@ -522,13 +525,7 @@ pub fn sweeps(dir: &Path, inp: &ReportInput) -> Result<Figure, String> {
                     font(13).color(&RGBColor(180, 60, 20)).pos(Pos::new(HPos::Center, VPos::Top)),
                 ))?;
             }
-            chart
-                .configure_series_labels()
-                .position(SeriesLabelPosition::LowerLeft)
-                .background_style(WHITE.mix(0.85))
-                .border_style(GREY)
-                .label_font(font(12))
-                .draw()?;
+            legend(&mut chart, SeriesLabelPosition::LowerLeft, 12)?;
         }
         Ok(())
     })?;
@@ -623,13 +620,7 @@ pub fn parity(dir: &Path, inp: &ReportInput) -> Result<Figure, String> {
                     .label((*e).clone())
                     .legend(move |(x, y)| Circle::new((x + 9, y), 5, c.filled()));
             }
-            chart
-                .configure_series_labels()
-                .position(SeriesLabelPosition::UpperLeft)
-                .label_font(font(12))
-                .border_style(GREY)
-                .background_style(WHITE.mix(0.85))
-                .draw()?;
+            legend(&mut chart, SeriesLabelPosition::UpperLeft, 12)?;
         }
         Ok(())
     })?;
@@ -908,13 +899,7 @@ pub fn restitution(dir: &Path, inp: &ReportInput) -> Result<Figure, String> {
                 }
             }
         }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
-            .label_font(font(12))
-            .border_style(GREY)
-            .background_style(WHITE.mix(0.85))
-            .draw()?;
+        legend(&mut chart, SeriesLabelPosition::UpperRight, 12)?;
         Ok(())
     })?;
     let mut engines: Vec<&str> = rows.iter().map(|r| r.engine.as_str()).collect();
