@@ -166,7 +166,9 @@ pub fn liggghts_phase(
         integrate_s: f64::NAN,
         rebuilds: 0,
         pairs_per_grain: f64::NAN,
-        heap_bytes_per_grain: f64::NAN,
+        // LIGGGHTS' own report of its memory per process (all allocations, meshes included).
+        heap_bytes_per_grain: crate::external::liggghts::parse::memory_bytes(&log).unwrap_or(f64::NAN)
+            / n.max(1) as f64,
         state_hash: String::new(),
     })
 }

@@ -206,8 +206,15 @@ fn print_row(r: &PhaseResult, json: bool) {
     let total = r.wall_s.max(1e-12);
     if r.neighbors_s.is_nan() {
         println!(
-            "{:10} {:16} {} core N {:6}  {:7} steps  {:.3e} p-steps/s  {:6.1} ns/p-step  (LIGGGHTS loop time)",
-            r.bed, r.phase, r.threads, r.n_grains, r.steps, r.particle_steps_per_s, r.ns_per_particle_step
+            "{:10} {:16} {} core N {:6}  {:7} steps  {:.3e} p-steps/s  {:6.1} ns/p-step  (LIGGGHTS loop time)  memory {:.0} B/grain (LIGGGHTS' own report)",
+            r.bed,
+            r.phase,
+            r.threads,
+            r.n_grains,
+            r.steps,
+            r.particle_steps_per_s,
+            r.ns_per_particle_step,
+            r.heap_bytes_per_grain
         );
         return;
     }

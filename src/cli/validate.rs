@@ -340,7 +340,9 @@ fn restitution(suite: &Resolved, engines: &[String], runs_dir: &Path, notes: &mu
     let mut rows = Vec::new();
     let mut seen: Vec<String> = Vec::new();
     for case in &suite.cases {
-        let key = format!("{:?}|{}|{}", case.materials, case.kn, case.h);
+        // Tensile clipping changes the realised ε_n of every engine that follows the case's
+        // convention, so cases that differ only in it are calibrated apart.
+        let key = format!("{:?}|{}|{}|{}", case.materials, case.kn, case.h, case.options.clip_tensile);
         if seen.contains(&key) {
             continue;
         }
@@ -399,8 +401,22 @@ pub fn run(a: Args) -> Result<Outcome, InputError> {
     let report_dir = a.report.clone().unwrap_or_else(|| PathBuf::from("reports").join(&suite.name));
 
     let runs = run_all(&a, &suite, &engines, &mut notes)?;
+    let mut restitution = restitution(&suite, &engines, &a.runs, &mut notes);
     // Other engines run in this validation are compared with the native runs like recorded values.
-    let live = compare::records_from_runs(&runs, 400);
+    let mut live = compare::records_from_runs(&runs, 400);
+    let mut rest_records = compare::restitution::records(
+        &restitution,
+        &format!("measured {} by ejecta {}", ejecta::provenance::utc_now(), ejecta::provenance::GIT_REV),
+    );
+    for r in &mut rest_records {
+        // The version the engine reported in this validation's runs.
+        r.engine_version = runs
+            .iter()
+            .find(|x| Some(&x.engine) == r.engine.as_ref())
+            .map(|x| x.result.provenance.engine_version.clone());
+    }
+    live.extend(rest_records);
+    restitution.retain(|r| r.engine == "native");
     if !live.is_empty() {
         if let Some(f) = &a.record_cross_code {
             let mut engines_run: Vec<String> =
@@ -421,7 +437,10 @@ pub fn run(a: Args) -> Result<Outcome, InputError> {
     } else if a.record_cross_code.is_some() {
         return Err(anyhow!("--record-cross-code: no run of an engine other than native finished ok").into());
     }
-    let evaluation = compare::evaluate(&runs, &refs, &tolerances);
+    let mut evaluation = compare::evaluate(&runs, &refs, &tolerances);
+    let rv = compare::restitution::verdicts(&restitution, &refs, &suite.cases, &tolerances);
+    compare::restitution::cover(&mut evaluation, &refs, &rv);
+    evaluation.verdicts.extend(rv);
     if !evaluation.verdicts.iter().any(|v| v.category == compare::Category::CrossCode) {
         notes.push(if n_cross == 0 {
             "cross-code gates were not evaluated: there are no recorded LIGGGHTS/YADE results (reference/cross-code/ is empty; record them with --engines native,liggghts,yade --record-cross-code FILE)".into()
@@ -431,7 +450,6 @@ pub fn run(a: Args) -> Result<Outcome, InputError> {
     }
     let mut seen_notes = std::collections::HashSet::new();
     notes.retain(|n| seen_notes.insert(n.clone()));
-    let restitution = restitution(&suite, &engines, &a.runs, &mut notes);
     let wall = t0.elapsed().as_secs_f64();
     let input = ReportInput {
         suite: suite.name.clone(),

@@ -8,6 +8,7 @@
 //! than the paper's, so its ejected mass is not a measurement of the paper's 28 g.
 
 pub mod reference;
+pub mod restitution;
 pub mod stats;
 pub mod tolerance;
 pub mod verdict;
@@ -738,6 +739,10 @@ pub fn evaluate(runs: &[RunData], refs: &ReferenceSet, tol: &ToleranceFile) -> E
         }
     }
     for r in refs.entries() {
+        if r.quantity == Quantity::RealisedRestitution {
+            // Compared with the native calibration, not with a run: see `restitution::verdicts`.
+            continue;
+        }
         let checks: Vec<&Check> = tol.checks.iter().filter(|c| c.selects(r)).collect();
         let mut n = (0, 0);
         for c in &checks {
@@ -797,6 +802,8 @@ pub fn records_from_runs(runs: &[RunData], max_points: usize) -> Vec<Reference> 
             engine_version: Some(p.engine_version.clone()),
             case_hash: Some(p.case_hash.clone()),
             bed_content_hash: Some(p.bed_content_hash.clone()),
+            pair: None,
+            nominal: None,
             note: format!("recorded {} by ejecta {} ({})", p.started_utc, p.ejecta_version, p.git_rev),
             file: String::new(),
         };

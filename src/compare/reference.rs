@@ -94,8 +94,10 @@ pub enum Quantity {
     PackingFraction,
     /// Penetration depth at the time `at_time_s` of the entry (mm).
     DepthAtTime,
-    /// Realised normal restitution of a head-on grain–grain contact at nominal ε_n = `setup.eps_n`
-    /// (dimensionless, "1").
+    /// Realised normal restitution of a head-on contact of the material pair `pair` (default
+    /// grain–grain) at the nominal ε_n `nominal` with the constants of the case `setup.case`, from
+    /// the binary-collision calibration (dimensionless, "1"). Compared with the native engine's
+    /// calibration by [`crate::compare::restitution`], not with a run.
     RealisedRestitution,
 }
 
@@ -550,6 +552,13 @@ pub struct Reference {
     /// Cross-code provenance: content hash of the bed file both engines started from.
     #[serde(default)]
     pub bed_content_hash: Option<String>,
+    /// Material pair of a realised-restitution record (`grain-grain`, `grain-wall`,
+    /// `grain-projectile`); absent means grain-grain.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub pair: Option<String>,
+    /// Nominal ε_n of a realised-restitution record (dimensionless).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub nominal: Option<f64>,
     /// Free remarks.
     #[serde(default)]
     pub note: String,

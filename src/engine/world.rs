@@ -22,6 +22,15 @@ use serde::{Deserialize, Serialize};
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
+/// Particles per parallel work item in the step's loops (integration, pairs, gather). Only
+/// order-independent reductions (max, first index) cross work items and every per-particle sum
+/// runs in a fixed order inside one item, so results do not depend on it or on the thread count;
+/// it only sets the load balance. Energy sums keep the fixed [`CHUNK`].
+const WORK: usize = 128;
+
+/// Wall candidates per parallel work item (each candidate is independent; applied serially).
+const WALL_WORK: usize = 64;
+
 fn min_index(a: Option<usize>, b: Option<usize>) -> Option<usize> {
     match (a, b) {
         (Some(x), Some(y)) => Some(x.min(y)),
@@ -347,13 +356,13 @@ impl World {
             let refs = (self.nl.ref_pos.len() == n).then_some(&self.nl.ref_pos);
             let (pos, vel, omega) = (&mut p.pos, &mut p.vel, &mut p.omega);
             let (force, torque, mass, radius) = (&p.force, &p.torque, &p.mass, &p.radius);
-            pos.par_chunks_mut(CHUNK)
-                .zip(vel.par_chunks_mut(CHUNK))
-                .zip(omega.par_chunks_mut(CHUNK))
-                .zip(s.vpred.par_chunks_mut(CHUNK).zip(s.wpred.par_chunks_mut(CHUNK)))
+            pos.par_chunks_mut(WORK)
+                .zip(vel.par_chunks_mut(WORK))
+                .zip(omega.par_chunks_mut(WORK))
+                .zip(s.vpred.par_chunks_mut(WORK).zip(s.wpred.par_chunks_mut(WORK)))
                 .enumerate()
                 .map(|(c, (((x, v), w), (vp, wp)))| {
-                    let base = c * CHUNK;
+                    let base = c * WORK;
                     let mut d2max = 0.0f64;
                     let mut bad = None;
                     for k in 0..x.len() {
@@ -514,8 +523,8 @@ impl World {
             let mut brest: &mut [PairOut] = &mut s.pair_buf;
             let mut arest: &mut [u8] = &mut s.pair_active;
             let mut start = 0usize;
-            for c in 0..n.div_ceil(CHUNK) {
-                let end = nl.row_start[((c + 1) * CHUNK).min(n)] as usize;
+            for c in 0..n.div_ceil(WORK) {
+                let end = nl.row_start[((c + 1) * WORK).min(n)] as usize;
                 let (h1, h2) = std::mem::take(&mut hrest).split_at_mut(end - start);
                 let (b1, b2) = std::mem::take(&mut brest).split_at_mut(end - start);
                 let (a1, a2) = std::mem::take(&mut arest).split_at_mut(end - start);
@@ -532,12 +541,12 @@ impl World {
         let (row_start, partner) = (&nl.row_start, &nl.partner);
         let diag = p
             .force
-            .par_chunks_mut(CHUNK)
-            .zip(p.torque.par_chunks_mut(CHUNK))
+            .par_chunks_mut(WORK)
+            .zip(p.torque.par_chunks_mut(WORK))
             .zip(hist_parts.into_par_iter().zip(buf_parts.into_par_iter()))
             .enumerate()
             .map(|(c, ((fo, to), (hist, (buf, act))))| {
-                let base = c * CHUNK;
+                let base = c * WORK;
                 let k0 = row_start[base] as usize;
                 let mut d = ChunkDiag::NONE;
                 let mut mu_cache = (f64::NAN, f64::NAN, f64::NAN);
@@ -654,12 +663,12 @@ impl World {
             let g = self.cfg.gravity;
             let (mass, radius) = (&p.mass, &p.radius);
             p.force
-                .par_chunks_mut(CHUNK)
-                .zip(p.torque.par_chunks_mut(CHUNK))
-                .zip(p.vel.par_chunks_mut(CHUNK).zip(p.omega.par_chunks_mut(CHUNK)))
+                .par_chunks_mut(WORK)
+                .zip(p.torque.par_chunks_mut(WORK))
+                .zip(p.vel.par_chunks_mut(WORK).zip(p.omega.par_chunks_mut(WORK)))
                 .enumerate()
                 .map(|(c, ((fo, to), (v, w)))| {
-                    let base = c * CHUNK;
+                    let base = c * WORK;
                     let mut bad = None;
                     for a in 0..fo.len() {
                         let j = base + a;
@@ -725,13 +734,13 @@ impl World {
         let (shapes, owners, bv, bw) = (&s.shapes, &s.owners, &s.body_vpred, &s.body_wpred);
         let diag = nl
             .wall_history
-            .par_chunks_mut(CHUNK)
-            .zip(s.wall_buf.par_chunks_mut(CHUNK))
+            .par_chunks_mut(WALL_WORK)
+            .zip(s.wall_buf.par_chunks_mut(WALL_WORK))
             .enumerate()
             .map(|(c, (hist, out))| {
                 let mut d = ChunkDiag::NONE;
                 for k in 0..hist.len() {
-                    let e = c * CHUNK + k;
+                    let e = c * WALL_WORK + k;
                     let i = wpart[e] as usize;
                     let w = widx[e] as usize;
                     let (b, part) = owners[w];

@@ -6,9 +6,8 @@ pub mod html;
 pub mod junit;
 pub mod plots;
 
-use crate::compare::reference::{Match, Quantity, ReferenceSet, Scalar};
+use crate::compare::reference::ReferenceSet;
 use crate::compare::{Evaluation, RunData};
-use serde::Serialize;
 use std::path::{Path, PathBuf};
 
 /// Errors writing a report.
@@ -35,22 +34,7 @@ pub enum ReportError {
     Junit(String),
 }
 
-/// Realised restitution of one engine for one material pair at one nominal ε_n.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct RestitutionRow {
-    /// Engine.
-    pub engine: String,
-    /// Case whose constants were used.
-    pub case: String,
-    /// Material pair (grain-grain, grain-wall, grain-projectile).
-    pub pair: String,
-    /// Nominal ε_n (dimensionless).
-    pub nominal: f64,
-    /// Realised ε_n (dimensionless).
-    pub realised: f64,
-    /// Where it was measured.
-    pub source: String,
-}
+pub use crate::compare::restitution::RestitutionRow;
 
 /// Everything a report shows.
 pub struct ReportInput<'a> {
@@ -72,7 +56,7 @@ pub struct ReportInput<'a> {
     pub tolerances_path: String,
     /// Notes (missing engines, missing cross-code records, merged duplicates).
     pub notes: Vec<String>,
-    /// Realised restitution measured by the native engine.
+    /// Realised restitution measured by the native engine (other engines' rows are references).
     pub restitution: Vec<RestitutionRow>,
     /// Wall time of the whole validation (s).
     pub wall_time_s: f64,
@@ -80,21 +64,11 @@ pub struct ReportInput<'a> {
     pub generated_utc: String,
 }
 
-/// The native rows plus every recorded cross-code realised restitution.
+/// The native rows plus every other engine's realised restitution among the references (recorded
+/// in `reference/cross-code/` or measured by this validation).
 pub fn restitution_rows(inp: &ReportInput) -> Vec<RestitutionRow> {
     let mut rows = inp.restitution.clone();
-    for r in inp.references.entries().filter(|r| r.quantity == Quantity::RealisedRestitution) {
-        if let (Some(v), Some(Match::One(Scalar::Number(nom)))) = (r.value, &r.setup.eps_n) {
-            rows.push(RestitutionRow {
-                engine: r.engine.clone().unwrap_or_else(|| r.kind.label().into()),
-                case: r.setup.case.as_ref().map(Match::display).unwrap_or_default(),
-                pair: "grain-grain".into(),
-                nominal: *nom,
-                realised: v,
-                source: r.source.clone(),
-            });
-        }
-    }
+    rows.extend(crate::compare::restitution::recorded_rows(inp.references));
     rows
 }
 

@@ -87,9 +87,19 @@ pub fn loop_time(log: &str) -> Option<(f64, u64)> {
     any.then_some(total)
 }
 
+/// The largest "Memory usage per processor = X Mbytes" of a LIGGGHTS log, in bytes
+/// (LAMMPS' Mbytes are 1024² bytes), or `None` when the log has no such line.
+pub fn memory_bytes(log: &str) -> Option<f64> {
+    log.lines()
+        .filter_map(|l| l.trim().strip_prefix("Memory usage per processor = "))
+        .filter_map(|rest| rest.strip_suffix("Mbytes").and_then(|v| v.trim().parse::<f64>().ok()))
+        .map(|mb| mb * 1024.0 * 1024.0)
+        .reduce(f64::max)
+}
+
 #[cfg(test)]
 mod loop_time_tests {
-    use super::loop_time;
+    use super::{loop_time, memory_bytes};
 
     #[test]
     fn sums_every_run() {
@@ -98,5 +108,13 @@ mod loop_time_tests {
         assert!((t - 5.77039).abs() < 1e-12);
         assert_eq!(s, 12000);
         assert!(loop_time("no runs").is_none());
+    }
+
+    #[test]
+    fn memory_is_the_largest_report() {
+        let log =
+            "Memory usage per processor = 50.4247 Mbytes\nStep Atoms\nMemory usage per processor = 50.425 Mbytes\n";
+        assert_eq!(memory_bytes(log), Some(50.425 * 1024.0 * 1024.0));
+        assert_eq!(memory_bytes("Loop time of 1 on 1 procs"), None);
     }
 }
