@@ -161,6 +161,16 @@ pub struct RunControl {
     pub ballistic_height: f64,
     /// Earliest time the rest test may stop the run (s).
     pub min_time: f64,
+    /// Sleep speed (m/s); 0 = sleeping off (then left out of the case hash).
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub sleep_speed: f64,
+    /// Time below the sleep speed before a grain sleeps (s); only used with sleeping on.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub sleep_time: f64,
+}
+
+fn is_zero(v: &f64) -> bool {
+    *v == 0.0
 }
 
 /// A fully resolved case: every constant an engine needs, in SI units.
@@ -502,6 +512,17 @@ impl Case {
         positive("run.ballistic_height", ballistic_height, "", true)?;
         let min_time = r.min_time.unwrap_or(0.02);
         positive("run.min_time", min_time, "s", true)?;
+        let sleep_speed = r.sleep_speed.unwrap_or(0.0);
+        positive("run.sleep_speed", sleep_speed, "m/s", true)?;
+        let sleep_time = if sleep_speed > 0.0 { r.sleep_time.unwrap_or(1e-3) } else { 0.0 };
+        if sleep_speed > 0.0 {
+            positive("run.sleep_time", sleep_time, "s", false)?;
+            if sleep_time < h {
+                return Err(format!("run.sleep_time {sleep_time:e} s is shorter than the time step {h:e} s"));
+            }
+        } else if r.sleep_time.is_some() {
+            return Err("run.sleep_time is set but run.sleep_speed is not (sleeping is off)".into());
+        }
 
         // ---- bed recipe
         let pp = &f.bed.preparation;
@@ -582,7 +603,16 @@ impl Case {
             impact_point: point,
             start_gap,
             gravity: f.gravity,
-            run: RunControl { max_time, series_interval, snapshot_times, rest_speed, ballistic_height, min_time },
+            run: RunControl {
+                max_time,
+                series_interval,
+                snapshot_times,
+                rest_speed,
+                ballistic_height,
+                min_time,
+                sleep_speed,
+                sleep_time,
+            },
         })
     }
 }

@@ -231,4 +231,10 @@ pub struct RunSpec {
     pub ballistic_height: Option<f64>,
     /// Shortest simulated time before the rest test may end the run (s). Default 0.02.
     pub min_time: Option<f64>,
+    /// Sleeping of resting grains, a speed-up that changes results (issue #6): a grain slower
+    /// than this speed (m/s, also s|ω|) for `sleep_time` is frozen until a contact with a moving
+    /// grain or body wakes it. Default 0 (off).
+    pub sleep_speed: Option<f64>,
+    /// How long a grain must stay below `sleep_speed` before it sleeps (s). Default 1e-3.
+    pub sleep_time: Option<f64>,
 }

@@ -163,6 +163,14 @@ impl Body {
         }
     }
 
+    /// True unless the body is prescribed to stay where it is (no velocity, no oscillation).
+    pub fn moves(&self) -> bool {
+        match self.dynamics {
+            Dynamics::Prescribed(m) => m.velocity != DVec3::ZERO || m.amplitude != 0.0,
+            _ => true,
+        }
+    }
+
     /// True if the body's motion responds to contact forces.
     pub fn is_dynamic(&self) -> bool {
         !matches!(self.dynamics, Dynamics::Prescribed(_))

@@ -27,6 +27,9 @@ pub struct Particles {
     pub mass: Vec<f64>,
     /// Material index of the grain (into the run's material table).
     pub material: Vec<u16>,
+    /// Consecutive steps the grain has moved slower than the sleep speed; it sleeps once this
+    /// reaches the sleep length (see [`super::world::Sleep`]). Always 0 with sleeping off.
+    pub quiet: Vec<u32>,
     /// Identifier the next pushed particle receives.
     pub next_id: u32,
 }
@@ -55,6 +58,7 @@ impl Particles {
         self.radius.push(radius);
         self.mass.push(mass);
         self.material.push(material);
+        self.quiet.push(0);
     }
 
     /// Moment of inertia of particle `i`, (2/5) m s² (kg m²).
@@ -78,6 +82,7 @@ impl Particles {
         apply(&mut self.radius, perm);
         apply(&mut self.mass, perm);
         apply(&mut self.material, perm);
+        apply(&mut self.quiet, perm);
     }
 
     /// Keeps only the particles for which `keep(index)` is true (order preserved).
@@ -114,5 +119,6 @@ impl Particles {
                 * 24
             + (self.radius.capacity() + self.mass.capacity()) * 8
             + self.material.capacity() * 2
+            + self.quiet.capacity() * 4
     }
 }

@@ -65,6 +65,33 @@ impl MaterialTable {
     }
 }
 
+/// Sleeping of resting grains (issue #6 lever; off by default, and it changes results: measure
+/// its effect before relying on it).
+///
+/// A grain whose speed |v| and surface speed s|ω| stay below `speed` for `steps` consecutive
+/// steps falls asleep: its velocity and spin are set to zero and it is no longer integrated.
+/// Contacts between two sleeping grains and between a sleeping grain and a static wall are not
+/// evaluated (their histories are kept as they are, and the grains do not move, so the overlaps
+/// do not change either). A contact with an awake grain moving faster than `speed`, or with a
+/// moving body, wakes the grain at the end of the step; its stored force is then set to −m g
+/// (it was at rest), so its first half-kick is neutral, and its contacts are evaluated from the
+/// next step on. Every decision is per grain and per step, so results stay bit-identical for any
+/// number of threads and across checkpoints.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Sleep {
+    /// Sleep speed (m/s); 0 turns sleeping off.
+    pub speed: f64,
+    /// Consecutive quiet steps before a grain sleeps (dimensionless).
+    pub steps: u32,
+}
+
+impl Sleep {
+    /// True when sleeping is on.
+    pub fn on(&self) -> bool {
+        self.speed > 0.0 && self.steps > 0
+    }
+}
+
 /// Run-wide numerical settings.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct WorldConfig {
@@ -82,6 +109,8 @@ pub struct WorldConfig {
     pub overlap_warn: f64,
     /// Overlap fraction at which the run stops as diverged (spec §1: 50 %).
     pub overlap_fatal: f64,
+    /// Sleeping of resting grains (off by default).
+    pub sleep: Sleep,
 }
 
 impl Default for WorldConfig {
@@ -94,6 +123,7 @@ impl Default for WorldConfig {
             sort_particles: true,
             overlap_warn: 0.03,
             overlap_fatal: 0.5,
+            sleep: Sleep::default(),
         }
     }
 }
@@ -164,6 +194,8 @@ struct WallOut {
     f: DVec3,
     tp: DVec3,
     body_torque: DVec3,
+    /// The grain sleeps and touches a moving body: wake it.
+    wake: bool,
 }
 
 #[derive(Clone, Copy)]
@@ -192,7 +224,10 @@ struct Scratch {
     vpred: Vec<DVec3>,
     wpred: Vec<DVec3>,
     pair_buf: Vec<PairOut>,
+    /// Per pair: 0 not in contact, 1 in contact, 2 in contact and the partner must wake.
     pair_active: Vec<u8>,
+    /// Per grain: 1 if a contact this step wakes it.
+    wake: Vec<u8>,
     wall_buf: Vec<WallOut>,
     shapes: Vec<Shape>,
     owners: Vec<(u16, u16)>,
@@ -356,6 +391,8 @@ impl World {
             let refs = (self.nl.ref_pos.len() == n).then_some(&self.nl.ref_pos);
             let (pos, vel, omega) = (&mut p.pos, &mut p.vel, &mut p.omega);
             let (force, torque, mass, radius) = (&p.force, &p.torque, &p.mass, &p.radius);
+            let (quiet, sleep) = (&p.quiet, self.cfg.sleep);
+            let sleeping = sleep.on();
             pos.par_chunks_mut(WORK)
                 .zip(vel.par_chunks_mut(WORK))
                 .zip(omega.par_chunks_mut(WORK))
@@ -367,6 +404,11 @@ impl World {
                     let mut bad = None;
                     for k in 0..x.len() {
                         let i = base + k;
+                        if sleeping && quiet[i] >= sleep.steps {
+                            vp[k] = v[k];
+                            wp[k] = w[k];
+                            continue;
+                        }
                         let inv_m = 1.0 / mass[i];
                         let dv = 0.5 * h * (force[i] * inv_m + g);
                         let dw = 0.5 * h * torque[i] * (2.5 * inv_m / (radius[i] * radius[i]));
@@ -462,11 +504,7 @@ impl World {
     fn refresh_shapes_fast(&mut self) {
         let mut w = 0;
         for body in &self.bodies {
-            let moving = match body.dynamics {
-                Dynamics::Prescribed(m) => m.velocity != DVec3::ZERO || m.amplitude != 0.0,
-                _ => true,
-            };
-            if moving {
+            if body.moves() {
                 for s in body.world_shapes() {
                     self.scratch.shapes[w] = s;
                     w += 1;
@@ -492,7 +530,9 @@ impl World {
     fn rebuild(&mut self) {
         let perm = self.nl.rebuild(&mut self.particles, &self.scratch.shapes);
         let s = &mut self.scratch;
-        if self.nl.sort_particles && !s.vpred.is_empty() {
+        // After particles were added or removed (`invalidate`), the predicted velocities are stale
+        // and `ensure_primed` recomputes them: only permute ones that belong to these particles.
+        if self.nl.sort_particles && s.vpred.len() == perm.len() {
             s.vpred = perm.iter().map(|&i| s.vpred[i as usize]).collect();
             s.wpred = perm.iter().map(|&i| s.wpred[i as usize]).collect();
         }
@@ -513,6 +553,10 @@ impl World {
         let mats = &self.materials;
         s.pair_buf.resize(nl.partner.len(), (DVec3::ZERO, DVec3::ZERO));
         s.pair_active.resize(nl.partner.len(), 0);
+        s.wake.resize(n, 0);
+        let sleep = self.cfg.sleep;
+        let sleeping = sleep.on();
+        let vs2 = sleep.speed * sleep.speed;
 
         // Phase A: rows in parallel. Split histories and buffers at chunk boundaries. Only pairs in
         // contact write their partner-side force into the buffer; `pair_active` flags them.
@@ -537,15 +581,17 @@ impl World {
             }
         }
         let (pos, radius, mass, material) = (&p.pos, &p.radius, &p.mass, &p.material);
-        let (vpred, wpred, omega) = (&s.vpred, &s.wpred, &p.omega);
+        let (vpred, wpred, omega, quiet) = (&s.vpred, &s.wpred, &p.omega, &p.quiet);
+        let asleep = |i: usize| sleeping && quiet[i] >= sleep.steps;
         let (row_start, partner) = (&nl.row_start, &nl.partner);
         let diag = p
             .force
             .par_chunks_mut(WORK)
             .zip(p.torque.par_chunks_mut(WORK))
             .zip(hist_parts.into_par_iter().zip(buf_parts.into_par_iter()))
+            .zip(s.wake.par_chunks_mut(WORK))
             .enumerate()
-            .map(|(c, ((fo, to), (hist, (buf, act))))| {
+            .map(|(c, (((fo, to), (hist, (buf, act))), wk))| {
                 let base = c * WORK;
                 let k0 = row_start[base] as usize;
                 let mut d = ChunkDiag::NONE;
@@ -554,8 +600,16 @@ impl World {
                     let i = base + a;
                     let mut fsum = DVec3::ZERO;
                     let mut tsum = DVec3::ZERO;
+                    let ai = asleep(i);
+                    let mut wake_i = false;
                     for k in row_start[i] as usize..row_start[i + 1] as usize {
                         let j = partner[k] as usize;
+                        let aj = asleep(j);
+                        if ai && aj {
+                            // Both asleep: frozen, history kept.
+                            act[k - k0] = 0;
+                            continue;
+                        }
                         let hk = &mut hist[k - k0];
                         let rho = pos[j] - pos[i];
                         let (si, sj) = (radius[i], radius[j]);
@@ -637,9 +691,16 @@ impl World {
                         tsum += out.tp;
                         buf[k - k0] = (-out.f, out.tn);
                         act[k - k0] = 1;
+                        if aj && vpred[i].length_squared() > vs2 {
+                            act[k - k0] = 2;
+                        }
+                        if ai && vpred[j].length_squared() > vs2 {
+                            wake_i = true;
+                        }
                     }
                     fo[a] = fsum;
                     to[a] = tsum;
+                    wk[a] = wake_i as u8;
                 }
                 d
             })
@@ -660,35 +721,65 @@ impl World {
             let (col_start, col_pair) = (&nl.col_start, &nl.col_pair);
             let buf = &self.scratch.pair_buf;
             let active = &self.scratch.pair_active;
+            let wake = &self.scratch.wake;
             let g = self.cfg.gravity;
+            let sleep = self.cfg.sleep;
+            let sleeping = sleep.on();
+            let vs2 = sleep.speed * sleep.speed;
             let (mass, radius) = (&p.mass, &p.radius);
             p.force
                 .par_chunks_mut(WORK)
                 .zip(p.torque.par_chunks_mut(WORK))
                 .zip(p.vel.par_chunks_mut(WORK).zip(p.omega.par_chunks_mut(WORK)))
+                .zip(p.quiet.par_chunks_mut(WORK))
                 .enumerate()
-                .map(|(c, ((fo, to), (v, w)))| {
+                .map(|(c, (((fo, to), (v, w)), q))| {
                     let base = c * WORK;
                     let mut bad = None;
                     for a in 0..fo.len() {
                         let j = base + a;
                         let mut f = fo[a];
                         let mut t = to[a];
+                        let mut woken = false;
                         for &k in &col_pair[col_start[j] as usize..col_start[j + 1] as usize] {
-                            if active[k as usize] != 0 {
+                            let act = active[k as usize];
+                            if act != 0 {
                                 let (bf, bt) = buf[k as usize];
                                 f += bf;
                                 t += bt;
+                                woken |= act == 2;
                             }
                         }
                         fo[a] = f;
                         to[a] = t;
+                        if kick && sleeping && q[a] >= sleep.steps {
+                            // Asleep: not integrated. Woken by a contact this step, it starts from
+                            // rest in equilibrium (stored force −m g) at the next step.
+                            if woken || wake[j] != 0 {
+                                q[a] = 0;
+                                fo[a] = -mass[j] * g;
+                                to[a] = DVec3::ZERO;
+                            }
+                            continue;
+                        }
                         if kick {
                             let inv_m = 1.0 / mass[j];
                             v[a] += 0.5 * h * (f * inv_m + g);
                             w[a] += 0.5 * h * t * (2.5 * inv_m / (radius[j] * radius[j]));
                             if bad.is_none() && !(v[a].is_finite() && w[a].is_finite()) {
                                 bad = Some(j);
+                            }
+                            if sleeping {
+                                let s2 = radius[j] * radius[j];
+                                if v[a].length_squared() < vs2 && w[a].length_squared() * s2 < vs2 {
+                                    q[a] += 1;
+                                    if q[a] >= sleep.steps {
+                                        v[a] = DVec3::ZERO;
+                                        w[a] = DVec3::ZERO;
+                                    }
+                                } else {
+                                    q[a] = 0;
+                                }
                             }
                         }
                     }
@@ -732,6 +823,8 @@ impl World {
         let (pos, radius, mass, material) = (&p.pos, &p.radius, &p.mass, &p.material);
         let (vpred, wpred, omega) = (&s.vpred, &s.wpred, &p.omega);
         let (shapes, owners, bv, bw) = (&s.shapes, &s.owners, &s.body_vpred, &s.body_wpred);
+        let (quiet, sleep) = (&p.quiet, self.cfg.sleep);
+        let sleeping = sleep.on();
         let diag = nl
             .wall_history
             .par_chunks_mut(WALL_WORK)
@@ -745,6 +838,12 @@ impl World {
                     let w = widx[e] as usize;
                     let (b, part) = owners[w];
                     let body = &bodies[b as usize];
+                    let grain_asleep = sleeping && quiet[i] >= sleep.steps;
+                    if grain_asleep && !body.moves() {
+                        // A sleeping grain on a static wall: frozen, history kept.
+                        out[k] = WallOut::default();
+                        continue;
+                    }
                     let si = radius[i];
                     let mi = mass[i];
                     let ii = 0.4 * mi * si * si;
@@ -868,7 +967,10 @@ impl World {
                                 BodyGeometry::Walls(_) => (q - body.pos).cross(-o.f) + o.tn,
                                 BodyGeometry::Sphere { .. } => o.tn,
                             };
-                            out[k] = WallOut { f: o.f, tp: o.tp, body_torque };
+                            // A moving body wakes a sleeping grain it touches (a body at rest
+                            // still feels the grain's reaction).
+                            let wake = grain_asleep && bv[b as usize].length_squared() > sleep.speed * sleep.speed;
+                            out[k] = WallOut { f: o.f, tp: o.tp, body_torque, wake };
                         }
                     }
                 }
@@ -882,6 +984,9 @@ impl World {
         }
         for (e, o) in s.wall_buf.iter().enumerate() {
             let i = nl.wall_particle[e] as usize;
+            if o.wake {
+                s.wake[i] = 1;
+            }
             p.force[i] += o.f;
             p.torque[i] += o.tp;
             let (b, _) = s.owners[nl.wall_index[e] as usize];

@@ -67,3 +67,55 @@ fn checkpoint_with_walls_and_a_dynamic_body_continues_identically() {
     restored.run_steps(300).unwrap();
     assert_eq!(w.state_hash(), restored.state_hash());
 }
+
+/// Sleeping (issue #6 lever): a grain at rest on a plane falls asleep after the quiet steps and
+/// stays frozen bit for bit; a grain falling onto it wakes it, and both then move.
+#[test]
+fn a_resting_grain_sleeps_and_a_falling_grain_wakes_it() {
+    let (mut w, h) = rolling_sphere(0.0);
+    w.cfg.sleep = super::world::Sleep { speed: 1e-3, steps: 50 };
+    w.run_steps(60).unwrap();
+    assert!(w.particles.quiet[0] >= 50, "quiet for {} steps", w.particles.quiet[0]);
+    assert_eq!(w.particles.vel[0], DVec3::ZERO);
+    let x0 = w.particles.pos[0];
+    w.run_steps(500).unwrap();
+    assert_eq!(w.particles.pos[0], x0, "a sleeping grain must not move");
+
+    // A second grain 0.1 mm above it, falling at 0.2 m/s.
+    let (r, m) = (w.particles.radius[0], w.particles.mass[0]);
+    w.particles.push(x0 + DVec3::new(0.0, 0.0, 2.0 * r + 1e-4), DVec3::new(0.0, 0.0, -0.2), r, m, 0);
+    w.invalidate();
+    let steps_to_touch = (1e-4 / 0.2 / h).ceil() as u64;
+    w.run_steps(steps_to_touch + 5).unwrap();
+    assert!(w.particles.quiet[0] < 50, "the falling grain did not wake the sleeping one");
+    w.run_steps(20).unwrap();
+    assert_ne!(w.particles.pos[0], x0, "the woken grain must respond to the impact");
+}
+
+/// With sleeping on, a checkpoint taken mid-run continues bit-identically, on another number of
+/// threads.
+#[test]
+fn sleeping_is_deterministic_across_checkpoints_and_threads() {
+    let build = || {
+        let (mut w, _) = rolling_sphere(0.0);
+        w.cfg.sleep = super::world::Sleep { speed: 1e-3, steps: 50 };
+        let (x0, r, m) = (w.particles.pos[0], w.particles.radius[0], w.particles.mass[0]);
+        w.particles.push(x0 + DVec3::new(0.3 * r, 0.0, 2.0 * r + 3e-3), DVec3::new(0.0, 0.0, -0.2), r, m, 0);
+        w.invalidate();
+        w
+    };
+    let mut a = build();
+    a.set_threads(1);
+    a.run_steps(60).unwrap();
+    assert!(a.particles.quiet[0] >= 50, "the resting grain should be asleep before the hit");
+    a.run_steps(2940).unwrap();
+    assert!(a.particles.quiet[0] < 50 || a.particles.pos[0] != build().particles.pos[0], "never woken");
+    let mut b = build();
+    b.set_threads(1);
+    b.run_steps(1300).unwrap();
+    let mut b = World::from_bytes(&b.to_bytes()).unwrap();
+    b.set_threads(2);
+    b.run_steps(1700).unwrap();
+    assert_eq!(a.state_hash(), b.state_hash());
+    assert_eq!(a.particles.quiet, b.particles.quiet);
+}

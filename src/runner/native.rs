@@ -124,6 +124,10 @@ pub fn build_world(case: &Case, bed: &Bed) -> (World, Packing, f64) {
         gravity: DVec3::new(0.0, 0.0, -case.gravity),
         skin: case.skin,
         options: case.options,
+        sleep: crate::engine::world::Sleep {
+            speed: case.run.sleep_speed,
+            steps: if case.run.sleep_speed > 0.0 { (case.run.sleep_time / case.h).round() as u32 } else { 0 },
+        },
         ..WorldConfig::default()
     };
     let world = World::new(
