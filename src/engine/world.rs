@@ -25,11 +25,12 @@ use std::time::{Duration, Instant};
 /// Particles per parallel work item in the step's loops (integration, pairs, gather). Only
 /// order-independent reductions (max, first index) cross work items and every per-particle sum
 /// runs in a fixed order inside one item, so results do not depend on it or on the thread count;
-/// it only sets the load balance. Energy sums keep the fixed [`CHUNK`].
-const WORK: usize = 128;
+/// it sets the load balance. Measured on a settled 5,233-grain bed: 128 instead of 512 made two
+/// threads 2.8× slower (README, Speed), so it stays at the energy sums' [`CHUNK`].
+const WORK: usize = CHUNK;
 
 /// Wall candidates per parallel work item (each candidate is independent; applied serially).
-const WALL_WORK: usize = 64;
+const WALL_WORK: usize = CHUNK;
 
 fn min_index(a: Option<usize>, b: Option<usize>) -> Option<usize> {
     match (a, b) {
@@ -234,6 +235,167 @@ struct Scratch {
     body_vpred: Vec<DVec3>,
     body_wpred: Vec<DVec3>,
     body_radius: Vec<f64>,
+}
+
+/// Read-only inputs of the pair phase (phase A of [`World::compute_forces`]).
+struct PairInputs<'a> {
+    pos: &'a [DVec3],
+    radius: &'a [f64],
+    mass: &'a [f64],
+    material: &'a [u16],
+    vpred: &'a [DVec3],
+    wpred: &'a [DVec3],
+    omega: &'a [DVec3],
+    quiet: &'a [u32],
+    row_start: &'a [u32],
+    partner: &'a [u32],
+    mats: &'a MaterialTable,
+    opts: ContactOptions,
+    h: f64,
+    warn: f64,
+    fatal: f64,
+    sleep: Sleep,
+    vs2: f64,
+}
+
+/// Phase A for the rows of work item `c`: each pair once, history in place, own-row sums into
+/// `fo`/`to`, the partner side into `buf` (flagged in `act`). Generic over sleeping so that the
+/// default path carries none of its tests.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn pair_rows<const SLEEP: bool>(
+    inp: &PairInputs,
+    c: usize,
+    fo: &mut [DVec3],
+    to: &mut [DVec3],
+    hist: &mut [History],
+    buf: &mut [PairOut],
+    act: &mut [u8],
+    wk: &mut [u8],
+) -> ChunkDiag {
+    let PairInputs {
+        pos,
+        radius,
+        mass,
+        material,
+        vpred,
+        wpred,
+        omega,
+        quiet,
+        row_start,
+        partner,
+        mats,
+        opts,
+        h,
+        warn,
+        fatal,
+        sleep,
+        vs2,
+    } = *inp;
+    let asleep = |i: usize| SLEEP && quiet[i] >= sleep.steps;
+    let base = c * WORK;
+    let k0 = row_start[base] as usize;
+    let mut d = ChunkDiag::NONE;
+    let mut mu_cache = (f64::NAN, f64::NAN, f64::NAN);
+    for a in 0..fo.len() {
+        let i = base + a;
+        let mut fsum = DVec3::ZERO;
+        let mut tsum = DVec3::ZERO;
+        let ai = asleep(i);
+        let mut wake_i = false;
+        for k in row_start[i] as usize..row_start[i + 1] as usize {
+            let j = partner[k] as usize;
+            let aj = asleep(j);
+            if ai && aj {
+                // Both asleep: frozen, history kept.
+                act[k - k0] = 0;
+                continue;
+            }
+            let hk = &mut hist[k - k0];
+            let rho = pos[j] - pos[i];
+            let (si, sj) = (radius[i], radius[j]);
+            let rsum = si + sj;
+            let d2 = rho.length_squared();
+            if d2 >= rsum * rsum {
+                if hk.age != 0 {
+                    hk.reset();
+                }
+                act[k - k0] = 0;
+                continue;
+            }
+            let dist = d2.sqrt();
+            let overlap = rsum - dist;
+            // Overlap bookkeeping without a division on the common path.
+            let smin = si.min(sj);
+            if overlap > d.max_ratio * smin {
+                d.max_ratio = overlap / smin;
+            }
+            if overlap > warn * smin {
+                d.above += 1;
+            }
+            if overlap > fatal * smin || dist == 0.0 {
+                d.fatal.get_or_insert((i, overlap / smin));
+                act[k - k0] = 0;
+                continue;
+            }
+            let inv_d = 1.0 / dist;
+            let nrm = rho * inv_d;
+            let lp = (si * si - sj * sj + d2) * (0.5 * inv_d);
+            let ln = dist - lp;
+            let (mi, mj) = (mass[i], mass[j]);
+            // sqrt of the reduced mass, cached across equal-mass pairs.
+            if mi != mu_cache.0 || mj != mu_cache.1 {
+                mu_cache = (mi, mj, (mi * mj / (mi + mj)).sqrt());
+            }
+            let law = mats.get(material[i], material[j]);
+            let (wi, wj) = (wpred[i], wpred[j]);
+            // Rolling and twisting act on the half-step spins, for which the one-step
+            // limiter is exact (see contact::rolling); computed only when used.
+            let (hi, hj) = (omega[i], omega[j]);
+            let mut geom =
+                Geometry { n: nrm, overlap, lp, ln, roll_lp: 0.0, roll_ln: 0.0, rc: 0.0, sqrt_mu: mu_cache.2 };
+            let mut kin = Kinematics {
+                u: vpred[j] - vpred[i] + ln * nrm.cross(wj) + lp * nrm.cross(wi),
+                spin_sum: hi + hj,
+                v_rot: DVec3::ZERO,
+                roll_compliance: 0.0,
+                twist_rate: 0.0,
+                twist_compliance: 0.0,
+            };
+            if law.mu_r > 0.0 || law.mu_t > 0.0 {
+                let (rl_p, rl_n) = match opts.rolling_lever {
+                    RollingLever::Legacy => (lp, ln),
+                    RollingLever::ReducedRadius => {
+                        let r = si * sj / rsum;
+                        (r, r)
+                    }
+                };
+                let (ii, ij) = (0.4 * mi * si * si, 0.4 * mj * sj * sj);
+                geom.roll_lp = rl_p;
+                geom.roll_ln = rl_n;
+                geom.rc = (si * si - lp * lp).max(0.0).sqrt();
+                kin.v_rot = lp * hi.cross(nrm) - ln * hj.cross(nrm);
+                kin.roll_compliance = lp * rl_p / ii + ln * rl_n / ij;
+                kin.twist_rate = (hj - hi).dot(nrm);
+                kin.twist_compliance = 1.0 / ii + 1.0 / ij;
+            }
+            let out = contact::evaluate(law, &opts, &geom, &kin, hk, h);
+            fsum += out.f;
+            tsum += out.tp;
+            buf[k - k0] = (-out.f, out.tn);
+            act[k - k0] = 1;
+            if aj && vpred[i].length_squared() > vs2 {
+                act[k - k0] = 2;
+            }
+            if ai && vpred[j].length_squared() > vs2 {
+                wake_i = true;
+            }
+        }
+        fo[a] = fsum;
+        to[a] = tsum;
+        wk[a] = wake_i as u8;
+    }
+    d
 }
 
 /// The whole simulation state and the step pipeline.
@@ -580,10 +742,25 @@ impl World {
                 start = end;
             }
         }
-        let (pos, radius, mass, material) = (&p.pos, &p.radius, &p.mass, &p.material);
-        let (vpred, wpred, omega, quiet) = (&s.vpred, &s.wpred, &p.omega, &p.quiet);
-        let asleep = |i: usize| sleeping && quiet[i] >= sleep.steps;
-        let (row_start, partner) = (&nl.row_start, &nl.partner);
+        let inp = PairInputs {
+            pos: &p.pos,
+            radius: &p.radius,
+            mass: &p.mass,
+            material: &p.material,
+            vpred: &s.vpred,
+            wpred: &s.wpred,
+            omega: &p.omega,
+            quiet: &p.quiet,
+            row_start: &nl.row_start,
+            partner: &nl.partner,
+            mats,
+            opts,
+            h,
+            warn,
+            fatal,
+            sleep,
+            vs2,
+        };
         let diag = p
             .force
             .par_chunks_mut(WORK)
@@ -592,117 +769,11 @@ impl World {
             .zip(s.wake.par_chunks_mut(WORK))
             .enumerate()
             .map(|(c, (((fo, to), (hist, (buf, act))), wk))| {
-                let base = c * WORK;
-                let k0 = row_start[base] as usize;
-                let mut d = ChunkDiag::NONE;
-                let mut mu_cache = (f64::NAN, f64::NAN, f64::NAN);
-                for a in 0..fo.len() {
-                    let i = base + a;
-                    let mut fsum = DVec3::ZERO;
-                    let mut tsum = DVec3::ZERO;
-                    let ai = asleep(i);
-                    let mut wake_i = false;
-                    for k in row_start[i] as usize..row_start[i + 1] as usize {
-                        let j = partner[k] as usize;
-                        let aj = asleep(j);
-                        if ai && aj {
-                            // Both asleep: frozen, history kept.
-                            act[k - k0] = 0;
-                            continue;
-                        }
-                        let hk = &mut hist[k - k0];
-                        let rho = pos[j] - pos[i];
-                        let (si, sj) = (radius[i], radius[j]);
-                        let rsum = si + sj;
-                        let d2 = rho.length_squared();
-                        if d2 >= rsum * rsum {
-                            if hk.age != 0 {
-                                hk.reset();
-                            }
-                            act[k - k0] = 0;
-                            continue;
-                        }
-                        let dist = d2.sqrt();
-                        let overlap = rsum - dist;
-                        // Overlap bookkeeping without a division on the common path.
-                        let smin = si.min(sj);
-                        if overlap > d.max_ratio * smin {
-                            d.max_ratio = overlap / smin;
-                        }
-                        if overlap > warn * smin {
-                            d.above += 1;
-                        }
-                        if overlap > fatal * smin || dist == 0.0 {
-                            d.fatal.get_or_insert((i, overlap / smin));
-                            act[k - k0] = 0;
-                            continue;
-                        }
-                        let inv_d = 1.0 / dist;
-                        let nrm = rho * inv_d;
-                        let lp = (si * si - sj * sj + d2) * (0.5 * inv_d);
-                        let ln = dist - lp;
-                        let (mi, mj) = (mass[i], mass[j]);
-                        // sqrt of the reduced mass, cached across equal-mass pairs.
-                        if mi != mu_cache.0 || mj != mu_cache.1 {
-                            mu_cache = (mi, mj, (mi * mj / (mi + mj)).sqrt());
-                        }
-                        let law = mats.get(material[i], material[j]);
-                        let (wi, wj) = (wpred[i], wpred[j]);
-                        // Rolling and twisting act on the half-step spins, for which the one-step
-                        // limiter is exact (see contact::rolling); computed only when used.
-                        let (hi, hj) = (omega[i], omega[j]);
-                        let mut geom = Geometry {
-                            n: nrm,
-                            overlap,
-                            lp,
-                            ln,
-                            roll_lp: 0.0,
-                            roll_ln: 0.0,
-                            rc: 0.0,
-                            sqrt_mu: mu_cache.2,
-                        };
-                        let mut kin = Kinematics {
-                            u: vpred[j] - vpred[i] + ln * nrm.cross(wj) + lp * nrm.cross(wi),
-                            spin_sum: hi + hj,
-                            v_rot: DVec3::ZERO,
-                            roll_compliance: 0.0,
-                            twist_rate: 0.0,
-                            twist_compliance: 0.0,
-                        };
-                        if law.mu_r > 0.0 || law.mu_t > 0.0 {
-                            let (rl_p, rl_n) = match opts.rolling_lever {
-                                RollingLever::Legacy => (lp, ln),
-                                RollingLever::ReducedRadius => {
-                                    let r = si * sj / rsum;
-                                    (r, r)
-                                }
-                            };
-                            let (ii, ij) = (0.4 * mi * si * si, 0.4 * mj * sj * sj);
-                            geom.roll_lp = rl_p;
-                            geom.roll_ln = rl_n;
-                            geom.rc = (si * si - lp * lp).max(0.0).sqrt();
-                            kin.v_rot = lp * hi.cross(nrm) - ln * hj.cross(nrm);
-                            kin.roll_compliance = lp * rl_p / ii + ln * rl_n / ij;
-                            kin.twist_rate = (hj - hi).dot(nrm);
-                            kin.twist_compliance = 1.0 / ii + 1.0 / ij;
-                        }
-                        let out = contact::evaluate(law, &opts, &geom, &kin, hk, h);
-                        fsum += out.f;
-                        tsum += out.tp;
-                        buf[k - k0] = (-out.f, out.tn);
-                        act[k - k0] = 1;
-                        if aj && vpred[i].length_squared() > vs2 {
-                            act[k - k0] = 2;
-                        }
-                        if ai && vpred[j].length_squared() > vs2 {
-                            wake_i = true;
-                        }
-                    }
-                    fo[a] = fsum;
-                    to[a] = tsum;
-                    wk[a] = wake_i as u8;
+                if sleeping {
+                    pair_rows::<true>(&inp, c, fo, to, hist, buf, act, wk)
+                } else {
+                    pair_rows::<false>(&inp, c, fo, to, hist, buf, act, wk)
                 }
-                d
             })
             .reduce(|| ChunkDiag::NONE, ChunkDiag::merge);
 
@@ -740,14 +811,12 @@ impl World {
                         let j = base + a;
                         let mut f = fo[a];
                         let mut t = to[a];
-                        let mut woken = false;
-                        for &k in &col_pair[col_start[j] as usize..col_start[j + 1] as usize] {
-                            let act = active[k as usize];
-                            if act != 0 {
+                        let column = &col_pair[col_start[j] as usize..col_start[j + 1] as usize];
+                        for &k in column {
+                            if active[k as usize] != 0 {
                                 let (bf, bt) = buf[k as usize];
                                 f += bf;
                                 t += bt;
-                                woken |= act == 2;
                             }
                         }
                         fo[a] = f;
@@ -755,7 +824,7 @@ impl World {
                         if kick && sleeping && q[a] >= sleep.steps {
                             // Asleep: not integrated. Woken by a contact this step, it starts from
                             // rest in equilibrium (stored force −m g) at the next step.
-                            if woken || wake[j] != 0 {
+                            if wake[j] != 0 || column.iter().any(|&k| active[k as usize] == 2) {
                                 q[a] = 0;
                                 fo[a] = -mass[j] * g;
                                 to[a] = DVec3::ZERO;
