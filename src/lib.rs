@@ -16,6 +16,7 @@ pub mod atomic;
 pub mod bed;
 pub mod bench;
 pub mod case;
+pub mod checkpoint;
 pub mod compare;
 pub mod engine;
 pub mod external;

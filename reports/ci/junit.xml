@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<testsuites name="ejecta validate ci" tests="82" skipped="0" failures="0" errors="0" time="0.020">
+<testsuites name="ejecta validate ci" tests="94" skipped="0" failures="0" errors="0" time="0.041">
     <testsuite name="ci.invariant" tests="24" skipped="0" errors="0" failures="0">
         <testcase name="run.status / ci-cone90-ps2 [native]" classname="run.status">
             <properties>
@@ -475,7 +475,7 @@ analogue: the run matches the reference&apos;s physics set-up but not its scale 
 analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; the source gives this value only approximately</system-out>
         </testcase>
     </testsuite>
-    <testsuite name="ci.cross-code" tests="42" skipped="0" errors="0" failures="0">
+    <testsuite name="ci.cross-code" tests="54" skipped="0" errors="0" failures="0">
         <testcase name="xcode.ejected-mass / xcode.liggghts.ci-cone90-ps2.ejected_mass / ci-cone90-ps2 [native]" classname="xcode.ejected-mass">
             <properties>
                 <property name="outcome" value="info: within"/>
@@ -627,7 +627,7 @@ conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: 
                 <property name="measured" value="26.060 mm"/>
                 <property name="reference" value="25.28163 mm"/>
                 <property name="tolerance" value="±2.5 mm"/>
-                <property name="gap" value="0.7784456005491691 mm"/>
+                <property name="gap" value="0.7784456005491727 mm"/>
             </properties>
             <system-out>info: within: measured 26.060 mm vs reference 25.28163 mm, gap +0.7784 mm; tolerance ±2.5 mm
 conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
@@ -831,7 +831,7 @@ conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: 
                 <property name="measured" value="26.911 mm"/>
                 <property name="reference" value="25.18898 mm"/>
                 <property name="tolerance" value="±2.5 mm"/>
-                <property name="gap" value="1.7217113201444683 mm"/>
+                <property name="gap" value="1.7217113201444718 mm"/>
             </properties>
             <system-out>pass: measured 26.911 mm vs reference 25.18898 mm, gap +1.7217 mm; tolerance ±2.5 mm
 </system-out>
@@ -855,7 +855,7 @@ conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: 
                 <property name="measured" value="26.911 mm"/>
                 <property name="reference" value="25.18898 mm"/>
                 <property name="tolerance" value="±5%"/>
-                <property name="gap" value="1.7217113201444683 mm"/>
+                <property name="gap" value="1.7217113201444718 mm"/>
             </properties>
             <system-out>info: outside: measured 26.911 mm vs reference 25.18898 mm, gap +1.7217 mm; tolerance ±5%, outside by 0.4623 mm
 </system-out>
@@ -963,7 +963,7 @@ conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: 
                 <property name="measured" value="27.006 mm"/>
                 <property name="reference" value="25.28163 mm"/>
                 <property name="tolerance" value="±2.5 mm"/>
-                <property name="gap" value="1.724724209005199 mm"/>
+                <property name="gap" value="1.7247242090052026 mm"/>
             </properties>
             <system-out>pass: measured 27.006 mm vs reference 25.28163 mm, gap +1.7247 mm; tolerance ±2.5 mm
 </system-out>
@@ -979,6 +979,150 @@ conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: 
             </properties>
             <system-out>pass: measured 0.6185 vs reference 0.6184896, gap +0.0000; tolerance ±0.000000001
 </system-out>
+        </testcase>
+        <testcase name="xcode.restitution / xcode.liggghts.ci-cone90-ps2.realised_restitution.grain-grain [native vs liggghts]" classname="xcode.restitution">
+            <properties>
+                <property name="outcome" value="pass"/>
+                <property name="gated" value="true"/>
+                <property name="measured" value="0.94990"/>
+                <property name="reference" value="0.9499147"/>
+                <property name="tolerance" value="±1%"/>
+                <property name="gap" value="-0.0000192526034529239 1"/>
+            </properties>
+            <system-out>pass: measured 0.94990 vs reference 0.9499147, gap -0.0000; tolerance ±1%
+nominal ε_n 0.95; native realises -0.011 % of it, liggghts -0.009 %</system-out>
+        </testcase>
+        <testcase name="xcode.restitution / xcode.liggghts.ci-cone90-ps2.realised_restitution.grain-wall [native vs liggghts]" classname="xcode.restitution">
+            <properties>
+                <property name="outcome" value="pass"/>
+                <property name="gated" value="true"/>
+                <property name="measured" value="0.50341"/>
+                <property name="reference" value="0.4988885"/>
+                <property name="tolerance" value="±1%"/>
+                <property name="gap" value="0.004519259167625689 1"/>
+            </properties>
+            <system-out>pass: measured 0.50341 vs reference 0.4988885, gap +0.0045; tolerance ±1%
+nominal ε_n 0.5; native realises +0.682 % of it, liggghts -0.222 %</system-out>
+        </testcase>
+        <testcase name="xcode.restitution / xcode.liggghts.ci-cone90-ps2.realised_restitution.grain-projectile [native vs liggghts]" classname="xcode.restitution">
+            <properties>
+                <property name="outcome" value="pass"/>
+                <property name="gated" value="true"/>
+                <property name="measured" value="0.50341"/>
+                <property name="reference" value="0.4988885"/>
+                <property name="tolerance" value="±1%"/>
+                <property name="gap" value="0.004519259167625689 1"/>
+            </properties>
+            <system-out>pass: measured 0.50341 vs reference 0.4988885, gap +0.0045; tolerance ±1%
+nominal ε_n 0.5; native realises +0.682 % of it, liggghts -0.222 %</system-out>
+        </testcase>
+        <testcase name="xcode.restitution / xcode.yade.ci-cone90-ps2.realised_restitution.grain-grain [native vs yade]" classname="xcode.restitution">
+            <properties>
+                <property name="outcome" value="info: within"/>
+                <property name="gated" value="false"/>
+                <property name="measured" value="0.94990"/>
+                <property name="reference" value="0.9501156"/>
+                <property name="tolerance" value="±1%"/>
+                <property name="gap" value="-0.00022016952331560535 1"/>
+            </properties>
+            <system-out>info: within: measured 0.94990 vs reference 0.9501156, gap -0.0002; tolerance ±1%
+nominal ε_n 0.95; native realises -0.011 % of it, yade +0.012 %; conventions differ (tensile clipping: native off, yade on): a model difference, not a code disagreement</system-out>
+        </testcase>
+        <testcase name="xcode.restitution / xcode.yade.ci-cone90-ps2.realised_restitution.grain-wall [native vs yade]" classname="xcode.restitution">
+            <properties>
+                <property name="outcome" value="info: outside"/>
+                <property name="gated" value="false"/>
+                <property name="measured" value="0.50341"/>
+                <property name="reference" value="0.5489174"/>
+                <property name="tolerance" value="±1%"/>
+                <property name="gap" value="-0.04550961641433571 1"/>
+            </properties>
+            <system-out>info: outside: measured 0.50341 vs reference 0.5489174, gap -0.0455; tolerance ±1%, outside by 0.0400
+nominal ε_n 0.5; native realises +0.682 % of it, yade +9.783 %; conventions differ (tensile clipping: native off, yade on): a model difference, not a code disagreement</system-out>
+        </testcase>
+        <testcase name="xcode.restitution / xcode.yade.ci-cone90-ps2.realised_restitution.grain-projectile [native vs yade]" classname="xcode.restitution">
+            <properties>
+                <property name="outcome" value="info: outside"/>
+                <property name="gated" value="false"/>
+                <property name="measured" value="0.50341"/>
+                <property name="reference" value="0.5489174"/>
+                <property name="tolerance" value="±1%"/>
+                <property name="gap" value="-0.04550961641433571 1"/>
+            </properties>
+            <system-out>info: outside: measured 0.50341 vs reference 0.5489174, gap -0.0455; tolerance ±1%, outside by 0.0400
+nominal ε_n 0.5; native realises +0.682 % of it, yade +9.783 %; conventions differ (tensile clipping: native off, yade on): a model difference, not a code disagreement</system-out>
+        </testcase>
+        <testcase name="xcode.restitution / xcode.liggghts.ci-cone90-ps2-matched.realised_restitution.grain-grain [native vs liggghts]" classname="xcode.restitution">
+            <properties>
+                <property name="outcome" value="pass"/>
+                <property name="gated" value="true"/>
+                <property name="measured" value="0.95000"/>
+                <property name="reference" value="0.9501156"/>
+                <property name="tolerance" value="±1%"/>
+                <property name="gap" value="-0.00011200120847609796 1"/>
+            </properties>
+            <system-out>pass: measured 0.95000 vs reference 0.9501156, gap -0.0001; tolerance ±1%
+nominal ε_n 0.95; native realises +0.000 % of it, liggghts +0.012 %</system-out>
+        </testcase>
+        <testcase name="xcode.restitution / xcode.liggghts.ci-cone90-ps2-matched.realised_restitution.grain-wall [native vs liggghts]" classname="xcode.restitution">
+            <properties>
+                <property name="outcome" value="pass"/>
+                <property name="gated" value="true"/>
+                <property name="measured" value="0.54988"/>
+                <property name="reference" value="0.5489174"/>
+                <property name="tolerance" value="±1%"/>
+                <property name="gap" value="0.0009607317533262272 1"/>
+            </properties>
+            <system-out>pass: measured 0.54988 vs reference 0.5489174, gap +0.0010; tolerance ±1%
+nominal ε_n 0.5; native realises +9.976 % of it, liggghts +9.783 %</system-out>
+        </testcase>
+        <testcase name="xcode.restitution / xcode.liggghts.ci-cone90-ps2-matched.realised_restitution.grain-projectile [native vs liggghts]" classname="xcode.restitution">
+            <properties>
+                <property name="outcome" value="pass"/>
+                <property name="gated" value="true"/>
+                <property name="measured" value="0.54988"/>
+                <property name="reference" value="0.5489174"/>
+                <property name="tolerance" value="±1%"/>
+                <property name="gap" value="0.0009607317533262272 1"/>
+            </properties>
+            <system-out>pass: measured 0.54988 vs reference 0.5489174, gap +0.0010; tolerance ±1%
+nominal ε_n 0.5; native realises +9.976 % of it, liggghts +9.783 %</system-out>
+        </testcase>
+        <testcase name="xcode.restitution / xcode.yade.ci-cone90-ps2-matched.realised_restitution.grain-grain [native vs yade]" classname="xcode.restitution">
+            <properties>
+                <property name="outcome" value="pass"/>
+                <property name="gated" value="true"/>
+                <property name="measured" value="0.95000"/>
+                <property name="reference" value="0.9501156"/>
+                <property name="tolerance" value="±1%"/>
+                <property name="gap" value="-0.00011200120847676409 1"/>
+            </properties>
+            <system-out>pass: measured 0.95000 vs reference 0.9501156, gap -0.0001; tolerance ±1%
+nominal ε_n 0.95; native realises +0.000 % of it, yade +0.012 %</system-out>
+        </testcase>
+        <testcase name="xcode.restitution / xcode.yade.ci-cone90-ps2-matched.realised_restitution.grain-wall [native vs yade]" classname="xcode.restitution">
+            <properties>
+                <property name="outcome" value="pass"/>
+                <property name="gated" value="true"/>
+                <property name="measured" value="0.54988"/>
+                <property name="reference" value="0.5489174"/>
+                <property name="tolerance" value="±1%"/>
+                <property name="gap" value="0.0009607317533257831 1"/>
+            </properties>
+            <system-out>pass: measured 0.54988 vs reference 0.5489174, gap +0.0010; tolerance ±1%
+nominal ε_n 0.5; native realises +9.976 % of it, yade +9.783 %</system-out>
+        </testcase>
+        <testcase name="xcode.restitution / xcode.yade.ci-cone90-ps2-matched.realised_restitution.grain-projectile [native vs yade]" classname="xcode.restitution">
+            <properties>
+                <property name="outcome" value="pass"/>
+                <property name="gated" value="true"/>
+                <property name="measured" value="0.54988"/>
+                <property name="reference" value="0.5489174"/>
+                <property name="tolerance" value="±1%"/>
+                <property name="gap" value="0.0009607317533257831 1"/>
+            </properties>
+            <system-out>pass: measured 0.54988 vs reference 0.5489174, gap +0.0010; tolerance ±1%
+nominal ε_n 0.5; native realises +9.976 % of it, yade +9.783 %</system-out>
         </testcase>
     </testsuite>
 </testsuites>

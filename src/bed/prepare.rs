@@ -220,18 +220,21 @@ fn io_err(path: &Path) -> impl FnOnce(std::io::Error) -> BedError + '_ {
     move |e| BedError::Io { path: path.to_path_buf(), source: e }
 }
 
+/// Tag of bed-preparation checkpoints ([`crate::checkpoint`]).
+const PREP_TAG: &[u8; 8] = b"EJ-BED  ";
+
 impl PrepState {
     fn save(&self, path: &Path) -> Result<(), BedError> {
         let bytes = postcard::to_stdvec(self)
             .map_err(|e| BedError::Format { path: path.to_path_buf(), message: e.to_string() })?;
-        crate::atomic::write(path, &bytes).map_err(io_err(path))
+        crate::atomic::write(path, &crate::checkpoint::frame(PREP_TAG, &bytes)).map_err(io_err(path))
     }
 
     fn load(path: &Path, recipe: &BedRecipe) -> Result<PrepState, BedError> {
         let bytes = std::fs::read(path).map_err(io_err(path))?;
-        let mut st: PrepState = postcard::from_bytes(&bytes).map_err(|e| BedError::Format {
+        let mut st: PrepState = crate::checkpoint::decode(PREP_TAG, &bytes).map_err(|e| BedError::Format {
             path: path.to_path_buf(),
-            message: format!("not a bed-preparation checkpoint of this ejecta version ({e}); delete it to start over"),
+            message: format!("cannot continue this bed preparation: {e}; or delete it to start over"),
         })?;
         if st.recipe_hash != recipe.hash() {
             return Err(BedError::RecipeMismatch {

@@ -204,29 +204,23 @@ fn print_row(r: &PhaseResult, json: bool) {
         return;
     }
     let total = r.wall_s.max(1e-12);
-    if r.neighbors_s.is_nan() {
-        println!(
-            "{:10} {:16} {} core N {:6}  {:7} steps  {:.3e} p-steps/s  {:6.1} ns/p-step  (LIGGGHTS loop time)  memory {:.0} B/grain (LIGGGHTS' own report)",
-            r.bed,
-            r.phase,
-            r.threads,
-            r.n_grains,
-            r.steps,
-            r.particle_steps_per_s,
-            r.ns_per_particle_step,
-            r.heap_bytes_per_grain
-        );
-        return;
-    }
-    println!(
-        "{:10} {:7} {} thr  N {:6}  {:7} steps  {:.3e} p-steps/s  {:6.1} ns/p-step  [nbr {:4.1}% pairs {:4.1}% walls {:4.1}% integ {:4.1}%]  rebuilds {:5}  pairs/grain {:.2}  heap {:.0} B/grain",
+    let head = format!(
+        "{:10} {:7} {} {}  N {:6}  {:7} steps  {:.3e} p-steps/s  {:6.1} ns/p-step",
         r.bed,
         r.phase,
         r.threads,
+        if r.neighbors_s.is_nan() { "core" } else { "thr " },
         r.n_grains,
         r.steps,
         r.particle_steps_per_s,
-        r.ns_per_particle_step,
+        r.ns_per_particle_step
+    );
+    if r.neighbors_s.is_nan() {
+        println!("{head}  (LIGGGHTS loop time)  memory {:.0} B/grain (LIGGGHTS' own report)", r.heap_bytes_per_grain);
+        return;
+    }
+    println!(
+        "{head}  [nbr {:4.1}% pairs {:4.1}% walls {:4.1}% integ {:4.1}%]  rebuilds {:5}  pairs/grain {:.2}  heap {:.0} B/grain",
         100.0 * r.neighbors_s / total,
         100.0 * r.pairs_s / total,
         100.0 * r.walls_s / total,

@@ -781,31 +781,18 @@ pub fn records_from_runs(runs: &[RunData], max_points: usize) -> Vec<Reference> 
     for run in runs.iter().filter(|r| r.engine != "native" && r.result.status == Status::Ok) {
         let p = &run.result.provenance;
         let base = |q: Quantity, v: f64| Reference {
-            id: format!("xcode.{}.{}.{}", run.engine, run.case.name, q.key()),
-            quantity: q,
-            unit: Some(q.unit().to_string()),
-            kind: Kind::CrossCode,
-            source: format!("ejecta validate: {} run of {} ({})", run.engine, run.case.name, p.command),
-            setup: reference::Setup {
-                case: Some(reference::Match::One(reference::Scalar::Text(run.case.name.clone()))),
-                ..Default::default()
-            },
-            value: Some(v),
-            uncertainty: None,
-            range: None,
-            approximate: false,
-            at_time_s: None,
-            ordering: None,
-            statement: None,
-            series: None,
-            engine: Some(run.engine.clone()),
             engine_version: Some(p.engine_version.clone()),
             case_hash: Some(p.case_hash.clone()),
             bed_content_hash: Some(p.bed_content_hash.clone()),
-            pair: None,
-            nominal: None,
             note: format!("recorded {} by ejecta {} ({})", p.started_utc, p.ejecta_version, p.git_rev),
-            file: String::new(),
+            ..Reference::cross_code(
+                format!("xcode.{}.{}.{}", run.engine, run.case.name, q.key()),
+                q,
+                format!("ejecta validate: {} run of {} ({})", run.engine, run.case.name, p.command),
+                &run.case.name,
+                v,
+                &run.engine,
+            )
         };
         let r = &run.result;
         out.push(base(Quantity::EjectedMass, r.ejected_mass_g));

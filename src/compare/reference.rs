@@ -567,6 +567,37 @@ pub struct Reference {
     pub file: String,
 }
 
+impl Reference {
+    /// A cross-code record: `engine`'s `value` of `quantity` for the case named `case`, with
+    /// every optional field empty (the caller fills in what it knows).
+    pub fn cross_code(id: String, quantity: Quantity, source: String, case: &str, value: f64, engine: &str) -> Self {
+        Reference {
+            id,
+            quantity,
+            unit: Some(quantity.unit().to_string()),
+            kind: Kind::CrossCode,
+            source,
+            setup: Setup { case: Some(Match::One(Scalar::Text(case.to_string()))), ..Default::default() },
+            value: Some(value),
+            uncertainty: None,
+            range: None,
+            approximate: false,
+            at_time_s: None,
+            ordering: None,
+            statement: None,
+            series: None,
+            engine: Some(engine.to_string()),
+            engine_version: None,
+            case_hash: None,
+            bed_content_hash: None,
+            pair: None,
+            nominal: None,
+            note: String::new(),
+            file: String::new(),
+        }
+    }
+}
+
 /// `v` rounded to 7 significant digits, printed without trailing noise (28.0343, 52.812).
 pub fn sig7(v: f64) -> String {
     if v == 0.0 || !v.is_finite() {

@@ -43,28 +43,17 @@ pub fn records(rows: &[RestitutionRow], note: &str) -> Vec<Reference> {
     rows.iter()
         .filter(|r| r.engine != "native")
         .map(|r| Reference {
-            id: record_id(&r.engine, &r.case, &r.pair),
-            quantity: Quantity::RealisedRestitution,
-            unit: Some(Quantity::RealisedRestitution.unit().into()),
-            kind: Kind::CrossCode,
-            source: r.source.clone(),
-            setup: reference::Setup { case: Some(Match::One(Scalar::Text(r.case.clone()))), ..Default::default() },
-            value: Some(r.realised),
-            uncertainty: None,
-            range: None,
-            approximate: false,
-            at_time_s: None,
-            ordering: None,
-            statement: None,
-            series: None,
-            engine: Some(r.engine.clone()),
-            engine_version: None,
-            case_hash: None,
-            bed_content_hash: None,
             pair: Some(r.pair.clone()),
             nominal: Some(r.nominal),
             note: note.into(),
-            file: String::new(),
+            ..Reference::cross_code(
+                record_id(&r.engine, &r.case, &r.pair),
+                Quantity::RealisedRestitution,
+                r.source.clone(),
+                &r.case,
+                r.realised,
+                &r.engine,
+            )
         })
         .collect()
 }

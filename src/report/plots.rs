@@ -555,6 +555,8 @@ pub fn parity(dir: &Path, inp: &ReportInput) -> Result<Figure, String> {
         .filter(|v| v.category == Category::CrossCode && v.engine == "native")
         .filter(|v| v.reference.is_some() && v.measured.is_some())
         .filter(|v| !v.tolerance.starts_with("band"))
+        // Realised restitution has its own figure (fig-restitution).
+        .filter(|v| inp.references.get(&v.reference_id).is_none_or(|r| r.quantity != Quantity::RealisedRestitution))
         .map(|v| {
             let eng = inp.references.get(&v.reference_id).and_then(|r| r.engine.clone()).unwrap_or_default();
             (

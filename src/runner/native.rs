@@ -242,6 +242,9 @@ pub fn run(
     drive(case, st, dir, opts, progress)
 }
 
+/// Tag of run checkpoints ([`crate::checkpoint`]).
+const RUN_TAG: &[u8; 8] = b"EJ-RUN  ";
+
 /// Continues the run in `dir` from its last checkpoint.
 pub fn resume(dir: &Path, opts: &Options, progress: &mut dyn Progress) -> Result<RunResult, RunError> {
     let case_path = dir.join("case.json");
@@ -250,10 +253,8 @@ pub fn resume(dir: &Path, opts: &Options, progress: &mut dyn Progress) -> Result
         serde_json::from_str(&text).map_err(|e| RunError::Format { path: case_path, message: e.to_string() })?;
     let cp = dir.join("checkpoint.bin");
     let bytes = std::fs::read(&cp).map_err(|e| RunError::Io { path: cp.clone(), source: e })?;
-    let mut st: RunState = postcard::from_bytes(&bytes).map_err(|e| RunError::Format {
-        path: cp.clone(),
-        message: format!("not a checkpoint of this ejecta version: {e}"),
-    })?;
+    let mut st: RunState = crate::checkpoint::decode(RUN_TAG, &bytes)
+        .map_err(|e| RunError::Format { path: cp.clone(), message: format!("cannot resume this run: {e}") })?;
     st.world.refresh_shapes();
     st.resumed = true;
     drive(&case, st, dir, opts, progress)
@@ -272,7 +273,7 @@ fn initial_lookup(initial: &[(u32, DVec3)]) -> impl Fn(u32) -> Option<DVec3> + '
 fn checkpoint(dir: &Path, st: &RunState) -> Result<(), RunError> {
     let bytes = postcard::to_stdvec(st)
         .map_err(|e| RunError::Format { path: dir.join("checkpoint.bin"), message: e.to_string() })?;
-    write_file(&dir.join("checkpoint.bin"), &bytes)?;
+    write_file(&dir.join("checkpoint.bin"), &crate::checkpoint::frame(RUN_TAG, &bytes))?;
     write_series(&dir.join("series.csv"), &st.series)
 }
 
