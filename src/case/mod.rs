@@ -167,10 +167,31 @@ pub struct RunControl {
     /// Time below the sleep speed before a grain sleeps (s); only used with sleeping on.
     #[serde(default, skip_serializing_if = "is_zero")]
     pub sleep_time: f64,
+    /// When a grain near the rim counts as decided (left out of the case hash when `rest`).
+    #[serde(default, skip_serializing_if = "StopRule::is_rest")]
+    pub stop_rule: StopRule,
 }
 
 fn is_zero(v: &f64) -> bool {
     *v == 0.0
+}
+
+/// When a grain within `ballistic_height` diameters of the rim height counts as decided.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum StopRule {
+    /// Slower than `run.rest_speed` (the paper's rest test).
+    #[default]
+    Rest,
+    /// Below the rim and unable to rise to it on its own kinetic energy, ½|v|² < g (H − z), or
+    /// else slower than `run.rest_speed`.
+    Energy,
+}
+
+impl StopRule {
+    fn is_rest(&self) -> bool {
+        *self == StopRule::Rest
+    }
 }
 
 /// A fully resolved case: every constant an engine needs, in SI units.
@@ -612,6 +633,7 @@ impl Case {
                 min_time,
                 sleep_speed,
                 sleep_time,
+                stop_rule: r.stop_rule.unwrap_or_default(),
             },
         })
     }

@@ -237,4 +237,9 @@ pub struct RunSpec {
     pub sleep_speed: Option<f64>,
     /// How long a grain must stay below `sleep_speed` before it sleeps (s). Default 1e-3.
     pub sleep_time: Option<f64>,
+    /// When a grain near the rim counts as decided: `rest` (default: slower than `rest_speed`)
+    /// or `energy` (below the rim and too slow to rise to it, ½|v|² < g (H − z); above the rim
+    /// as for `rest`). `energy` ends runs that `rest` cannot, e.g. while grains slide round the
+    /// side wall; it changes when a run stops, so measure its effect.
+    pub stop_rule: Option<super::StopRule>,
 }

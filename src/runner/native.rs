@@ -164,6 +164,7 @@ fn projectile(w: &World) -> &Body {
     &w.bodies[PROJECTILE]
 }
 
+/// The stop rule (module docs; `run.stop_rule` chooses the test for grains near the rim).
 fn decided(w: &World, case: &Case) -> bool {
     if w.time < case.run.min_time {
         return false;
@@ -176,11 +177,14 @@ fn decided(w: &World, case: &Case) -> bool {
     let bd = case.run.ballistic_height * case.bed.grain_diameter;
     let (rc, hc) = (case.bed.container_radius, case.bed.container_height);
     let p = &w.particles;
+    let energy = case.run.stop_rule == crate::case::StopRule::Energy;
     (0..p.len()).all(|i| {
         let x = p.pos[i];
         let r2 = x.x * x.x + x.y * x.y;
         let near = x.z >= hc - bd && x.z <= hc + bd && r2 <= (rc + bd) * (rc + bd);
-        !near || p.vel[i].length() < rest
+        !near
+            || p.vel[i].length() < rest
+            || (energy && x.z < hc && 0.5 * p.vel[i].length_squared() < case.gravity * (hc - x.z))
     })
 }
 
@@ -411,4 +415,40 @@ fn finish(
             resumed: st.resumed,
         },
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The CI case and bed with everything at rest after `min_time`, one grain against the side
+    /// wall 10 mm below the rim given velocity `v`. Returns (rest rule, energy rule).
+    fn decided_with(v: DVec3) -> (bool, bool) {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+        let mut case = Case::from_file(&root.join("cases/ci/cone90-ps2.toml")).unwrap();
+        let bed = Bed::load_cached(&root.join("beds"), &case.bed).unwrap().expect("CI bed committed");
+        let (mut w, _, _) = build_world(&case, &bed);
+        w.time = case.run.min_time + 1e-3;
+        w.bodies[PROJECTILE].vel = DVec3::ZERO;
+        for u in &mut w.particles.vel {
+            *u = DVec3::ZERO;
+        }
+        let (rc, hc, s) = (case.bed.container_radius, case.bed.container_height, case.bed.grain_diameter / 2.0);
+        w.particles.pos[0] = DVec3::new(rc - s, 0.0, hc - 0.01);
+        w.particles.vel[0] = v;
+        let rest = decided(&w, &case);
+        case.run.stop_rule = crate::case::StopRule::Energy;
+        (rest, decided(&w, &case))
+    }
+
+    #[test]
+    fn energy_rule_decides_a_grain_circling_the_wall_but_not_one_that_can_reach_the_rim() {
+        // Circling the wall at 4.9 mm/s (as measured at 0.5 s in the CI cone): the rest rule
+        // waits for it, the energy rule does not (it would need 0.44 m/s to rise 10 mm).
+        assert_eq!(decided_with(DVec3::new(0.0, 4.9e-3, 0.0)), (false, true));
+        // At 0.5 m/s it could reach the rim: undecided under both rules.
+        assert_eq!(decided_with(DVec3::new(0.0, 0.0, 0.5)), (false, false));
+        // At rest: decided under both.
+        assert_eq!(decided_with(DVec3::ZERO), (true, true));
+    }
 }
