@@ -464,6 +464,14 @@ fn conventions(engine: &str, o: &crate::engine::ContactOptions) -> Option<(crate
     }
 }
 
+/// How `engine` and `other` differ in tensile clipping on a case with options `o`, in words, or
+/// `None` if they clip alike or either engine is unknown.
+fn clipping_difference(other: &str, engine: &str, o: &crate::engine::ContactOptions) -> Option<String> {
+    let (a, b) = (conventions(engine, o)?.1, conventions(other, o)?.1);
+    let on = |c: bool| if c { "on" } else { "off" };
+    (a != b).then(|| format!("tensile clipping: {engine} {}, {other} {}", on(a), on(b)))
+}
+
 /// How the conventions of `engine`'s run of a case with options `o` differ from those `other`
 /// applies to the same case, or `None` if they match or either engine is unknown.
 fn convention_difference(other: &str, engine: &str, o: &crate::engine::ContactOptions) -> Option<String> {
@@ -472,11 +480,15 @@ fn convention_difference(other: &str, engine: &str, o: &crate::engine::ContactOp
     if a.0 != b.0 {
         d.push(format!("slip rule: {engine} {:?}, {other} {:?}", a.0, b.0).to_lowercase());
     }
-    if a.1 != b.1 {
-        let on = |c: bool| if c { "on" } else { "off" };
-        d.push(format!("tensile clipping: {engine} {}, {other} {}", on(a.1), on(b.1)));
-    }
+    d.extend(clipping_difference(other, engine, o));
     (!d.is_empty()).then(|| d.join("; "))
+}
+
+/// The note of a comparison between engines whose conventions differ by `diff`.
+fn convention_note(diff: &str) -> String {
+    format!(
+        "conventions differ ({diff}): a model difference, not a code disagreement; switch the native case to the other code's convention to compare the codes"
+    )
 }
 
 /// The runs an entry describes, with their fit. Cross-code entries compare against runs of other
@@ -511,9 +523,7 @@ fn candidates<'a>(r: &Reference, runs: &'a [RunData]) -> Vec<(&'a RunData, Fit, 
             && let Some(other) = r.engine.as_deref()
             && let Some(diff) = convention_difference(other, &run.engine, &run.case.options)
         {
-            note = Some(format!(
-                "conventions differ ({diff}): a model difference, not a code disagreement; switch the native case to the other code's convention to compare the codes"
-            ));
+            note = Some(convention_note(&diff));
         }
         out.push((run, fit, note));
     }

@@ -11,7 +11,7 @@
 
 use super::reference::{self, Kind, Match, Quantity, Reference, ReferenceSet, Scalar};
 use super::tolerance::{Tolerance, ToleranceFile};
-use super::{Coverage, Ctx, Evaluation, Verdict, add_detail, conventions};
+use super::{Coverage, Ctx, Evaluation, Verdict, add_detail, clipping_difference, convention_note, conventions};
 use crate::case::Case;
 use serde::Serialize;
 
@@ -135,24 +135,17 @@ pub fn verdicts(native: &[RestitutionRow], refs: &ReferenceSet, cases: &[Case], 
                     (rv / n.nominal - 1.0) * 100.0
                 ),
             );
-            let clip = |engine: &str| case.and_then(|k| conventions(engine, &k.options)).map(|x| x.1);
-            match (clip("native"), clip(other)) {
-                (Some(a), Some(b)) if a == b => {}
-                (Some(a), Some(b)) => {
-                    v.gated = false;
-                    let on = |x: bool| if x { "on" } else { "off" };
-                    add_detail(
-                        &mut v,
-                        &format!(
-                            "conventions differ (tensile clipping: native {}, {other} {}): a model difference, not a code disagreement",
-                            on(a),
-                            on(b)
-                        ),
-                    );
-                }
-                _ => {
+            // Only tensile clipping acts in a head-on collision (the slip rule does not).
+            match case.filter(|k| conventions(other, &k.options).is_some()) {
+                None => {
                     v.gated = false;
                     add_detail(&mut v, "the case or the engine's conventions are unknown here: informational");
+                }
+                Some(k) => {
+                    if let Some(diff) = clipping_difference(other, "native", &k.options) {
+                        v.gated = false;
+                        add_detail(&mut v, &convention_note(&diff));
+                    }
                 }
             }
             out.push(v);

@@ -22,16 +22,6 @@ use serde::{Deserialize, Serialize};
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
-/// Particles per parallel work item in the step's loops (integration, pairs, gather). Only
-/// order-independent reductions (max, first index) cross work items and every per-particle sum
-/// runs in a fixed order inside one item, so results do not depend on it or on the thread count;
-/// it sets the load balance. Measured on a settled 5,233-grain bed: 128 instead of 512 made two
-/// threads 2.8× slower (README, Speed), so it stays at the energy sums' [`CHUNK`].
-const WORK: usize = CHUNK;
-
-/// Wall candidates per parallel work item (each candidate is independent; applied serially).
-const WALL_WORK: usize = CHUNK;
-
 fn min_index(a: Option<usize>, b: Option<usize>) -> Option<usize> {
     match (a, b) {
         (Some(x), Some(y)) => Some(x.min(y)),
@@ -73,8 +63,8 @@ impl MaterialTable {
 /// steps falls asleep: its velocity and spin are set to zero and it is no longer integrated.
 /// Contacts between two sleeping grains and between a sleeping grain and a static wall are not
 /// evaluated (their histories are kept as they are, and the grains do not move, so the overlaps
-/// do not change either). A contact with an awake grain moving faster than `speed`, or with a
-/// moving body, wakes the grain at the end of the step; its stored force is then set to −m g
+/// do not change either). A contact with an awake grain or a body moving faster than `speed`
+/// wakes the grain at the end of the step; its stored force is then set to −m g
 /// (it was at rest), so its first half-kick is neutral, and its contacts are evaluated from the
 /// next step on. Every decision is per grain and per step, so results stay bit-identical for any
 /// number of threads and across checkpoints.
@@ -90,6 +80,18 @@ impl Sleep {
     /// True when sleeping is on.
     pub fn on(&self) -> bool {
         self.speed > 0.0 && self.steps > 0
+    }
+
+    /// True when a grain quiet for `quiet` steps sleeps.
+    #[inline]
+    pub fn asleep(&self, quiet: u32) -> bool {
+        self.on() && quiet >= self.steps
+    }
+
+    /// The sleep speed squared (m²/s²).
+    #[inline]
+    fn speed2(&self) -> f64 {
+        self.speed * self.speed
     }
 }
 
@@ -255,7 +257,6 @@ struct PairInputs<'a> {
     warn: f64,
     fatal: f64,
     sleep: Sleep,
-    vs2: f64,
 }
 
 /// Phase A for the rows of work item `c`: each pair once, history in place, own-row sums into
@@ -290,10 +291,10 @@ fn pair_rows<const SLEEP: bool>(
         warn,
         fatal,
         sleep,
-        vs2,
     } = *inp;
-    let asleep = |i: usize| SLEEP && quiet[i] >= sleep.steps;
-    let base = c * WORK;
+    let vs2 = sleep.speed2();
+    let asleep = |i: usize| SLEEP && sleep.asleep(quiet[i]);
+    let base = c * CHUNK;
     let k0 = row_start[base] as usize;
     let mut d = ChunkDiag::NONE;
     let mut mu_cache = (f64::NAN, f64::NAN, f64::NAN);
@@ -393,7 +394,9 @@ fn pair_rows<const SLEEP: bool>(
         }
         fo[a] = fsum;
         to[a] = tsum;
-        wk[a] = wake_i as u8;
+        if SLEEP {
+            wk[a] = wake_i as u8;
+        }
     }
     d
 }
@@ -554,19 +557,18 @@ impl World {
             let (pos, vel, omega) = (&mut p.pos, &mut p.vel, &mut p.omega);
             let (force, torque, mass, radius) = (&p.force, &p.torque, &p.mass, &p.radius);
             let (quiet, sleep) = (&p.quiet, self.cfg.sleep);
-            let sleeping = sleep.on();
-            pos.par_chunks_mut(WORK)
-                .zip(vel.par_chunks_mut(WORK))
-                .zip(omega.par_chunks_mut(WORK))
-                .zip(s.vpred.par_chunks_mut(WORK).zip(s.wpred.par_chunks_mut(WORK)))
+            pos.par_chunks_mut(CHUNK)
+                .zip(vel.par_chunks_mut(CHUNK))
+                .zip(omega.par_chunks_mut(CHUNK))
+                .zip(s.vpred.par_chunks_mut(CHUNK).zip(s.wpred.par_chunks_mut(CHUNK)))
                 .enumerate()
                 .map(|(c, (((x, v), w), (vp, wp)))| {
-                    let base = c * WORK;
+                    let base = c * CHUNK;
                     let mut d2max = 0.0f64;
                     let mut bad = None;
                     for k in 0..x.len() {
                         let i = base + k;
-                        if sleeping && quiet[i] >= sleep.steps {
+                        if sleep.asleep(quiet[i]) {
                             vp[k] = v[k];
                             wp[k] = w[k];
                             continue;
@@ -717,8 +719,6 @@ impl World {
         s.pair_active.resize(nl.partner.len(), 0);
         s.wake.resize(n, 0);
         let sleep = self.cfg.sleep;
-        let sleeping = sleep.on();
-        let vs2 = sleep.speed * sleep.speed;
 
         // Phase A: rows in parallel. Split histories and buffers at chunk boundaries. Only pairs in
         // contact write their partner-side force into the buffer; `pair_active` flags them.
@@ -729,8 +729,8 @@ impl World {
             let mut brest: &mut [PairOut] = &mut s.pair_buf;
             let mut arest: &mut [u8] = &mut s.pair_active;
             let mut start = 0usize;
-            for c in 0..n.div_ceil(WORK) {
-                let end = nl.row_start[((c + 1) * WORK).min(n)] as usize;
+            for c in 0..n.div_ceil(CHUNK) {
+                let end = nl.row_start[((c + 1) * CHUNK).min(n)] as usize;
                 let (h1, h2) = std::mem::take(&mut hrest).split_at_mut(end - start);
                 let (b1, b2) = std::mem::take(&mut brest).split_at_mut(end - start);
                 let (a1, a2) = std::mem::take(&mut arest).split_at_mut(end - start);
@@ -759,17 +759,16 @@ impl World {
             warn,
             fatal,
             sleep,
-            vs2,
         };
         let diag = p
             .force
-            .par_chunks_mut(WORK)
-            .zip(p.torque.par_chunks_mut(WORK))
+            .par_chunks_mut(CHUNK)
+            .zip(p.torque.par_chunks_mut(CHUNK))
             .zip(hist_parts.into_par_iter().zip(buf_parts.into_par_iter()))
-            .zip(s.wake.par_chunks_mut(WORK))
+            .zip(s.wake.par_chunks_mut(CHUNK))
             .enumerate()
             .map(|(c, (((fo, to), (hist, (buf, act))), wk))| {
-                if sleeping {
+                if sleep.on() {
                     pair_rows::<true>(&inp, c, fo, to, hist, buf, act, wk)
                 } else {
                     pair_rows::<false>(&inp, c, fo, to, hist, buf, act, wk)
@@ -795,17 +794,16 @@ impl World {
             let wake = &self.scratch.wake;
             let g = self.cfg.gravity;
             let sleep = self.cfg.sleep;
-            let sleeping = sleep.on();
-            let vs2 = sleep.speed * sleep.speed;
+            let (sleeping, vs2) = (sleep.on(), sleep.speed2());
             let (mass, radius) = (&p.mass, &p.radius);
             p.force
-                .par_chunks_mut(WORK)
-                .zip(p.torque.par_chunks_mut(WORK))
-                .zip(p.vel.par_chunks_mut(WORK).zip(p.omega.par_chunks_mut(WORK)))
-                .zip(p.quiet.par_chunks_mut(WORK))
+                .par_chunks_mut(CHUNK)
+                .zip(p.torque.par_chunks_mut(CHUNK))
+                .zip(p.vel.par_chunks_mut(CHUNK).zip(p.omega.par_chunks_mut(CHUNK)))
+                .zip(p.quiet.par_chunks_mut(CHUNK))
                 .enumerate()
                 .map(|(c, (((fo, to), (v, w)), q))| {
-                    let base = c * WORK;
+                    let base = c * CHUNK;
                     let mut bad = None;
                     for a in 0..fo.len() {
                         let j = base + a;
@@ -821,7 +819,7 @@ impl World {
                         }
                         fo[a] = f;
                         to[a] = t;
-                        if kick && sleeping && q[a] >= sleep.steps {
+                        if kick && sleep.asleep(q[a]) {
                             // Asleep: not integrated. Woken by a contact this step, it starts from
                             // rest in equilibrium (stored force −m g) at the next step.
                             if wake[j] != 0 || column.iter().any(|&k| active[k as usize] == 2) {
@@ -893,21 +891,20 @@ impl World {
         let (vpred, wpred, omega) = (&s.vpred, &s.wpred, &p.omega);
         let (shapes, owners, bv, bw) = (&s.shapes, &s.owners, &s.body_vpred, &s.body_wpred);
         let (quiet, sleep) = (&p.quiet, self.cfg.sleep);
-        let sleeping = sleep.on();
         let diag = nl
             .wall_history
-            .par_chunks_mut(WALL_WORK)
-            .zip(s.wall_buf.par_chunks_mut(WALL_WORK))
+            .par_chunks_mut(CHUNK)
+            .zip(s.wall_buf.par_chunks_mut(CHUNK))
             .enumerate()
             .map(|(c, (hist, out))| {
                 let mut d = ChunkDiag::NONE;
                 for k in 0..hist.len() {
-                    let e = c * WALL_WORK + k;
+                    let e = c * CHUNK + k;
                     let i = wpart[e] as usize;
                     let w = widx[e] as usize;
                     let (b, part) = owners[w];
                     let body = &bodies[b as usize];
-                    let grain_asleep = sleeping && quiet[i] >= sleep.steps;
+                    let grain_asleep = sleep.asleep(quiet[i]);
                     if grain_asleep && !body.moves() {
                         // A sleeping grain on a static wall: frozen, history kept.
                         out[k] = WallOut::default();
@@ -1038,7 +1035,7 @@ impl World {
                             };
                             // A moving body wakes a sleeping grain it touches (a body at rest
                             // still feels the grain's reaction).
-                            let wake = grain_asleep && bv[b as usize].length_squared() > sleep.speed * sleep.speed;
+                            let wake = grain_asleep && bv[b as usize].length_squared() > sleep.speed2();
                             out[k] = WallOut { f: o.f, tp: o.tp, body_torque, wake };
                         }
                     }

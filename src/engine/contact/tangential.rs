@@ -52,12 +52,8 @@ pub fn advance_spring(hist: &mut History, n: DVec3, spin_sum: DVec3, u_t: DVec3,
 #[inline]
 fn small_sin_cos(a: f64) -> (f64, f64) {
     if a.abs() < 1e-3 {
-        // Multiplications by the rounded reciprocals instead of divisions (three fewer divides
-        // per contact-step). The correction terms are below 2e-7 here, so their last-bit change
-        // moves 1 − term by less than 1e-7 of its rounding unit: the result equals the division
-        // form except in a tie that rare (none in the test below over the whole range).
         let a2 = a * a;
-        (a * (1.0 - a2 * (1.0 / 6.0) * (1.0 - a2 * (1.0 / 20.0))), 1.0 - a2 * 0.5 * (1.0 - a2 * (1.0 / 12.0)))
+        (a * (1.0 - a2 / 6.0 * (1.0 - a2 / 20.0)), 1.0 - a2 / 2.0 * (1.0 - a2 / 12.0))
     } else {
         a.sin_cos()
     }
@@ -123,20 +119,6 @@ mod tests {
         let f = force(&l, &opts, &mut h, DVec3::ZERO, 0.0, 10.0);
         assert!((f.length() - 1.0).abs() < 1e-12);
         assert!((l.kt * h.s.length() - 1.0).abs() < 1e-9);
-    }
-
-    #[test]
-    fn reciprocal_series_equals_the_division_series_bit_for_bit() {
-        // Angles over the whole series range, dense near its edge where the terms are largest.
-        let mut a = 1e-12_f64;
-        while a < 1e-3 {
-            for x in [a, -a, a * 1.000_000_1] {
-                let x2 = x * x;
-                let div = (x * (1.0 - x2 / 6.0 * (1.0 - x2 / 20.0)), 1.0 - x2 / 2.0 * (1.0 - x2 / 12.0));
-                assert_eq!(small_sin_cos(x), div, "angle {x:e}");
-            }
-            a *= 1.0007;
-        }
     }
 
     #[test]
