@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<testsuites name="ejecta validate ci" tests="94" skipped="0" failures="0" errors="0" time="0.041">
+<testsuites name="ejecta validate ci" tests="94" skipped="0" failures="0" errors="0" time="0.034">
     <testsuite name="ci.invariant" tests="24" skipped="0" errors="0" failures="0">
         <testcase name="run.status / ci-cone90-ps2 [native]" classname="run.status">
             <properties>
@@ -1026,7 +1026,7 @@ nominal ε_n 0.5; native realises +0.682 % of it, liggghts -0.222 %</system-out>
                 <property name="gap" value="-0.00022016952331560535 1"/>
             </properties>
             <system-out>info: within: measured 0.94990 vs reference 0.9501156, gap -0.0002; tolerance ±1%
-nominal ε_n 0.95; native realises -0.011 % of it, yade +0.012 %; conventions differ (tensile clipping: native off, yade on): a model difference, not a code disagreement</system-out>
+nominal ε_n 0.95; native realises -0.011 % of it, yade +0.012 %; conventions differ (tensile clipping: native off, yade on): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.restitution / xcode.yade.ci-cone90-ps2.realised_restitution.grain-wall [native vs yade]" classname="xcode.restitution">
             <properties>
@@ -1038,7 +1038,7 @@ nominal ε_n 0.95; native realises -0.011 % of it, yade +0.012 %; conventions di
                 <property name="gap" value="-0.04550961641433571 1"/>
             </properties>
             <system-out>info: outside: measured 0.50341 vs reference 0.5489174, gap -0.0455; tolerance ±1%, outside by 0.0400
-nominal ε_n 0.5; native realises +0.682 % of it, yade +9.783 %; conventions differ (tensile clipping: native off, yade on): a model difference, not a code disagreement</system-out>
+nominal ε_n 0.5; native realises +0.682 % of it, yade +9.783 %; conventions differ (tensile clipping: native off, yade on): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.restitution / xcode.yade.ci-cone90-ps2.realised_restitution.grain-projectile [native vs yade]" classname="xcode.restitution">
             <properties>
@@ -1050,7 +1050,7 @@ nominal ε_n 0.5; native realises +0.682 % of it, yade +9.783 %; conventions dif
                 <property name="gap" value="-0.04550961641433571 1"/>
             </properties>
             <system-out>info: outside: measured 0.50341 vs reference 0.5489174, gap -0.0455; tolerance ±1%, outside by 0.0400
-nominal ε_n 0.5; native realises +0.682 % of it, yade +9.783 %; conventions differ (tensile clipping: native off, yade on): a model difference, not a code disagreement</system-out>
+nominal ε_n 0.5; native realises +0.682 % of it, yade +9.783 %; conventions differ (tensile clipping: native off, yade on): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.restitution / xcode.liggghts.ci-cone90-ps2-matched.realised_restitution.grain-grain [native vs liggghts]" classname="xcode.restitution">
             <properties>
