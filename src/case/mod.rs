@@ -194,6 +194,25 @@ impl StopRule {
     }
 }
 
+/// How the native engine represents the container's side wall and the projectile's wall parts.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum WallMesh {
+    /// The exact primitives (cylinder, cone, disk, …), one contact per primitive (pkdgrav).
+    #[default]
+    Exact,
+    /// The triangle meshes the decks give LIGGGHTS and YADE (side wall 128 facets, curved
+    /// projectile edges 64 segments), one contact per facet, as those codes do: a grain on an
+    /// edge or at a vertex touches every facet that shares it. For comparison with the mesh codes.
+    Facets,
+}
+
+impl WallMesh {
+    fn is_exact(&self) -> bool {
+        *self == WallMesh::Exact
+    }
+}
+
 /// A fully resolved case: every constant an engine needs, in SI units.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Case {
@@ -219,6 +238,9 @@ pub struct Case {
     pub skin: f64,
     /// Contact-model switches.
     pub options: ContactOptions,
+    /// Exact walls or the mesh codes' facets (native engine; left out of the hash when exact).
+    #[serde(default, skip_serializing_if = "WallMesh::is_exact")]
+    pub wall_mesh: WallMesh,
     /// Projectile.
     pub projectile: ProjectileSetup,
     /// Impact speed, downward (m/s).
@@ -474,6 +496,13 @@ impl Case {
                 footprint
             ));
         }
+        let wall_mesh = f.contact.wall_mesh.unwrap_or_default();
+        if wall_mesh == WallMesh::Facets && p.model != ProjectileModel::FreeSphere {
+            for (k, s) in parts.iter().enumerate() {
+                crate::engine::walls::mesh::shape_triangles(s, crate::engine::walls::mesh::PROJECTILE_SEGMENTS)
+                    .map_err(|e| format!("contact.wall_mesh = \"facets\": projectile part {k}: {e}"))?;
+            }
+        }
         let projectile = ProjectileSetup {
             name: if p.parts.is_some() {
                 "custom".into()
@@ -619,6 +648,7 @@ impl Case {
             tau_min,
             skin,
             options,
+            wall_mesh,
             projectile,
             impact_speed: speed,
             impact_point: point,

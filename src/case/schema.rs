@@ -163,6 +163,9 @@ pub struct ContactSpec {
     pub rolling_lever: Option<RollingLever>,
     /// Disable rolling/twisting friction while a contact is younger than τ_overlap (S12 §2.5).
     pub roll_delay: Option<bool>,
+    /// Walls of the native engine: `exact` primitives (default) or the decks' triangle `facets`
+    /// (LIGGGHTS' and YADE's convention: one contact per facet).
+    pub wall_mesh: Option<super::WallMesh>,
 }
 
 /// Projectile model.

@@ -13,7 +13,7 @@ pub mod stats;
 pub mod tolerance;
 pub mod verdict;
 
-use crate::case::Case;
+use crate::case::{Case, WallMesh};
 use crate::runner::{RunResult, SeriesRow, Status};
 use reference::{Fit, Kind, Ordering, Quantity, Reference, ReferenceSet};
 use serde::Serialize;
@@ -472,15 +472,35 @@ fn clipping_difference(other: &str, engine: &str, o: &crate::engine::ContactOpti
     (a != b).then(|| format!("tensile clipping: {engine} {}, {other} {}", on(a), on(b)))
 }
 
-/// How the conventions of `engine`'s run of a case with options `o` differ from those `other`
-/// applies to the same case, or `None` if they match or either engine is unknown.
-fn convention_difference(other: &str, engine: &str, o: &crate::engine::ContactOptions) -> Option<String> {
+/// The wall representation an engine uses for a case whose native walls are `native`: the mesh
+/// codes always run the decks' triangle meshes (one contact per facet).
+fn walls_of(engine: &str, native: WallMesh) -> Option<WallMesh> {
+    match engine {
+        "native" => Some(native),
+        "liggghts" | "yade" => Some(WallMesh::Facets),
+        _ => None,
+    }
+}
+
+/// How the conventions of `engine`'s run of a case with options `o` and native walls `walls`
+/// differ from those `other` applies to the same case, or `None` if they match or either engine
+/// is unknown.
+fn convention_difference(
+    other: &str,
+    engine: &str,
+    o: &crate::engine::ContactOptions,
+    walls: WallMesh,
+) -> Option<String> {
     let (a, b) = (conventions(engine, o)?, conventions(other, o)?);
+    let (wa, wb) = (walls_of(engine, walls)?, walls_of(other, walls)?);
     let mut d = Vec::new();
     if a.0 != b.0 {
         d.push(format!("slip rule: {engine} {:?}, {other} {:?}", a.0, b.0).to_lowercase());
     }
     d.extend(clipping_difference(other, engine, o));
+    if wa != wb {
+        d.push(format!("walls: {engine} {:?}, {other} {:?}", wa, wb).to_lowercase());
+    }
     (!d.is_empty()).then(|| d.join("; "))
 }
 
@@ -521,7 +541,7 @@ fn candidates<'a>(r: &Reference, runs: &'a [RunData]) -> Vec<(&'a RunData, Fit, 
         if r.kind == Kind::CrossCode
             && note.is_none()
             && let Some(other) = r.engine.as_deref()
-            && let Some(diff) = convention_difference(other, &run.engine, &run.case.options)
+            && let Some(diff) = convention_difference(other, &run.engine, &run.case.options, run.case.wall_mesh)
         {
             note = Some(convention_note(&diff));
         }
@@ -839,6 +859,7 @@ pub fn record_file(name: &str, title: &str, refs: Vec<Reference>) -> String {
 #[cfg(test)]
 mod tests {
     use super::convention_difference;
+    use crate::case::WallMesh;
     use crate::engine::{ContactOptions, SlipRule};
 
     #[test]
@@ -847,17 +868,36 @@ mod tests {
         let truncate = ContactOptions { slip_rule: SlipRule::Truncate, ..ContactOptions::default() };
         let clipped = ContactOptions { clip_tensile: true, ..truncate };
         assert_eq!(
-            convention_difference("liggghts", "native", &pkdgrav).unwrap(),
+            convention_difference("liggghts", "native", &pkdgrav, WallMesh::Facets).unwrap(),
             "slip rule: native pkdgrav, liggghts truncate"
         );
-        assert_eq!(convention_difference("liggghts", "native", &truncate), None, "LIGGGHTS clips as the case says");
         assert_eq!(
-            convention_difference("yade", "native", &truncate).unwrap(),
+            convention_difference("liggghts", "native", &truncate, WallMesh::Facets),
+            None,
+            "LIGGGHTS clips as the case says"
+        );
+        assert_eq!(
+            convention_difference("yade", "native", &truncate, WallMesh::Facets).unwrap(),
             "tensile clipping: native off, yade on"
         );
-        assert_eq!(convention_difference("yade", "native", &clipped), None);
-        assert!(convention_difference("yade", "liggghts", &pkdgrav).unwrap().contains("tensile clipping"));
-        assert_eq!(convention_difference("yade", "liggghts", &clipped), None);
-        assert_eq!(convention_difference("my-lab", "native", &pkdgrav), None, "unknown engines are not judged");
+        assert_eq!(convention_difference("yade", "native", &clipped, WallMesh::Facets), None);
+        assert!(
+            convention_difference("yade", "liggghts", &pkdgrav, WallMesh::Facets).unwrap().contains("tensile clipping")
+        );
+        assert_eq!(convention_difference("yade", "liggghts", &clipped, WallMesh::Facets), None);
+        assert_eq!(
+            convention_difference("my-lab", "native", &pkdgrav, WallMesh::Exact),
+            None,
+            "unknown engines are not judged"
+        );
+        assert_eq!(
+            convention_difference("liggghts", "native", &clipped, WallMesh::Exact).unwrap(),
+            "walls: native exact, liggghts facets"
+        );
+        assert_eq!(
+            convention_difference("yade", "liggghts", &clipped, WallMesh::Exact),
+            None,
+            "both mesh codes use facets"
+        );
     }
 }

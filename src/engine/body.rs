@@ -250,7 +250,7 @@ impl Body {
 }
 
 /// Origin and unit axis about which a part's surface spin is applied (m, unit vector): the
-/// normal of planes, disks and rectangles, the axis of cylinders and shells.
+/// normal of planes, disks, rectangles and triangles, the axis of cylinders and shells.
 pub fn spin_axis(shape: &Shape) -> (DVec3, DVec3) {
     match shape {
         Shape::Plane(p) => (p.origin, p.normal),
@@ -258,5 +258,6 @@ pub fn spin_axis(shape: &Shape) -> (DVec3, DVec3) {
         Shape::Rectangle(r) => (r.corner, r.edge1.cross(r.edge2).normalize_or_zero()),
         Shape::Cylinder(c) => (c.origin, c.axis),
         Shape::Shell(s) => (s.centre, s.axis),
+        Shape::Triangle(t) => (t.vertices[0], t.normal()),
     }
 }

@@ -225,10 +225,27 @@ impl NeighborList {
         let old_wp = std::mem::take(&mut self.wall_particle);
         let old_wi = std::mem::take(&mut self.wall_index);
         let old_wh = std::mem::take(&mut self.wall_history);
+        // Axis-aligned bounds of each wall (from its support function): a grain farther than its
+        // reach from a wall's box along any axis cannot touch it. An exact filter (the candidate
+        // list is unchanged) that matters for meshes of many small facets.
+        let boxes: Vec<(DVec3, DVec3)> = walls
+            .iter()
+            .map(|s| {
+                let hi = DVec3::new(s.support(DVec3::X), s.support(DVec3::Y), s.support(DVec3::Z));
+                let lo = -DVec3::new(s.support(DVec3::NEG_X), s.support(DVec3::NEG_Y), s.support(DVec3::NEG_Z));
+                (lo, hi)
+            })
+            .collect();
         let wall_entries: Vec<(u32, u32, History)> = chunked_collect(n, |range, out| {
             for a in range {
                 for (w, shape) in walls.iter().enumerate() {
-                    if shape.closest_point(pos[a], rad[a] + skin).is_some() {
+                    let reach = rad[a] + skin;
+                    let (blo, bhi) = boxes[w];
+                    let pad = reach * (1.0 + 1e-6); // well above the supports' rounding
+                    if pos[a].cmplt(blo - pad).any() || pos[a].cmpgt(bhi + pad).any() {
+                        continue;
+                    }
+                    if shape.closest_point(pos[a], reach).is_some() {
                         let oa = perm[a];
                         let start = old_wp.partition_point(|&q| q < oa);
                         let mut h = History::default();

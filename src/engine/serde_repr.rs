@@ -7,7 +7,7 @@
 //! made by `is_human_readable()`.
 
 use super::body::{Dynamics, Prescribed};
-use super::walls::{Cylinder, Disk, Plane, Rectangle, Shape, Shell};
+use super::walls::{Cylinder, Disk, Plane, Rectangle, Shape, Shell, Triangle};
 use glam::DVec3;
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
@@ -19,6 +19,7 @@ enum ShapeTaggedRef<'a> {
     Rectangle(&'a Rectangle),
     Cylinder(&'a Cylinder),
     Shell(&'a Shell),
+    Triangle(&'a Triangle),
 }
 
 #[derive(Deserialize)]
@@ -29,6 +30,7 @@ enum ShapeTagged {
     Rectangle(Rectangle),
     Cylinder(Cylinder),
     Shell(Shell),
+    Triangle(Triangle),
 }
 
 #[derive(Serialize)]
@@ -38,6 +40,7 @@ enum ShapeBinRef<'a> {
     Rectangle(&'a Rectangle),
     Cylinder(&'a Cylinder),
     Shell(&'a Shell),
+    Triangle(&'a Triangle),
 }
 
 #[derive(Deserialize)]
@@ -47,6 +50,7 @@ enum ShapeBin {
     Rectangle(Rectangle),
     Cylinder(Cylinder),
     Shell(Shell),
+    Triangle(Triangle),
 }
 
 impl Serialize for Shape {
@@ -58,6 +62,7 @@ impl Serialize for Shape {
                 Shape::Rectangle(x) => ShapeTaggedRef::Rectangle(x),
                 Shape::Cylinder(x) => ShapeTaggedRef::Cylinder(x),
                 Shape::Shell(x) => ShapeTaggedRef::Shell(x),
+                Shape::Triangle(x) => ShapeTaggedRef::Triangle(x),
             }
             .serialize(s)
         } else {
@@ -67,6 +72,7 @@ impl Serialize for Shape {
                 Shape::Rectangle(x) => ShapeBinRef::Rectangle(x),
                 Shape::Cylinder(x) => ShapeBinRef::Cylinder(x),
                 Shape::Shell(x) => ShapeBinRef::Shell(x),
+                Shape::Triangle(x) => ShapeBinRef::Triangle(x),
             }
             .serialize(s)
         }
@@ -82,6 +88,7 @@ impl<'de> Deserialize<'de> for Shape {
                 ShapeTagged::Rectangle(x) => Shape::Rectangle(x),
                 ShapeTagged::Cylinder(x) => Shape::Cylinder(x),
                 ShapeTagged::Shell(x) => Shape::Shell(x),
+                ShapeTagged::Triangle(x) => Shape::Triangle(x),
             }
         } else {
             match ShapeBin::deserialize(d)? {
@@ -90,6 +97,7 @@ impl<'de> Deserialize<'de> for Shape {
                 ShapeBin::Rectangle(x) => Shape::Rectangle(x),
                 ShapeBin::Cylinder(x) => Shape::Cylinder(x),
                 ShapeBin::Shell(x) => Shape::Shell(x),
+                ShapeBin::Triangle(x) => Shape::Triangle(x),
             }
         })
     }

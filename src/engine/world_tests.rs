@@ -119,3 +119,35 @@ fn sleeping_is_deterministic_across_checkpoints_and_threads() {
     assert_eq!(a.state_hash(), b.state_hash());
     assert_eq!(a.particles.quiet, b.particles.quiet);
 }
+
+/// The mesh codes' convention that `contact.wall_mesh = "facets"` reproduces: a grain touching
+/// the shared edge of two coplanar facets has one contact with each, so it feels twice the normal
+/// force of the same overlap on the face of one facet (or on the exact plane).
+#[test]
+fn a_grain_on_a_shared_facet_edge_has_one_contact_per_facet() {
+    use super::walls::Triangle;
+    let (r, m) = (2.5e-3, 1.63e-4);
+    let mat = PairMaterial { kn: 1e6, kt: 2.0 / 7.0 * 1e6, eps_n: 0.5, eps_t: 1.0, mu_s: 0.5, mu_r: 0.0, mu_t: 0.0 };
+    let x = 1e-5;
+    let force_z = |walls: Vec<Shape>, at: DVec3| {
+        let mut p = Particles::default();
+        p.push(at + DVec3::new(0.0, 0.0, r - x), DVec3::ZERO, r, m, 0);
+        let parts = walls.into_iter().map(|shape| BodyPart { shape, material: 1, spin: 0.0 }).collect();
+        let bodies = vec![Body::walls("floor", parts, Prescribed::default())];
+        let cfg = WorldConfig { h: 1e-7, gravity: DVec3::ZERO, skin: 1e-4, ..WorldConfig::default() };
+        let mut w = World::new(p, bodies, MaterialTable::uniform(2, PairLaw::from(&mat)), cfg);
+        w.prime().unwrap();
+        w.particles.force[0].z
+    };
+    let plane = vec![Shape::Plane(Plane { origin: DVec3::ZERO, normal: DVec3::Z })];
+    let l = 0.02;
+    let (a, b, c, d) = (DVec3::new(-l, -l, 0.0), DVec3::new(l, -l, 0.0), DVec3::new(l, l, 0.0), DVec3::new(-l, l, 0.0));
+    let square =
+        || vec![Shape::Triangle(Triangle { vertices: [a, b, c] }), Shape::Triangle(Triangle { vertices: [a, c, d] })];
+    let exact = force_z(plane, DVec3::ZERO);
+    assert!((exact - 1e6 * x).abs() < 1e-9, "plane: {exact} N");
+    let face = force_z(square(), DVec3::new(0.01, -0.005, 0.0));
+    assert!((face - exact).abs() < 1e-12, "face of one facet: {face} N vs plane {exact} N");
+    let edge = force_z(square(), DVec3::ZERO);
+    assert!((edge - 2.0 * exact).abs() < 1e-12, "shared edge: {edge} N, expected 2 × {exact} N");
+}

@@ -245,8 +245,8 @@ impl Default for DeckOptions {
     fn default() -> Self {
         Self {
             frames: 10,
-            container_segments: 128,
-            projectile_segments: 64,
+            container_segments: crate::engine::walls::mesh::CONTAINER_SEGMENTS,
+            projectile_segments: crate::engine::walls::mesh::PROJECTILE_SEGMENTS,
             box_margin: 0.25,
             box_headroom: 0.4,
             threads: 1,

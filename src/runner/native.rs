@@ -16,8 +16,9 @@ use super::{
     write_series, write_snapshot,
 };
 use crate::bed::{Bed, GRAIN_MATERIAL, PROJECTILE_MATERIAL, Packing, WALL_MATERIAL, container_body, packing};
-use crate::case::{Case, ProjectileModel};
+use crate::case::{Case, ProjectileModel, WallMesh};
 use crate::engine::body::{Body, BodyGeometry, BodyPart, Dynamics, Prescribed};
+use crate::engine::walls::{Shape, mesh};
 use crate::engine::{MaterialTable, PairLaw, World, WorldConfig};
 use crate::metrics::{self, Container, CrossingTracker};
 use crate::progress::Progress;
@@ -48,12 +49,45 @@ pub fn materials(case: &Case) -> MaterialTable {
     t
 }
 
-/// The projectile body with its tip at `tip`, moving down at the impact speed.
+/// The container of an impact run: [`container_body`], or with `contact.wall_mesh = "facets"` its
+/// side wall as the decks' circumscribed 128-facet prism (the floor is flat either way).
+pub fn impact_container(case: &Case) -> Body {
+    let exact = container_body(&case.bed, Prescribed::default());
+    match case.wall_mesh {
+        WallMesh::Exact => exact,
+        WallMesh::Facets => {
+            let (r, h) = (case.bed.container_radius, case.bed.container_height);
+            let side = mesh::open_cylinder(r, 0.0, h, mesh::CONTAINER_SEGMENTS);
+            let BodyGeometry::Walls(parts) = &exact.geometry else { unreachable!("the container is walls") };
+            let floor = parts.iter().filter(|b| matches!(b.shape, Shape::Plane(_))).cloned();
+            let facets = mesh::as_triangles(&side).into_iter().map(|shape| BodyPart {
+                shape,
+                material: WALL_MATERIAL,
+                spin: 0.0,
+            });
+            Body::walls("container", facets.chain(floor).collect(), Prescribed::default())
+        }
+    }
+}
+
+/// The projectile body with its tip at `tip`, moving down at the impact speed (its wall parts as
+/// facets with `contact.wall_mesh = "facets"`).
 pub fn projectile_body(case: &Case, tip: DVec3) -> Body {
     let p = &case.projectile;
     let vel = DVec3::new(0.0, 0.0, -case.impact_speed);
+    let shapes: Vec<Shape> = match case.wall_mesh {
+        WallMesh::Exact => p.parts.clone(),
+        WallMesh::Facets => {
+            let facets: Vec<_> = p
+                .parts
+                .iter()
+                .flat_map(|s| mesh::shape_triangles(s, mesh::PROJECTILE_SEGMENTS).expect("validated by the case"))
+                .collect();
+            mesh::as_triangles(&facets)
+        }
+    };
     let parts = |shift: DVec3| -> Vec<BodyPart> {
-        p.parts
+        shapes
             .iter()
             .map(|s| BodyPart {
                 shape: s.transformed(DQuat::IDENTITY, shift),
@@ -132,7 +166,7 @@ pub fn build_world(case: &Case, bed: &Bed) -> (World, Packing, f64) {
     };
     let world = World::new(
         bed.particles.clone(),
-        vec![container_body(&case.bed, Prescribed::default()), projectile_body(case, tip)],
+        vec![impact_container(case), projectile_body(case, tip)],
         materials(case),
         cfg,
     );

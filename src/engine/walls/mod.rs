@@ -33,15 +33,18 @@ use glam::{DQuat, DVec3};
 
 mod cylinder;
 mod disk;
+pub mod mesh;
 mod plane;
 mod rectangle;
 mod shell;
+mod triangle;
 
 pub use self::cylinder::Cylinder;
 pub use self::disk::Disk;
 pub use self::plane::Plane;
 pub use self::rectangle::Rectangle;
 pub use self::shell::Shell;
+pub use self::triangle::Triangle;
 
 /// Relative distance from a symmetry axis (dimensionless, as a fraction of
 /// `|p − origin|` plus the wall's size in metres) below which a particle
@@ -71,6 +74,8 @@ pub enum Shape {
     Cylinder(Cylinder),
     /// Spherical shell with an optional circular opening (§8.2 item 7).
     Shell(Shell),
+    /// Triangle, the facet of the external codes' meshes.
+    Triangle(Triangle),
 }
 
 impl Shape {
@@ -87,6 +92,7 @@ impl Shape {
             Shape::Rectangle(s) => s.closest_point(p, reach),
             Shape::Cylinder(s) => s.closest_point(p, reach),
             Shape::Shell(s) => s.closest_point(p, reach),
+            Shape::Triangle(s) => s.closest_point(p, reach),
         }
     }
 
@@ -100,6 +106,7 @@ impl Shape {
             Shape::Rectangle(s) => s.support(dir),
             Shape::Cylinder(s) => s.support(dir),
             Shape::Shell(s) => s.support(dir),
+            Shape::Triangle(s) => s.support(dir),
         }
     }
 
@@ -112,6 +119,7 @@ impl Shape {
             Shape::Rectangle(s) => Some(s.bounding_sphere()),
             Shape::Cylinder(s) => Some(s.bounding_sphere()),
             Shape::Shell(s) => Some(s.bounding_sphere()),
+            Shape::Triangle(s) => Some(s.bounding_sphere()),
         }
     }
 
@@ -128,6 +136,7 @@ impl Shape {
             Shape::Rectangle(s) => s.validate(),
             Shape::Cylinder(s) => s.validate(),
             Shape::Shell(s) => s.validate(),
+            Shape::Triangle(s) => s.validate(),
         }
     }
 
@@ -141,6 +150,7 @@ impl Shape {
             Shape::Rectangle(s) => Shape::Rectangle(s.clone()),
             Shape::Cylinder(s) => Shape::Cylinder(s.normalized()),
             Shape::Shell(s) => Shape::Shell(s.normalized()),
+            Shape::Triangle(s) => Shape::Triangle(s.clone()),
         }
     }
 
@@ -153,6 +163,7 @@ impl Shape {
             Shape::Rectangle(s) => Shape::Rectangle(s.transformed(rotation, translation)),
             Shape::Cylinder(s) => Shape::Cylinder(s.transformed(rotation, translation)),
             Shape::Shell(s) => Shape::Shell(s.transformed(rotation, translation)),
+            Shape::Triangle(s) => Shape::Triangle(s.transformed(rotation, translation)),
         }
     }
 }
