@@ -10,4 +10,8 @@ fn main() {
     println!("cargo:rustc-env=EJECTA_GIT_REV={rev}");
     println!("cargo:rerun-if-changed=.git/HEAD");
     println!("cargo:rerun-if-changed=.git/index");
+    // Edits that are not staged change neither file: without these a build of an edited tree
+    // would carry the clean revision (cargo scans a directory's files recursively).
+    println!("cargo:rerun-if-changed=src");
+    println!("cargo:rerun-if-changed=Cargo.toml");
 }

@@ -201,7 +201,7 @@ pub enum WallMesh {
     /// The exact primitives (cylinder, cone, disk, …), one contact per primitive (pkdgrav).
     #[default]
     Exact,
-    /// The triangle meshes the decks give LIGGGHTS and YADE (side wall 128 facets, curved
+    /// The triangle meshes the decks give LIGGGHTS and YADE (side wall a 128-sided prism, curved
     /// projectile edges 64 segments), one contact per facet, as those codes do: a grain on an
     /// edge or at a vertex touches every facet that shares it. For comparison with the mesh codes.
     Facets,
@@ -210,6 +210,26 @@ pub enum WallMesh {
 impl WallMesh {
     fn is_exact(&self) -> bool {
         *self == WallMesh::Exact
+    }
+}
+
+/// How the native engine sets each pair's tangential stiffness k_t.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum KtConvention {
+    /// k_t = `contact.kt_over_kn` · k_n for every pair (pkdgrav; LIGGGHTS' `hooke/stiffness`).
+    #[default]
+    Ratio,
+    /// YADE's ViscElMat: k_s = (2/7) M (π² + ln² e_t) / t_c², tied to the (t_c, e_n, e_t) the deck
+    /// solves from the case's k_n, C_n and C_t with YADE's reduced mass M (+6.4 % for PS2
+    /// grain–grain, −9.3 % for the ε_n = 0.5 walls). The dashpots stay the case's. For comparison
+    /// with YADE.
+    Yade,
+}
+
+impl KtConvention {
+    fn is_ratio(&self) -> bool {
+        *self == KtConvention::Ratio
     }
 }
 
@@ -241,6 +261,9 @@ pub struct Case {
     /// Exact walls or the mesh codes' facets (native engine; left out of the hash when exact).
     #[serde(default, skip_serializing_if = "WallMesh::is_exact")]
     pub wall_mesh: WallMesh,
+    /// Tangential stiffness per pair (native engine; left out of the hash when `ratio`).
+    #[serde(default, skip_serializing_if = "KtConvention::is_ratio")]
+    pub kt_convention: KtConvention,
     /// Projectile.
     pub projectile: ProjectileSetup,
     /// Impact speed, downward (m/s).
@@ -636,7 +659,7 @@ impl Case {
         positive("bed.preparation.settle_ke_per_grain", recipe.settle_ke_per_grain, "J", false)?;
         positive("bed.preparation.max_stage_time", recipe.max_stage_time, "s", false)?;
 
-        Ok(Case {
+        let case = Case {
             name: f.name,
             description: f.description,
             bed: recipe,
@@ -649,6 +672,7 @@ impl Case {
             skin,
             options,
             wall_mesh,
+            kt_convention: f.contact.kt_convention.unwrap_or_default(),
             projectile,
             impact_speed: speed,
             impact_point: point,
@@ -665,7 +689,12 @@ impl Case {
                 sleep_time,
                 stop_rule: r.stop_rule.unwrap_or_default(),
             },
-        })
+        };
+        if case.kt_convention == KtConvention::Yade {
+            crate::external::yade::deck::yade_kt(&case)
+                .map_err(|e| format!("contact.kt_convention = \"yade\": {e}"))?;
+        }
+        Ok(case)
     }
 }
 

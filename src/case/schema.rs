@@ -166,6 +166,9 @@ pub struct ContactSpec {
     /// Walls of the native engine: `exact` primitives (default) or the decks' triangle `facets`
     /// (LIGGGHTS' and YADE's convention: one contact per facet).
     pub wall_mesh: Option<super::WallMesh>,
+    /// Tangential stiffness of the native engine: `ratio` (default, k_t = `kt_over_kn` k_n) or
+    /// `yade` (YADE's k_s tied to t_c and e_t, per pair).
+    pub kt_convention: Option<super::KtConvention>,
 }
 
 /// Projectile model.

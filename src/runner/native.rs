@@ -16,7 +16,7 @@ use super::{
     write_series, write_snapshot,
 };
 use crate::bed::{Bed, GRAIN_MATERIAL, PROJECTILE_MATERIAL, Packing, WALL_MATERIAL, container_body, packing};
-use crate::case::{Case, ProjectileModel, WallMesh};
+use crate::case::{Case, KtConvention, ProjectileModel, WallMesh};
 use crate::engine::body::{Body, BodyGeometry, BodyPart, Dynamics, Prescribed};
 use crate::engine::walls::{Shape, mesh};
 use crate::engine::{MaterialTable, PairLaw, World, WorldConfig};
@@ -41,16 +41,24 @@ pub struct Options {
     pub wall_limit: Option<Duration>,
 }
 
-/// The material table of an impact world: 0 grain, 1 container, 2 projectile.
+/// The material table of an impact world: 0 grain, 1 container, 2 projectile. With
+/// `contact.kt_convention = "yade"` each pair's k_t is YADE's k_s (the dashpots stay the case's).
 pub fn materials(case: &Case) -> MaterialTable {
-    let mut t = MaterialTable::uniform(3, PairLaw::from(&case.materials.grain));
-    t.set(GRAIN_MATERIAL, WALL_MATERIAL, PairLaw::from(&case.materials.wall));
-    t.set(GRAIN_MATERIAL, PROJECTILE_MATERIAL, PairLaw::from(&case.materials.projectile));
+    let mut laws = [&case.materials.grain, &case.materials.wall, &case.materials.projectile].map(PairLaw::from);
+    if case.kt_convention == KtConvention::Yade {
+        let ks = crate::external::yade::deck::yade_kt(case).expect("checked when the case was resolved");
+        for (law, k) in laws.iter_mut().zip(ks) {
+            law.kt = k;
+        }
+    }
+    let mut t = MaterialTable::uniform(3, laws[0]);
+    t.set(GRAIN_MATERIAL, WALL_MATERIAL, laws[1]);
+    t.set(GRAIN_MATERIAL, PROJECTILE_MATERIAL, laws[2]);
     t
 }
 
 /// The container of an impact run: [`container_body`], or with `contact.wall_mesh = "facets"` its
-/// side wall as the decks' circumscribed 128-facet prism (the floor is flat either way).
+/// side wall as the decks' circumscribed 128-sided prism (256 triangles) (the floor is flat either way).
 pub fn impact_container(case: &Case) -> Body {
     let exact = container_body(&case.bed, Prescribed::default());
     match case.wall_mesh {
@@ -454,6 +462,41 @@ fn finish(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// `contact.kt_convention = "yade"` gives each pair YADE's k_s (S = (π² + ln² e_t)/(π² + ln² e_n)
+    /// times 2/7 k_n: +6.4 % for PS2 grain–grain, −9.3 % for the ε_n = 0.5 walls, as the YADE
+    /// deck reports) and keeps every dashpot; `contact.wall_mesh = "facets"` builds the decks'
+    /// meshes: a 128-sided prism (256 triangles) plus the floor, and the cone's 64 + 64 facets with the same tip.
+    #[test]
+    fn yade_tangential_stiffness_and_facet_walls() {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+        let text = std::fs::read_to_string(root.join("cases/ci/cone90-ps2.toml")).unwrap();
+        let plain = Case::from_toml(&text, Path::new("plain")).unwrap();
+        let with = |extra: &str| {
+            let t = text.replace("[contact]\n", &format!("[contact]\n{extra}\n"));
+            Case::from_toml(&t, Path::new("variant")).unwrap()
+        };
+        let yade = with("kt_convention = \"yade\"");
+        assert_ne!(plain.hash(), yade.hash());
+        let (a, b) = (materials(&plain), materials(&yade));
+        let gg = b.get(GRAIN_MATERIAL, GRAIN_MATERIAL).kt / a.get(GRAIN_MATERIAL, GRAIN_MATERIAL).kt;
+        let gw = b.get(GRAIN_MATERIAL, WALL_MATERIAL).kt / a.get(GRAIN_MATERIAL, WALL_MATERIAL).kt;
+        assert!((gg - 1.0643).abs() < 5e-4 && (gw - 0.9072).abs() < 5e-4, "k_t ratios {gg} {gw}");
+        for (m, n) in
+            [(GRAIN_MATERIAL, GRAIN_MATERIAL), (GRAIN_MATERIAL, WALL_MATERIAL), (GRAIN_MATERIAL, PROJECTILE_MATERIAL)]
+        {
+            let (x, y) = (a.get(m, n), b.get(m, n));
+            assert_eq!((x.kn, x.cn_factor, x.ct_factor), (y.kn, y.cn_factor, y.ct_factor));
+        }
+
+        let facets = with("wall_mesh = \"facets\"");
+        let (c, p) = (impact_container(&facets), projectile_body(&facets, DVec3::ZERO));
+        assert_eq!(c.n_parts(), 257, "a 128-sided prism of 256 triangles and the floor");
+        assert_eq!(p.n_parts(), 128);
+        let exact = projectile_body(&plain, DVec3::ZERO);
+        assert!((tip_z(&p) - tip_z(&exact)).abs() < 1e-15, "{} vs {}", tip_z(&p), tip_z(&exact));
+        assert_eq!(impact_container(&plain).n_parts(), 2);
+    }
 
     /// The CI case and bed with everything at rest after `min_time`, one grain against the side
     /// wall 10 mm below the rim given velocity `v`. Returns (rest rule, energy rule).

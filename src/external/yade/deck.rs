@@ -113,6 +113,14 @@ pub fn viscel_pairs(case: &Case, form: ProjectileForm) -> Result<Vec<(PairConsta
         .collect()
 }
 
+/// The tangential stiffness YADE realises for each pair of `case` (grain–grain, grain–wall,
+/// grain–projectile; N/m), the native engine's `contact.kt_convention = "yade"`.
+pub fn yade_kt(case: &Case) -> Result<[f64; 3], ExternalError> {
+    let form = if case.projectile.sphere_radius.is_some() { ProjectileForm::Sphere } else { ProjectileForm::Mesh };
+    let vp = viscel_pairs(case, form)?;
+    Ok([vp[0].1.ks, vp[1].1.ks, vp[2].1.ks])
+}
+
 /// The materials (ids 0 grain, 1 wall, 2 projectile) and the `ip2` functor with the per-pair
 /// MatchMakers of `vp` (grain-grain, grain-wall, grain-projectile), as Python lines.
 pub fn materials_section(case: &Case, vp: &[(PairConstants, ViscElPair)]) -> String {
