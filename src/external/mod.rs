@@ -672,7 +672,7 @@ pub fn finish_run(
         vz_m_s: -case.impact_speed,
         fz_n: 0.0,
         depth_mm: (surface - manifest.tip0) * 1e3,
-        ejected_g: crate::metrics::ejected(initial, &c).mass * 1e3,
+        ejected_g: crate::metrics::ejected(initial, &c, &lookup).mass * 1e3,
         kinetic_j: kinetic_energy(initial),
     }];
     runner::write_snapshot(dir, "initial", initial, &lookup).map_err(run_err)?;
@@ -683,8 +683,9 @@ pub fn finish_run(
         let (m, n) = grain_overlaps(p, 0.03);
         max_ov = max_ov.max(m);
         n_ov += n;
-        let lost_mass: f64 = lost(initial, p).1;
-        frame_metrics.insert(f.step, ((crate::metrics::ejected(p, &c).mass + lost_mass) * 1e3, kinetic_energy(p)));
+        let lost_mass: f64 = lost(initial, p, &c).1;
+        frame_metrics
+            .insert(f.step, ((crate::metrics::ejected(p, &c, &lookup).mass + lost_mass) * 1e3, kinetic_energy(p)));
         for label in &f.labels {
             runner::write_snapshot(dir, label, p, &lookup).map_err(run_err)?;
         }
@@ -724,7 +725,7 @@ pub fn finish_run(
         wall_time: wall_s,
         max_overlap_ratio: max_ov,
         overlaps_above_warn: n_ov,
-        lost: lost(initial, final_p),
+        lost: lost(initial, final_p, &c),
         final_state_hash: String::new(),
         status: Status::Ok,
         failure: None,
@@ -736,11 +737,12 @@ pub fn finish_run(
     Ok(result)
 }
 
-/// Grains of `initial` missing from `now`: count and mass (kg).
-fn lost(initial: &Particles, now: &Particles) -> (usize, f64) {
+/// Grains of `initial` that started in the container `c` and are missing from `now` (the code
+/// deleted them on leaving its box): count and mass (kg).
+fn lost(initial: &Particles, now: &Particles, c: &crate::metrics::Container) -> (usize, f64) {
     let present: std::collections::HashSet<u32> = now.id.iter().copied().collect();
     (0..initial.len())
-        .filter(|&i| !present.contains(&initial.id[i]))
+        .filter(|&i| !present.contains(&initial.id[i]) && c.holds(initial.pos[i]))
         .fold((0, 0.0), |a, i| (a.0 + 1, a.1 + initial.mass[i]))
 }
 

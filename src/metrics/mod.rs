@@ -62,6 +62,13 @@ impl Container {
         Some(DVec3::new(x.x + v.x * t, x.y + v.y * t, self.height))
     }
 
+    /// Whether a grain that started at `x0` (m) belongs to the bed: inside the container radius.
+    /// A grain the bed preparation left outside (one bounced onto the floor while the bed
+    /// re-settled) is never counted as ejecta.
+    pub fn holds(&self, x0: DVec3) -> bool {
+        x0.x * x0.x + x0.y * x0.y <= self.radius * self.radius
+    }
+
     /// Time (s) until the grain at (x, v), above the rim, reaches the rim plane on its parabola.
     pub fn time_to_rim(&self, x: DVec3, v: DVec3) -> f64 {
         let dz = (x.z - self.height).max(0.0);
@@ -87,11 +94,15 @@ pub struct EjectaTally {
     pub n_flying: usize,
 }
 
-/// Ejected mass of a state (paper criterion), plus the mass already removed from the simulation
-/// as decided ejecta (`removed_mass`, kg).
-pub fn ejected(p: &Particles, c: &Container) -> EjectaTally {
+/// Ejected mass of a state (paper criterion) over the grains that started in the container:
+/// `initial` gives a grain's starting position (m) by id, and a grain that started outside
+/// ([`Container::holds`]) is left out; grains it does not know count.
+pub fn ejected(p: &Particles, c: &Container, initial: &dyn Fn(u32) -> Option<DVec3>) -> EjectaTally {
     let mut t = EjectaTally::default();
     for i in 0..p.len() {
+        if initial(p.id[i]).is_some_and(|x0| !c.holds(x0)) {
+            continue;
+        }
         match c.fate(p.pos[i], p.vel[i]) {
             Fate::Inside => {}
             Fate::Out => {
@@ -249,6 +260,20 @@ mod tests {
     fn grain_on_the_floor_outside_is_ejected() {
         assert_eq!(c().fate(DVec3::new(0.2, 0.0, 0.0025), DVec3::ZERO), Fate::Out);
         assert_eq!(c().fate(DVec3::new(0.05, 0.0, 0.0025), DVec3::ZERO), Fate::Inside);
+    }
+
+    /// Regression: the paper bed's re-settle left one grain bouncing on the floor outside the
+    /// container (r = 144 mm), and every run of that bed counted its 0.163 g as ejecta from t = 0.
+    #[test]
+    fn a_grain_that_started_outside_is_never_ejecta() {
+        let mut p = Particles::default();
+        p.push(DVec3::new(0.144, 0.0, 0.0099), DVec3::new(0.8, 0.0, 0.0), 0.0025, 1.63e-4, 0);
+        p.push(DVec3::new(0.15, 0.0, 0.0025), DVec3::ZERO, 0.0025, 1.63e-4, 0);
+        let start = [DVec3::new(0.144, 0.0, 0.0099), DVec3::new(0.05, 0.0, 0.05)];
+        let initial = |id: u32| start.get(id as usize).copied();
+        let t = ejected(&p, &c(), &initial);
+        assert_eq!((t.n_out, t.mass), (1, 1.63e-4), "only the grain that left the container counts");
+        assert_eq!(ejected(&p, &c(), &|_| None).n_out, 2, "grains of unknown start count");
     }
 
     #[test]

@@ -291,7 +291,7 @@ pub fn build_result(r: &RunRecord) -> RunResult {
     let case = r.case;
     let c = container(case);
     let w = r.final_state;
-    let tally = metrics::ejected(w, &c);
+    let tally = metrics::ejected(w, &c, r.initial);
     let last = r.series.last().copied();
     let d = case.bed.grain_diameter;
     // Crater: change of the surface height against distance from the impact axis, over the grains

@@ -243,7 +243,7 @@ fn sample(st: &mut RunState, case: &Case, c: &Container) -> SeriesRow {
         vz_m_s: pb.vel.z,
         fz_n: pb.force.z,
         depth_mm: depth * 1e3,
-        ejected_g: metrics::ejected(&w.particles, c).mass * 1e3,
+        ejected_g: metrics::ejected(&w.particles, c, &initial_lookup(&st.initial)).mass * 1e3,
         kinetic_j: w.kinetic_energy(),
     }
 }
