@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<testsuites name="ejecta validate ci" tests="94" skipped="0" failures="0" errors="0" time="0.034">
+<testsuites name="ejecta validate ci" tests="94" skipped="0" failures="0" errors="0" time="383.036">
     <testsuite name="ci.invariant" tests="24" skipped="0" errors="0" failures="0">
         <testcase name="run.status / ci-cone90-ps2 [native]" classname="run.status">
             <properties>
@@ -95,13 +95,13 @@ ejected mass between 60.799 and 60.799 g in that window</system-out>
             <properties>
                 <property name="outcome" value="pass"/>
                 <property name="gated" value="true"/>
-                <property name="measured" value="0.0000 g"/>
-                <property name="reference" value="≤ 2% of 57.213 g over the last 10.000 ms"/>
-                <property name="tolerance" value="≤ 1.144 g"/>
+                <property name="measured" value="0.1630 g"/>
+                <property name="reference" value="≤ 2% of 58.028 g over the last 10.000 ms"/>
+                <property name="tolerance" value="≤ 1.161 g"/>
                 <property name="gap" value="0 g"/>
             </properties>
-            <system-out>pass: measured 0.0000 g vs reference ≤ 2% of 57.213 g over the last 10.000 ms, gap +0.0000 g; tolerance ≤ 1.144 g
-ejected mass between 57.213 and 57.213 g in that window</system-out>
+            <system-out>pass: measured 0.1630 g vs reference ≤ 2% of 58.028 g over the last 10.000 ms, gap +0.0000 g; tolerance ≤ 1.161 g
+ejected mass between 57.865 and 58.028 g in that window</system-out>
         </testcase>
         <testcase name="run.depth-order / ci-cone90-ps2 [native]" classname="run.depth-order">
             <properties>
@@ -129,11 +129,11 @@ ejected mass between 57.213 and 57.213 g in that window</system-out>
             <properties>
                 <property name="outcome" value="pass"/>
                 <property name="gated" value="true"/>
-                <property name="measured" value="final 26.911 mm, max 27.006 mm"/>
+                <property name="measured" value="final 24.935 mm, max 25.097 mm"/>
                 <property name="reference" value="0 &lt; final ≤ max"/>
                 <property name="tolerance" value="exact"/>
             </properties>
-            <system-out>pass: measured final 26.911 mm, max 27.006 mm vs reference 0 &lt; final ≤ max; tolerance exact
+            <system-out>pass: measured final 24.935 mm, max 25.097 mm vs reference 0 &lt; final ≤ max; tolerance exact
 </system-out>
         </testcase>
         <testcase name="bed.core-packing / ci-cone90-ps2 [native]" classname="bed.core-packing">
@@ -200,13 +200,13 @@ global 0.6185</system-out>
             <properties>
                 <property name="outcome" value="pass"/>
                 <property name="gated" value="true"/>
-                <property name="measured" value="5.987 %"/>
+                <property name="measured" value="4.234 %"/>
                 <property name="reference" value="2 × v√(m/k_n)/R = 2 × 5.618 % (k_n = 1e6 N/m)"/>
                 <property name="tolerance" value="≤ 11.235 %"/>
                 <property name="gap" value="0 %"/>
             </properties>
-            <system-out>pass: measured 5.987 % vs reference 2 × v√(m/k_n)/R = 2 × 5.618 % (k_n = 1e6 N/m), gap +0.0000 %; tolerance ≤ 11.235 %
-819 contact-steps above 3 %</system-out>
+            <system-out>pass: measured 4.234 % vs reference 2 × v√(m/k_n)/R = 2 × 5.618 % (k_n = 1e6 N/m), gap +0.0000 %; tolerance ≤ 11.235 %
+463 contact-steps above 3 %</system-out>
         </testcase>
         <testcase name="energy.budget / ci-cone90-ps2 [native]" classname="energy.budget">
             <properties>
@@ -236,13 +236,13 @@ global 0.6185</system-out>
             <properties>
                 <property name="outcome" value="pass"/>
                 <property name="gated" value="true"/>
-                <property name="measured" value="0.1072 J"/>
-                <property name="reference" value="≤ 0.3761 J = (½Mv² 0.2843 J + M g d_max + m_ej g H) × 1.1"/>
+                <property name="measured" value="0.1008 J"/>
+                <property name="reference" value="≤ 0.3767 J = (½Mv² 0.2843 J + M g d_max + m_ej g H) × 1.1"/>
                 <property name="tolerance" value="margin 10%"/>
                 <property name="gap" value="0 J"/>
             </properties>
-            <system-out>pass: measured 0.1072 J vs reference ≤ 0.3761 J = (½Mv² 0.2843 J + M g d_max + m_ej g H) × 1.1, gap +0.0000 J; tolerance margin 10%
-28.5 % of the budget</system-out>
+            <system-out>pass: measured 0.1008 J vs reference ≤ 0.3767 J = (½Mv² 0.2843 J + M g d_max + m_ej g H) × 1.1, gap +0.0000 J; tolerance margin 10%
+26.8 % of the budget</system-out>
         </testcase>
         <testcase name="ejecta.accounting / ci-cone90-ps2 [native]" classname="ejecta.accounting">
             <properties>
@@ -272,12 +272,12 @@ global 0.6185</system-out>
             <properties>
                 <property name="outcome" value="pass"/>
                 <property name="gated" value="true"/>
-                <property name="measured" value="57.213 g"/>
+                <property name="measured" value="58.028 g"/>
                 <property name="reference" value="0.163 g ≤ m ≤ bed mass 774.4 g"/>
                 <property name="tolerance" value="inside range"/>
                 <property name="gap" value="0 g"/>
             </properties>
-            <system-out>pass: measured 57.213 g vs reference 0.163 g ≤ m ≤ bed mass 774.4 g, gap +0.0000 g; tolerance inside range
+            <system-out>pass: measured 58.028 g vs reference 0.163 g ≤ m ≤ bed mass 774.4 g, gap +0.0000 g; tolerance inside range
 </system-out>
         </testcase>
     </testsuite>
@@ -286,25 +286,25 @@ global 0.6185</system-out>
             <properties>
                 <property name="outcome" value="info: outside"/>
                 <property name="gated" value="false"/>
-                <property name="measured" value="58.191 ± 1.383 g (1σ, n = 2)"/>
+                <property name="measured" value="58.599 ± 0.8068 g (1σ, n = 2)"/>
                 <property name="reference" value="28.0343 ± 1.9422 g (1σ, n = 9)"/>
                 <property name="tolerance" value="p ≥ 0.05"/>
-                <property name="gap" value="30.156700000000555 g"/>
+                <property name="gap" value="30.564200000000568 g"/>
             </properties>
-            <system-out>info: outside: measured 58.191 ± 1.383 g (1σ, n = 2) vs reference 28.0343 ± 1.9422 g (1σ, n = 9), gap +30.1567 g; tolerance p ≥ 0.05, below α by 0.049
-analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; Welch t = 25.712 (df 2.0), p = 0.001; F-test F = s²/σ² = 0.507 (df 1, 8), p = 0.993; α = 0.05</system-out>
+            <system-out>info: outside: measured 58.599 ± 0.8068 g (1σ, n = 2) vs reference 28.0343 ± 1.9422 g (1σ, n = 9), gap +30.5642 g; tolerance p ≥ 0.05, below α by 0.050
+analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; Welch t = 35.420 (df 4.3), p = 0.000; F-test F = s²/σ² = 0.173 (df 1, 8), p = 0.622; α = 0.05</system-out>
         </testcase>
         <testcase name="paper.scatter / s14.scatter-3mm.ejected-mass / 2 runs [native] (analogue)" classname="paper.scatter">
             <properties>
                 <property name="outcome" value="info: outside"/>
                 <property name="gated" value="false"/>
-                <property name="measured" value="58.191 ± 1.383 g (1σ, n = 2)"/>
+                <property name="measured" value="58.599 ± 0.8068 g (1σ, n = 2)"/>
                 <property name="reference" value="29.383 ± 0.9353 g (1σ, n = 9)"/>
                 <property name="tolerance" value="p ≥ 0.05"/>
-                <property name="gap" value="28.808000000000558 g"/>
+                <property name="gap" value="29.21550000000057 g"/>
             </properties>
-            <system-out>info: outside: measured 58.191 ± 1.383 g (1σ, n = 2) vs reference 29.383 ± 0.9353 g (1σ, n = 9), gap +28.8080 g; tolerance p ≥ 0.05, below α by 0.038
-analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; Welch t = 28.065 (df 1.2), p = 0.012; F-test F = s²/σ² = 2.187 (df 1, 8), p = 0.355; α = 0.05</system-out>
+            <system-out>info: outside: measured 58.599 ± 0.8068 g (1σ, n = 2) vs reference 29.383 ± 0.9353 g (1σ, n = 9), gap +29.2155 g; tolerance p ≥ 0.05, below α by 0.049
+analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; Welch t = 44.938 (df 1.7), p = 0.001; F-test F = s²/σ² = 0.744 (df 1, 8), p = 0.827; α = 0.05</system-out>
         </testcase>
         <testcase name="paper.cone90-range / s14.cone90.ejected-mass-range / ci-cone90-ps2 [native] (analogue)" classname="paper.cone90-range">
             <properties>
@@ -322,12 +322,12 @@ analogue: the run matches the reference&apos;s physics set-up but not its scale 
             <properties>
                 <property name="outcome" value="info: outside"/>
                 <property name="gated" value="false"/>
-                <property name="measured" value="57.213 g"/>
+                <property name="measured" value="58.028 g"/>
                 <property name="reference" value="≈ 25–30 g"/>
                 <property name="tolerance" value="inside range"/>
-                <property name="gap" value="27.21300000000054 g"/>
+                <property name="gap" value="28.02800000000056 g"/>
             </properties>
-            <system-out>info: outside: measured 57.213 g vs reference ≈ 25–30 g, gap +27.2130 g; tolerance inside range, outside by 27.2130 g
+            <system-out>info: outside: measured 58.028 g vs reference ≈ 25–30 g, gap +28.0280 g; tolerance inside range, outside by 28.0280 g
 analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; the source gives this value only approximately</system-out>
         </testcase>
         <testcase name="paper.order.cone90-max / s14.order.5mm-eps095.cone90-ejects-most / 3 runs [native] (analogue)" classname="paper.order.cone90-max">
@@ -340,7 +340,7 @@ analogue: the run matches the reference&apos;s physics set-up but not its scale 
                 <property name="gap" value="-1.630000000000038 g"/>
             </properties>
             <system-out>info: within: measured cone90 59.169 g vs best other sphere15 60.799 vs reference 5-mm beads, ε_n = 0.95 (PS2, PS4, PS5): of the seven projectiles the 90° cone ejects the most, in each parameter set., gap -1.6300 g; tolerance margin 1.9422 g
-analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; lead of cone90 over the others: -1.630 g; runs: cone90 59.169, cone90 57.213, sphere15 60.799 g</system-out>
+analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; lead of cone90 over the others: -1.630 g; runs: cone90 59.169, cone90 58.028, sphere15 60.799 g</system-out>
         </testcase>
         <testcase name="paper.order.experiment / s14.order.experiment.cone90-ejects-most / 3 runs [native] (analogue)" classname="paper.order.experiment">
             <properties>
@@ -352,7 +352,7 @@ analogue: the run matches the reference&apos;s physics set-up but not its scale 
                 <property name="gap" value="-1.630000000000038 g"/>
             </properties>
             <system-out>info: within: measured cone90 59.169 g vs best other sphere15 60.799 vs reference Experiment, 5-mm beads: the 90° cone tended to eject the most (no 15-mm disk was shot into 5-mm beads). The per-shape masses are not available as numbers., gap -1.6300 g; tolerance margin 1.9422 g
-analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; lead of cone90 over the others: -1.630 g; runs: cone90 59.169, cone90 57.213, sphere15 60.799 g</system-out>
+analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; lead of cone90 over the others: -1.630 g; runs: cone90 59.169, cone90 58.028, sphere15 60.799 g</system-out>
         </testcase>
         <testcase name="paper.sphere-depth / s14.penetrate.shell.final-depth / ci-sphere15-ps2 [native] (analogue)" classname="paper.sphere-depth">
             <properties>
@@ -486,7 +486,7 @@ analogue: the run matches the reference&apos;s physics set-up but not its scale 
                 <property name="gap" value="2.1190000000000495 g"/>
             </properties>
             <system-out>info: within: measured 59.169 g vs reference 57.05 g, gap +2.1190 g; tolerance ±10%
-conventions differ (slip rule: native pkdgrav, liggghts truncate): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+conventions differ (slip rule: native pkdgrav, liggghts truncate; walls: native exact, liggghts facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth / xcode.liggghts.ci-cone90-ps2.penetration_depth_final / ci-cone90-ps2 [native]" classname="xcode.depth">
             <properties>
@@ -495,10 +495,10 @@ conventions differ (slip rule: native pkdgrav, liggghts truncate): a model diffe
                 <property name="measured" value="25.582 mm"/>
                 <property name="reference" value="25.00824 mm"/>
                 <property name="tolerance" value="±2.5 mm"/>
-                <property name="gap" value="0.5738631498128548 mm"/>
+                <property name="gap" value="0.5738631498128512 mm"/>
             </properties>
             <system-out>info: within: measured 25.582 mm vs reference 25.00824 mm, gap +0.5739 mm; tolerance ±2.5 mm
-conventions differ (slip rule: native pkdgrav, liggghts truncate): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+conventions differ (slip rule: native pkdgrav, liggghts truncate; walls: native exact, liggghts facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth-series / xcode.liggghts.ci-cone90-ps2.penetration_depth_final / ci-cone90-ps2 [native]" classname="xcode.depth-series">
             <properties>
@@ -510,7 +510,7 @@ conventions differ (slip rule: native pkdgrav, liggghts truncate): a model diffe
                 <property name="gap" value="1.0375676920869097 mm"/>
             </properties>
             <system-out>info: within: measured largest deviation 1.038 mm at t = 0.0300 s vs reference depth_mm series, 268 points, gap +1.0376 mm; tolerance band ±2.5 mm
-268 of 268 reference points inside the run&apos;s time span; conventions differ (slip rule: native pkdgrav, liggghts truncate): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+268 of 268 reference points inside the run&apos;s time span; conventions differ (slip rule: native pkdgrav, liggghts truncate; walls: native exact, liggghts facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth-target / xcode.liggghts.ci-cone90-ps2.penetration_depth_final / ci-cone90-ps2 [native]" classname="xcode.depth-target">
             <properties>
@@ -519,10 +519,10 @@ conventions differ (slip rule: native pkdgrav, liggghts truncate): a model diffe
                 <property name="measured" value="25.582 mm"/>
                 <property name="reference" value="25.00824 mm"/>
                 <property name="tolerance" value="±5%"/>
-                <property name="gap" value="0.5738631498128548 mm"/>
+                <property name="gap" value="0.5738631498128512 mm"/>
             </properties>
             <system-out>info: within: measured 25.582 mm vs reference 25.00824 mm, gap +0.5739 mm; tolerance ±5%
-conventions differ (slip rule: native pkdgrav, liggghts truncate): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+conventions differ (slip rule: native pkdgrav, liggghts truncate; walls: native exact, liggghts facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth-series-target / xcode.liggghts.ci-cone90-ps2.penetration_depth_final / ci-cone90-ps2 [native]" classname="xcode.depth-series-target">
             <properties>
@@ -534,7 +534,7 @@ conventions differ (slip rule: native pkdgrav, liggghts truncate): a model diffe
                 <property name="gap" value="1.0366563148737171 mm"/>
             </properties>
             <system-out>info: outside: measured largest deviation 1.037 mm at t = 0.0297 s vs reference depth_mm series, 268 points, gap +1.0367 mm; tolerance band ±(0 mm + 3%), outside by 0.3260 mm
-268 of 268 reference points inside the run&apos;s time span; conventions differ (slip rule: native pkdgrav, liggghts truncate): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+268 of 268 reference points inside the run&apos;s time span; conventions differ (slip rule: native pkdgrav, liggghts truncate; walls: native exact, liggghts facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth / xcode.liggghts.ci-cone90-ps2.penetration_depth_max / ci-cone90-ps2 [native]" classname="xcode.depth">
             <properties>
@@ -546,7 +546,7 @@ conventions differ (slip rule: native pkdgrav, liggghts truncate): a model diffe
                 <property name="gap" value="0.8256114428984738 mm"/>
             </properties>
             <system-out>info: within: measured 26.060 mm vs reference 25.23446 mm, gap +0.8256 mm; tolerance ±2.5 mm
-conventions differ (slip rule: native pkdgrav, liggghts truncate): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+conventions differ (slip rule: native pkdgrav, liggghts truncate; walls: native exact, liggghts facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.packing / xcode.liggghts.ci-cone90-ps2.packing_fraction / ci-cone90-ps2 [native]" classname="xcode.packing">
             <properties>
@@ -558,7 +558,7 @@ conventions differ (slip rule: native pkdgrav, liggghts truncate): a model diffe
                 <property name="gap" value="0 1"/>
             </properties>
             <system-out>info: within: measured 0.6185 vs reference 0.6184896, gap +0.0000; tolerance ±0.000000001
-conventions differ (slip rule: native pkdgrav, liggghts truncate): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+conventions differ (slip rule: native pkdgrav, liggghts truncate; walls: native exact, liggghts facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.ejected-mass / xcode.yade.ci-cone90-ps2.ejected_mass / ci-cone90-ps2 [native]" classname="xcode.ejected-mass">
             <properties>
@@ -570,7 +570,7 @@ conventions differ (slip rule: native pkdgrav, liggghts truncate): a model diffe
                 <property name="gap" value="2.608000000000054 g"/>
             </properties>
             <system-out>info: within: measured 59.169 g vs reference 56.561 g, gap +2.6080 g; tolerance ±10%
-conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on; walls: native exact, yade facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth / xcode.yade.ci-cone90-ps2.penetration_depth_final / ci-cone90-ps2 [native]" classname="xcode.depth">
             <properties>
@@ -579,10 +579,10 @@ conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: 
                 <property name="measured" value="25.582 mm"/>
                 <property name="reference" value="25.01288 mm"/>
                 <property name="tolerance" value="±2.5 mm"/>
-                <property name="gap" value="0.5692243484911224 mm"/>
+                <property name="gap" value="0.5692243484911188 mm"/>
             </properties>
             <system-out>info: within: measured 25.582 mm vs reference 25.01288 mm, gap +0.5692 mm; tolerance ±2.5 mm
-conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on; walls: native exact, yade facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth-series / xcode.yade.ci-cone90-ps2.penetration_depth_final / ci-cone90-ps2 [native]" classname="xcode.depth-series">
             <properties>
@@ -594,7 +594,7 @@ conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: 
                 <property name="gap" value="2.65387242718322 mm"/>
             </properties>
             <system-out>info: outside: measured largest deviation 2.654 mm at t = 0.0231 s vs reference depth_mm series, 268 points, gap +2.6539 mm; tolerance band ±2.5 mm, outside by 0.1539 mm
-268 of 268 reference points inside the run&apos;s time span; conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+268 of 268 reference points inside the run&apos;s time span; conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on; walls: native exact, yade facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth-target / xcode.yade.ci-cone90-ps2.penetration_depth_final / ci-cone90-ps2 [native]" classname="xcode.depth-target">
             <properties>
@@ -603,10 +603,10 @@ conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: 
                 <property name="measured" value="25.582 mm"/>
                 <property name="reference" value="25.01288 mm"/>
                 <property name="tolerance" value="±5%"/>
-                <property name="gap" value="0.5692243484911224 mm"/>
+                <property name="gap" value="0.5692243484911188 mm"/>
             </properties>
             <system-out>info: within: measured 25.582 mm vs reference 25.01288 mm, gap +0.5692 mm; tolerance ±5%
-conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on; walls: native exact, yade facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth-series-target / xcode.yade.ci-cone90-ps2.penetration_depth_final / ci-cone90-ps2 [native]" classname="xcode.depth-series-target">
             <properties>
@@ -618,7 +618,7 @@ conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: 
                 <property name="gap" value="2.65387242718322 mm"/>
             </properties>
             <system-out>info: outside: measured largest deviation 2.654 mm at t = 0.0231 s vs reference depth_mm series, 268 points, gap +2.6539 mm; tolerance band ±(0 mm + 3%), outside by 2.0539 mm
-268 of 268 reference points inside the run&apos;s time span; conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+268 of 268 reference points inside the run&apos;s time span; conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on; walls: native exact, yade facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth / xcode.yade.ci-cone90-ps2.penetration_depth_max / ci-cone90-ps2 [native]" classname="xcode.depth">
             <properties>
@@ -630,7 +630,7 @@ conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: 
                 <property name="gap" value="0.7784456005491727 mm"/>
             </properties>
             <system-out>info: within: measured 26.060 mm vs reference 25.28163 mm, gap +0.7784 mm; tolerance ±2.5 mm
-conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on; walls: native exact, yade facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.packing / xcode.yade.ci-cone90-ps2.packing_fraction / ci-cone90-ps2 [native]" classname="xcode.packing">
             <properties>
@@ -642,7 +642,7 @@ conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: 
                 <property name="gap" value="0 1"/>
             </properties>
             <system-out>info: within: measured 0.6185 vs reference 0.6184896, gap +0.0000; tolerance ±0.000000001
-conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on; walls: native exact, yade facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.ejected-mass / xcode.liggghts.ci-sphere15-ps2.ejected_mass / ci-sphere15-ps2 [native]" classname="xcode.ejected-mass">
             <properties>
@@ -654,7 +654,7 @@ conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: 
                 <property name="gap" value="3.423000000000073 g"/>
             </properties>
             <system-out>info: within: measured 60.799 g vs reference 57.376 g, gap +3.4230 g; tolerance ±10%
-conventions differ (slip rule: native pkdgrav, liggghts truncate): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+conventions differ (slip rule: native pkdgrav, liggghts truncate; walls: native exact, liggghts facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth / xcode.liggghts.ci-sphere15-ps2.penetration_depth_final / ci-sphere15-ps2 [native]" classname="xcode.depth">
             <properties>
@@ -666,7 +666,7 @@ conventions differ (slip rule: native pkdgrav, liggghts truncate): a model diffe
                 <property name="gap" value="2.541673416359565 mm"/>
             </properties>
             <system-out>info: outside: measured 27.003 mm vs reference 24.46089 mm, gap +2.5417 mm; tolerance ±2.5 mm, outside by 0.0417 mm
-conventions differ (slip rule: native pkdgrav, liggghts truncate): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+conventions differ (slip rule: native pkdgrav, liggghts truncate; walls: native exact, liggghts facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth-series / xcode.liggghts.ci-sphere15-ps2.penetration_depth_final / ci-sphere15-ps2 [native]" classname="xcode.depth-series">
             <properties>
@@ -678,7 +678,7 @@ conventions differ (slip rule: native pkdgrav, liggghts truncate): a model diffe
                 <property name="gap" value="2.8846855712905644 mm"/>
             </properties>
             <system-out>info: outside: measured largest deviation 2.885 mm at t = 0.0608 s vs reference depth_mm series, 268 points, gap +2.8847 mm; tolerance band ±2.5 mm, outside by 0.3847 mm
-268 of 268 reference points inside the run&apos;s time span; conventions differ (slip rule: native pkdgrav, liggghts truncate): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+268 of 268 reference points inside the run&apos;s time span; conventions differ (slip rule: native pkdgrav, liggghts truncate; walls: native exact, liggghts facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth-target / xcode.liggghts.ci-sphere15-ps2.penetration_depth_final / ci-sphere15-ps2 [native]" classname="xcode.depth-target">
             <properties>
@@ -690,7 +690,7 @@ conventions differ (slip rule: native pkdgrav, liggghts truncate): a model diffe
                 <property name="gap" value="2.541673416359565 mm"/>
             </properties>
             <system-out>info: outside: measured 27.003 mm vs reference 24.46089 mm, gap +2.5417 mm; tolerance ±5%, outside by 1.3186 mm
-conventions differ (slip rule: native pkdgrav, liggghts truncate): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+conventions differ (slip rule: native pkdgrav, liggghts truncate; walls: native exact, liggghts facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth-series-target / xcode.liggghts.ci-sphere15-ps2.penetration_depth_final / ci-sphere15-ps2 [native]" classname="xcode.depth-series-target">
             <properties>
@@ -702,7 +702,7 @@ conventions differ (slip rule: native pkdgrav, liggghts truncate): a model diffe
                 <property name="gap" value="2.8841784034582147 mm"/>
             </properties>
             <system-out>info: outside: measured largest deviation 2.884 mm at t = 0.0602 s vs reference depth_mm series, 268 points, gap +2.8842 mm; tolerance band ±(0 mm + 3%), outside by 2.1549 mm
-268 of 268 reference points inside the run&apos;s time span; conventions differ (slip rule: native pkdgrav, liggghts truncate): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+268 of 268 reference points inside the run&apos;s time span; conventions differ (slip rule: native pkdgrav, liggghts truncate; walls: native exact, liggghts facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth / xcode.liggghts.ci-sphere15-ps2.penetration_depth_max / ci-sphere15-ps2 [native]" classname="xcode.depth">
             <properties>
@@ -711,10 +711,10 @@ conventions differ (slip rule: native pkdgrav, liggghts truncate): a model diffe
                 <property name="measured" value="27.368 mm"/>
                 <property name="reference" value="24.52122 mm"/>
                 <property name="tolerance" value="±2.5 mm"/>
-                <property name="gap" value="2.8463090863485405 mm"/>
+                <property name="gap" value="2.846309086348544 mm"/>
             </properties>
             <system-out>info: outside: measured 27.368 mm vs reference 24.52122 mm, gap +2.8463 mm; tolerance ±2.5 mm, outside by 0.3463 mm
-conventions differ (slip rule: native pkdgrav, liggghts truncate): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+conventions differ (slip rule: native pkdgrav, liggghts truncate; walls: native exact, liggghts facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.packing / xcode.liggghts.ci-sphere15-ps2.packing_fraction / ci-sphere15-ps2 [native]" classname="xcode.packing">
             <properties>
@@ -726,7 +726,7 @@ conventions differ (slip rule: native pkdgrav, liggghts truncate): a model diffe
                 <property name="gap" value="0 1"/>
             </properties>
             <system-out>info: within: measured 0.6185 vs reference 0.6184896, gap +0.0000; tolerance ±0.000000001
-conventions differ (slip rule: native pkdgrav, liggghts truncate): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+conventions differ (slip rule: native pkdgrav, liggghts truncate; walls: native exact, liggghts facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.ejected-mass / xcode.yade.ci-sphere15-ps2.ejected_mass / ci-sphere15-ps2 [native]" classname="xcode.ejected-mass">
             <properties>
@@ -738,7 +738,7 @@ conventions differ (slip rule: native pkdgrav, liggghts truncate): a model diffe
                 <property name="gap" value="0.9780000000000229 g"/>
             </properties>
             <system-out>info: within: measured 60.799 g vs reference 59.821 g, gap +0.9780 g; tolerance ±10%
-conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on; walls: native exact, yade facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth / xcode.yade.ci-sphere15-ps2.penetration_depth_final / ci-sphere15-ps2 [native]" classname="xcode.depth">
             <properties>
@@ -750,7 +750,7 @@ conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: 
                 <property name="gap" value="5.619836697888985 mm"/>
             </properties>
             <system-out>info: outside: measured 27.003 mm vs reference 21.38273 mm, gap +5.6198 mm; tolerance ±2.5 mm, outside by 3.1198 mm
-conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on; walls: native exact, yade facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth-series / xcode.yade.ci-sphere15-ps2.penetration_depth_final / ci-sphere15-ps2 [native]" classname="xcode.depth-series">
             <properties>
@@ -762,7 +762,7 @@ conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: 
                 <property name="gap" value="5.939517742336072 mm"/>
             </properties>
             <system-out>info: outside: measured largest deviation 5.940 mm at t = 0.0653 s vs reference depth_mm series, 268 points, gap +5.9395 mm; tolerance band ±2.5 mm, outside by 3.4395 mm
-268 of 268 reference points inside the run&apos;s time span; conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+268 of 268 reference points inside the run&apos;s time span; conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on; walls: native exact, yade facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth-target / xcode.yade.ci-sphere15-ps2.penetration_depth_final / ci-sphere15-ps2 [native]" classname="xcode.depth-target">
             <properties>
@@ -774,7 +774,7 @@ conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: 
                 <property name="gap" value="5.619836697888985 mm"/>
             </properties>
             <system-out>info: outside: measured 27.003 mm vs reference 21.38273 mm, gap +5.6198 mm; tolerance ±5%, outside by 4.5507 mm
-conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on; walls: native exact, yade facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth-series-target / xcode.yade.ci-sphere15-ps2.penetration_depth_final / ci-sphere15-ps2 [native]" classname="xcode.depth-series-target">
             <properties>
@@ -786,7 +786,7 @@ conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: 
                 <property name="gap" value="5.939517742336072 mm"/>
             </properties>
             <system-out>info: outside: measured largest deviation 5.940 mm at t = 0.0653 s vs reference depth_mm series, 268 points, gap +5.9395 mm; tolerance band ±(0 mm + 3%), outside by 5.2967 mm
-268 of 268 reference points inside the run&apos;s time span; conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+268 of 268 reference points inside the run&apos;s time span; conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on; walls: native exact, yade facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth / xcode.yade.ci-sphere15-ps2.penetration_depth_max / ci-sphere15-ps2 [native]" classname="xcode.depth">
             <properties>
@@ -795,10 +795,10 @@ conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: 
                 <property name="measured" value="27.368 mm"/>
                 <property name="reference" value="21.4405 mm"/>
                 <property name="tolerance" value="±2.5 mm"/>
-                <property name="gap" value="5.927029079106607 mm"/>
+                <property name="gap" value="5.92702907910661 mm"/>
             </properties>
             <system-out>info: outside: measured 27.368 mm vs reference 21.4405 mm, gap +5.9270 mm; tolerance ±2.5 mm, outside by 3.4270 mm
-conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on; walls: native exact, yade facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.packing / xcode.yade.ci-sphere15-ps2.packing_fraction / ci-sphere15-ps2 [native]" classname="xcode.packing">
             <properties>
@@ -810,78 +810,78 @@ conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: 
                 <property name="gap" value="0 1"/>
             </properties>
             <system-out>info: within: measured 0.6185 vs reference 0.6184896, gap +0.0000; tolerance ±0.000000001
-conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on; walls: native exact, yade facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.ejected-mass / xcode.liggghts.ci-cone90-ps2-matched.ejected_mass / ci-cone90-ps2-matched [native]" classname="xcode.ejected-mass">
             <properties>
                 <property name="outcome" value="pass"/>
                 <property name="gated" value="true"/>
-                <property name="measured" value="57.213 g"/>
+                <property name="measured" value="58.028 g"/>
                 <property name="reference" value="57.213 g"/>
                 <property name="tolerance" value="±10%"/>
-                <property name="gap" value="0.000000000000007105427357601002 g"/>
+                <property name="gap" value="0.8150000000000261 g"/>
             </properties>
-            <system-out>pass: measured 57.213 g vs reference 57.213 g, gap +0.0000 g; tolerance ±10%
+            <system-out>pass: measured 58.028 g vs reference 57.213 g, gap +0.8150 g; tolerance ±10%
 </system-out>
         </testcase>
         <testcase name="xcode.depth / xcode.liggghts.ci-cone90-ps2-matched.penetration_depth_final / ci-cone90-ps2-matched [native]" classname="xcode.depth">
             <properties>
                 <property name="outcome" value="pass"/>
                 <property name="gated" value="true"/>
-                <property name="measured" value="26.911 mm"/>
+                <property name="measured" value="24.935 mm"/>
                 <property name="reference" value="25.18898 mm"/>
                 <property name="tolerance" value="±2.5 mm"/>
-                <property name="gap" value="1.7217113201444718 mm"/>
+                <property name="gap" value="-0.25376194611663294 mm"/>
             </properties>
-            <system-out>pass: measured 26.911 mm vs reference 25.18898 mm, gap +1.7217 mm; tolerance ±2.5 mm
+            <system-out>pass: measured 24.935 mm vs reference 25.18898 mm, gap -0.2538 mm; tolerance ±2.5 mm
 </system-out>
         </testcase>
         <testcase name="xcode.depth-series / xcode.liggghts.ci-cone90-ps2-matched.penetration_depth_final / ci-cone90-ps2-matched [native]" classname="xcode.depth-series">
             <properties>
                 <property name="outcome" value="pass"/>
                 <property name="gated" value="true"/>
-                <property name="measured" value="largest deviation 1.756 mm at t = 0.0734 s"/>
+                <property name="measured" value="largest deviation -0.9534 mm at t = 0.0371 s"/>
                 <property name="reference" value="depth_mm series, 268 points"/>
                 <property name="tolerance" value="band ±2.5 mm"/>
-                <property name="gap" value="1.7556911528597752 mm"/>
+                <property name="gap" value="-0.9534365278303802 mm"/>
             </properties>
-            <system-out>pass: measured largest deviation 1.756 mm at t = 0.0734 s vs reference depth_mm series, 268 points, gap +1.7557 mm; tolerance band ±2.5 mm
+            <system-out>pass: measured largest deviation -0.9534 mm at t = 0.0371 s vs reference depth_mm series, 268 points, gap -0.9534 mm; tolerance band ±2.5 mm
 268 of 268 reference points inside the run&apos;s time span</system-out>
         </testcase>
         <testcase name="xcode.depth-target / xcode.liggghts.ci-cone90-ps2-matched.penetration_depth_final / ci-cone90-ps2-matched [native]" classname="xcode.depth-target">
             <properties>
-                <property name="outcome" value="info: outside"/>
+                <property name="outcome" value="info: within"/>
                 <property name="gated" value="false"/>
-                <property name="measured" value="26.911 mm"/>
+                <property name="measured" value="24.935 mm"/>
                 <property name="reference" value="25.18898 mm"/>
                 <property name="tolerance" value="±5%"/>
-                <property name="gap" value="1.7217113201444718 mm"/>
+                <property name="gap" value="-0.25376194611663294 mm"/>
             </properties>
-            <system-out>info: outside: measured 26.911 mm vs reference 25.18898 mm, gap +1.7217 mm; tolerance ±5%, outside by 0.4623 mm
+            <system-out>info: within: measured 24.935 mm vs reference 25.18898 mm, gap -0.2538 mm; tolerance ±5%
 </system-out>
         </testcase>
         <testcase name="xcode.depth-series-target / xcode.liggghts.ci-cone90-ps2-matched.penetration_depth_final / ci-cone90-ps2-matched [native]" classname="xcode.depth-series-target">
             <properties>
                 <property name="outcome" value="info: outside"/>
                 <property name="gated" value="false"/>
-                <property name="measured" value="largest deviation 1.756 mm at t = 0.0734 s"/>
+                <property name="measured" value="largest deviation -0.9526 mm at t = 0.0365 s"/>
                 <property name="reference" value="depth_mm series, 268 points"/>
                 <property name="tolerance" value="band ±(0 mm + 3%)"/>
-                <property name="gap" value="1.7556911528597752 mm"/>
+                <property name="gap" value="-0.9525753539015298 mm"/>
             </properties>
-            <system-out>info: outside: measured largest deviation 1.756 mm at t = 0.0734 s vs reference depth_mm series, 268 points, gap +1.7557 mm; tolerance band ±(0 mm + 3%), outside by 0.9988 mm
+            <system-out>info: outside: measured largest deviation -0.9526 mm at t = 0.0365 s vs reference depth_mm series, 268 points, gap -0.9526 mm; tolerance band ±(0 mm + 3%), outside by 0.1980 mm
 268 of 268 reference points inside the run&apos;s time span</system-out>
         </testcase>
         <testcase name="xcode.depth / xcode.liggghts.ci-cone90-ps2-matched.penetration_depth_max / ci-cone90-ps2-matched [native]" classname="xcode.depth">
             <properties>
                 <property name="outcome" value="pass"/>
                 <property name="gated" value="true"/>
-                <property name="measured" value="27.006 mm"/>
+                <property name="measured" value="25.097 mm"/>
                 <property name="reference" value="25.55723 mm"/>
                 <property name="tolerance" value="±2.5 mm"/>
-                <property name="gap" value="1.449125353144094 mm"/>
+                <property name="gap" value="-0.4598876546224311 mm"/>
             </properties>
-            <system-out>pass: measured 27.006 mm vs reference 25.55723 mm, gap +1.4491 mm; tolerance ±2.5 mm
+            <system-out>pass: measured 25.097 mm vs reference 25.55723 mm, gap -0.4599 mm; tolerance ±2.5 mm
 </system-out>
         </testcase>
         <testcase name="xcode.packing / xcode.liggghts.ci-cone90-ps2-matched.packing_fraction / ci-cone90-ps2-matched [native]" classname="xcode.packing">
@@ -900,72 +900,72 @@ conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: 
             <properties>
                 <property name="outcome" value="pass"/>
                 <property name="gated" value="true"/>
-                <property name="measured" value="57.213 g"/>
+                <property name="measured" value="58.028 g"/>
                 <property name="reference" value="56.561 g"/>
                 <property name="tolerance" value="±10%"/>
-                <property name="gap" value="0.6520000000000152 g"/>
+                <property name="gap" value="1.4670000000000343 g"/>
             </properties>
-            <system-out>pass: measured 57.213 g vs reference 56.561 g, gap +0.6520 g; tolerance ±10%
+            <system-out>pass: measured 58.028 g vs reference 56.561 g, gap +1.4670 g; tolerance ±10%
 </system-out>
         </testcase>
         <testcase name="xcode.depth / xcode.yade.ci-cone90-ps2-matched.penetration_depth_final / ci-cone90-ps2-matched [native]" classname="xcode.depth">
             <properties>
                 <property name="outcome" value="pass"/>
                 <property name="gated" value="true"/>
-                <property name="measured" value="26.911 mm"/>
+                <property name="measured" value="24.935 mm"/>
                 <property name="reference" value="25.01288 mm"/>
                 <property name="tolerance" value="±2.5 mm"/>
-                <property name="gap" value="1.8978098299951434 mm"/>
+                <property name="gap" value="-0.07766343626595784 mm"/>
             </properties>
-            <system-out>pass: measured 26.911 mm vs reference 25.01288 mm, gap +1.8978 mm; tolerance ±2.5 mm
+            <system-out>pass: measured 24.935 mm vs reference 25.01288 mm, gap -0.0777 mm; tolerance ±2.5 mm
 </system-out>
         </testcase>
         <testcase name="xcode.depth-series / xcode.yade.ci-cone90-ps2-matched.penetration_depth_final / ci-cone90-ps2-matched [native]" classname="xcode.depth-series">
             <properties>
                 <property name="outcome" value="pass"/>
                 <property name="gated" value="true"/>
-                <property name="measured" value="largest deviation 2.157 mm at t = 0.0228 s"/>
+                <property name="measured" value="largest deviation 2.039 mm at t = 0.0156 s"/>
                 <property name="reference" value="depth_mm series, 268 points"/>
                 <property name="tolerance" value="band ±2.5 mm"/>
-                <property name="gap" value="2.1565688013494224 mm"/>
+                <property name="gap" value="2.03896231062096 mm"/>
             </properties>
-            <system-out>pass: measured largest deviation 2.157 mm at t = 0.0228 s vs reference depth_mm series, 268 points, gap +2.1566 mm; tolerance band ±2.5 mm
+            <system-out>pass: measured largest deviation 2.039 mm at t = 0.0156 s vs reference depth_mm series, 268 points, gap +2.0390 mm; tolerance band ±2.5 mm
 268 of 268 reference points inside the run&apos;s time span</system-out>
         </testcase>
         <testcase name="xcode.depth-target / xcode.yade.ci-cone90-ps2-matched.penetration_depth_final / ci-cone90-ps2-matched [native]" classname="xcode.depth-target">
             <properties>
-                <property name="outcome" value="info: outside"/>
+                <property name="outcome" value="info: within"/>
                 <property name="gated" value="false"/>
-                <property name="measured" value="26.911 mm"/>
+                <property name="measured" value="24.935 mm"/>
                 <property name="reference" value="25.01288 mm"/>
                 <property name="tolerance" value="±5%"/>
-                <property name="gap" value="1.8978098299951434 mm"/>
+                <property name="gap" value="-0.07766343626595784 mm"/>
             </properties>
-            <system-out>info: outside: measured 26.911 mm vs reference 25.01288 mm, gap +1.8978 mm; tolerance ±5%, outside by 0.6472 mm
+            <system-out>info: within: measured 24.935 mm vs reference 25.01288 mm, gap -0.0777 mm; tolerance ±5%
 </system-out>
         </testcase>
         <testcase name="xcode.depth-series-target / xcode.yade.ci-cone90-ps2-matched.penetration_depth_final / ci-cone90-ps2-matched [native]" classname="xcode.depth-series-target">
             <properties>
                 <property name="outcome" value="info: outside"/>
                 <property name="gated" value="false"/>
-                <property name="measured" value="largest deviation 2.125 mm at t = 0.0195 s"/>
+                <property name="measured" value="largest deviation 2.036 mm at t = 0.0153 s"/>
                 <property name="reference" value="depth_mm series, 268 points"/>
                 <property name="tolerance" value="band ±(0 mm + 3%)"/>
-                <property name="gap" value="2.125370867476075 mm"/>
+                <property name="gap" value="2.0361640224337414 mm"/>
             </properties>
-            <system-out>info: outside: measured largest deviation 2.125 mm at t = 0.0195 s vs reference depth_mm series, 268 points, gap +2.1254 mm; tolerance band ±(0 mm + 3%), outside by 1.5740 mm
+            <system-out>info: outside: measured largest deviation 2.036 mm at t = 0.0153 s vs reference depth_mm series, 268 points, gap +2.0362 mm; tolerance band ±(0 mm + 3%), outside by 1.5443 mm
 268 of 268 reference points inside the run&apos;s time span</system-out>
         </testcase>
         <testcase name="xcode.depth / xcode.yade.ci-cone90-ps2-matched.penetration_depth_max / ci-cone90-ps2-matched [native]" classname="xcode.depth">
             <properties>
                 <property name="outcome" value="pass"/>
                 <property name="gated" value="true"/>
-                <property name="measured" value="27.006 mm"/>
+                <property name="measured" value="25.097 mm"/>
                 <property name="reference" value="25.28163 mm"/>
                 <property name="tolerance" value="±2.5 mm"/>
-                <property name="gap" value="1.7247242090052026 mm"/>
+                <property name="gap" value="-0.18428879876132598 mm"/>
             </properties>
-            <system-out>pass: measured 27.006 mm vs reference 25.28163 mm, gap +1.7247 mm; tolerance ±2.5 mm
+            <system-out>pass: measured 25.097 mm vs reference 25.28163 mm, gap -0.1843 mm; tolerance ±2.5 mm
 </system-out>
         </testcase>
         <testcase name="xcode.packing / xcode.yade.ci-cone90-ps2-matched.packing_fraction / ci-cone90-ps2-matched [native]" classname="xcode.packing">
