@@ -13,7 +13,7 @@ pub mod stats;
 pub mod tolerance;
 pub mod verdict;
 
-use crate::case::{Case, WallMesh};
+use crate::case::{Case, KtConvention, WallMesh};
 use crate::runner::{RunResult, SeriesRow, Status};
 use reference::{Fit, Kind, Ordering, Quantity, Reference, ReferenceSet};
 use serde::Serialize;
@@ -482,17 +482,24 @@ fn walls_of(engine: &str, native: WallMesh) -> Option<WallMesh> {
     }
 }
 
-/// How the conventions of `engine`'s run of a case with options `o` and native walls `walls`
-/// differ from those `other` applies to the same case, or `None` if they match or either engine
-/// is unknown.
-fn convention_difference(
-    other: &str,
-    engine: &str,
-    o: &crate::engine::ContactOptions,
-    walls: WallMesh,
-) -> Option<String> {
+/// The tangential-stiffness convention an engine uses for a case whose native one is `native`:
+/// LIGGGHTS sets k_t as the case does, YADE ties k_s to t_c and e_t.
+fn kt_of(engine: &str, native: KtConvention) -> Option<KtConvention> {
+    match engine {
+        "native" => Some(native),
+        "liggghts" => Some(KtConvention::Ratio),
+        "yade" => Some(KtConvention::Yade),
+        _ => None,
+    }
+}
+
+/// How the conventions of `engine`'s run of `case` differ from those `other` applies to the same
+/// case, or `None` if they match or either engine is unknown.
+fn convention_difference(other: &str, engine: &str, case: &Case) -> Option<String> {
+    let o = &case.options;
     let (a, b) = (conventions(engine, o)?, conventions(other, o)?);
-    let (wa, wb) = (walls_of(engine, walls)?, walls_of(other, walls)?);
+    let (wa, wb) = (walls_of(engine, case.wall_mesh)?, walls_of(other, case.wall_mesh)?);
+    let (ka, kb) = (kt_of(engine, case.kt_convention)?, kt_of(other, case.kt_convention)?);
     let mut d = Vec::new();
     if a.0 != b.0 {
         d.push(format!("slip rule: {engine} {:?}, {other} {:?}", a.0, b.0).to_lowercase());
@@ -500,6 +507,9 @@ fn convention_difference(
     d.extend(clipping_difference(other, engine, o));
     if wa != wb {
         d.push(format!("walls: {engine} {:?}, {other} {:?}", wa, wb).to_lowercase());
+    }
+    if ka != kb {
+        d.push(format!("tangential stiffness: {engine} {:?}, {other} {:?}", ka, kb).to_lowercase());
     }
     (!d.is_empty()).then(|| d.join("; "))
 }
@@ -541,7 +551,7 @@ fn candidates<'a>(r: &Reference, runs: &'a [RunData]) -> Vec<(&'a RunData, Fit, 
         if r.kind == Kind::CrossCode
             && note.is_none()
             && let Some(other) = r.engine.as_deref()
-            && let Some(diff) = convention_difference(other, &run.engine, &run.case.options, run.case.wall_mesh)
+            && let Some(diff) = convention_difference(other, &run.engine, &run.case)
         {
             note = Some(convention_note(&diff));
         }
@@ -859,45 +869,52 @@ pub fn record_file(name: &str, title: &str, refs: Vec<Reference>) -> String {
 #[cfg(test)]
 mod tests {
     use super::convention_difference;
-    use crate::case::WallMesh;
+    use crate::case::{Case, KtConvention, WallMesh};
     use crate::engine::{ContactOptions, SlipRule};
+
+    fn case(options: ContactOptions, wall_mesh: WallMesh, kt_convention: KtConvention) -> Case {
+        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+        let c = Case::from_file(&root.join("cases/ci/cone90-ps2.toml")).unwrap();
+        Case { options, wall_mesh, kt_convention, ..c }
+    }
 
     #[test]
     fn conventions_of_native_runs_are_compared_with_the_mesh_codes_fixed_ones() {
         let pkdgrav = ContactOptions::default();
         let truncate = ContactOptions { slip_rule: SlipRule::Truncate, ..ContactOptions::default() };
         let clipped = ContactOptions { clip_tensile: true, ..truncate };
+        let (facets, exact) = (WallMesh::Facets, WallMesh::Exact);
+        let (ratio, yade) = (KtConvention::Ratio, KtConvention::Yade);
+        let diff = |other: &str, engine: &str, c: Case| convention_difference(other, engine, &c);
         assert_eq!(
-            convention_difference("liggghts", "native", &pkdgrav, WallMesh::Facets).unwrap(),
+            diff("liggghts", "native", case(pkdgrav, facets, ratio)).unwrap(),
             "slip rule: native pkdgrav, liggghts truncate"
         );
+        assert_eq!(diff("liggghts", "native", case(truncate, facets, ratio)), None, "LIGGGHTS clips as the case says");
         assert_eq!(
-            convention_difference("liggghts", "native", &truncate, WallMesh::Facets),
-            None,
-            "LIGGGHTS clips as the case says"
-        );
-        assert_eq!(
-            convention_difference("yade", "native", &truncate, WallMesh::Facets).unwrap(),
+            diff("yade", "native", case(truncate, facets, yade)).unwrap(),
             "tensile clipping: native off, yade on"
         );
-        assert_eq!(convention_difference("yade", "native", &clipped, WallMesh::Facets), None);
-        assert!(
-            convention_difference("yade", "liggghts", &pkdgrav, WallMesh::Facets).unwrap().contains("tensile clipping")
-        );
-        assert_eq!(convention_difference("yade", "liggghts", &clipped, WallMesh::Facets), None);
+        assert_eq!(diff("yade", "native", case(clipped, facets, yade)), None);
         assert_eq!(
-            convention_difference("my-lab", "native", &pkdgrav, WallMesh::Exact),
-            None,
-            "unknown engines are not judged"
+            diff("yade", "native", case(clipped, facets, ratio)).unwrap(),
+            "tangential stiffness: native ratio, yade yade"
         );
         assert_eq!(
-            convention_difference("liggghts", "native", &clipped, WallMesh::Exact).unwrap(),
+            diff("liggghts", "native", case(clipped, facets, yade)).unwrap(),
+            "tangential stiffness: native yade, liggghts ratio"
+        );
+        let mesh_codes = diff("yade", "liggghts", case(pkdgrav, facets, ratio)).unwrap();
+        assert!(mesh_codes.contains("tensile clipping") && mesh_codes.contains("tangential stiffness"), "{mesh_codes}");
+        assert_eq!(
+            diff("yade", "liggghts", case(clipped, exact, ratio)).unwrap(),
+            "tangential stiffness: liggghts ratio, yade yade",
+            "both mesh codes use facets; their k_t always differ"
+        );
+        assert_eq!(diff("my-lab", "native", case(pkdgrav, exact, ratio)), None, "unknown engines are not judged");
+        assert_eq!(
+            diff("liggghts", "native", case(clipped, exact, ratio)).unwrap(),
             "walls: native exact, liggghts facets"
-        );
-        assert_eq!(
-            convention_difference("yade", "liggghts", &clipped, WallMesh::Exact),
-            None,
-            "both mesh codes use facets"
         );
     }
 }
