@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<testsuites name="ejecta validate ci" tests="94" skipped="0" failures="0" errors="0" time="383.036">
-    <testsuite name="ci.invariant" tests="24" skipped="0" errors="0" failures="0">
+<testsuites name="ejecta validate ci" tests="120" skipped="0" failures="0" errors="0" time="557.874">
+    <testsuite name="ci.invariant" tests="32" skipped="0" errors="0" failures="0">
         <testcase name="run.status / ci-cone90-ps2 [native]" classname="run.status">
             <properties>
                 <property name="outcome" value="pass"/>
@@ -34,6 +34,17 @@
             <system-out>pass: measured Ok vs reference Ok; tolerance exact
 </system-out>
         </testcase>
+        <testcase name="run.status / ci-cone90-ps2-matched-yade [native]" classname="run.status">
+            <properties>
+                <property name="outcome" value="pass"/>
+                <property name="gated" value="true"/>
+                <property name="measured" value="Ok"/>
+                <property name="reference" value="Ok"/>
+                <property name="tolerance" value="exact"/>
+            </properties>
+            <system-out>pass: measured Ok vs reference Ok; tolerance exact
+</system-out>
+        </testcase>
         <testcase name="run.fate-decided / ci-cone90-ps2 [native]" classname="run.fate-decided">
             <properties>
                 <property name="outcome" value="info: outside"/>
@@ -57,6 +68,17 @@ exact condition not met</system-out>
 exact condition not met</system-out>
         </testcase>
         <testcase name="run.fate-decided / ci-cone90-ps2-matched [native]" classname="run.fate-decided">
+            <properties>
+                <property name="outcome" value="info: outside"/>
+                <property name="gated" value="false"/>
+                <property name="measured" value="max_time at t = 0.0800 s"/>
+                <property name="reference" value="fate_decided before run.max_time = 0.08 s"/>
+                <property name="tolerance" value="exact"/>
+            </properties>
+            <system-out>info: outside: measured max_time at t = 0.0800 s vs reference fate_decided before run.max_time = 0.08 s; tolerance exact
+exact condition not met</system-out>
+        </testcase>
+        <testcase name="run.fate-decided / ci-cone90-ps2-matched-yade [native]" classname="run.fate-decided">
             <properties>
                 <property name="outcome" value="info: outside"/>
                 <property name="gated" value="false"/>
@@ -103,6 +125,18 @@ ejected mass between 60.799 and 60.799 g in that window</system-out>
             <system-out>pass: measured 0.1630 g vs reference ≤ 2% of 58.028 g over the last 10.000 ms, gap +0.0000 g; tolerance ≤ 1.161 g
 ejected mass between 57.865 and 58.028 g in that window</system-out>
         </testcase>
+        <testcase name="ejecta.settled / ci-cone90-ps2-matched-yade [native]" classname="ejecta.settled">
+            <properties>
+                <property name="outcome" value="pass"/>
+                <property name="gated" value="true"/>
+                <property name="measured" value="0.1630 g"/>
+                <property name="reference" value="≤ 2% of 55.420 g over the last 10.000 ms"/>
+                <property name="tolerance" value="≤ 1.108 g"/>
+                <property name="gap" value="0 g"/>
+            </properties>
+            <system-out>pass: measured 0.1630 g vs reference ≤ 2% of 55.420 g over the last 10.000 ms, gap +0.0000 g; tolerance ≤ 1.108 g
+ejected mass between 55.257 and 55.420 g in that window</system-out>
+        </testcase>
         <testcase name="run.depth-order / ci-cone90-ps2 [native]" classname="run.depth-order">
             <properties>
                 <property name="outcome" value="pass"/>
@@ -136,6 +170,17 @@ ejected mass between 57.865 and 58.028 g in that window</system-out>
             <system-out>pass: measured final 24.935 mm, max 25.097 mm vs reference 0 &lt; final ≤ max; tolerance exact
 </system-out>
         </testcase>
+        <testcase name="run.depth-order / ci-cone90-ps2-matched-yade [native]" classname="run.depth-order">
+            <properties>
+                <property name="outcome" value="pass"/>
+                <property name="gated" value="true"/>
+                <property name="measured" value="final 25.995 mm, max 26.204 mm"/>
+                <property name="reference" value="0 &lt; final ≤ max"/>
+                <property name="tolerance" value="exact"/>
+            </properties>
+            <system-out>pass: measured final 25.995 mm, max 26.204 mm vs reference 0 &lt; final ≤ max; tolerance exact
+</system-out>
+        </testcase>
         <testcase name="bed.core-packing / ci-cone90-ps2 [native]" classname="bed.core-packing">
             <properties>
                 <property name="outcome" value="pass"/>
@@ -161,6 +206,18 @@ global 0.6185</system-out>
 global 0.6185</system-out>
         </testcase>
         <testcase name="bed.core-packing / ci-cone90-ps2-matched [native]" classname="bed.core-packing">
+            <properties>
+                <property name="outcome" value="pass"/>
+                <property name="gated" value="true"/>
+                <property name="measured" value="0.6315"/>
+                <property name="reference" value="0.55–0.66"/>
+                <property name="tolerance" value="inside range"/>
+                <property name="gap" value="0 1"/>
+            </properties>
+            <system-out>pass: measured 0.6315 vs reference 0.55–0.66, gap +0.0000; tolerance inside range
+global 0.6185</system-out>
+        </testcase>
+        <testcase name="bed.core-packing / ci-cone90-ps2-matched-yade [native]" classname="bed.core-packing">
             <properties>
                 <property name="outcome" value="pass"/>
                 <property name="gated" value="true"/>
@@ -208,6 +265,18 @@ global 0.6185</system-out>
             <system-out>pass: measured 4.234 % vs reference 2 × v√(m/k_n)/R = 2 × 5.618 % (k_n = 1e6 N/m), gap +0.0000 %; tolerance ≤ 11.235 %
 463 contact-steps above 3 %</system-out>
         </testcase>
+        <testcase name="contact.overlap / ci-cone90-ps2-matched-yade [native]" classname="contact.overlap">
+            <properties>
+                <property name="outcome" value="pass"/>
+                <property name="gated" value="true"/>
+                <property name="measured" value="4.209 %"/>
+                <property name="reference" value="2 × v√(m/k_n)/R = 2 × 5.618 % (k_n = 1e6 N/m)"/>
+                <property name="tolerance" value="≤ 11.235 %"/>
+                <property name="gap" value="0 %"/>
+            </properties>
+            <system-out>pass: measured 4.209 % vs reference 2 × v√(m/k_n)/R = 2 × 5.618 % (k_n = 1e6 N/m), gap +0.0000 %; tolerance ≤ 11.235 %
+462 contact-steps above 3 %</system-out>
+        </testcase>
         <testcase name="energy.budget / ci-cone90-ps2 [native]" classname="energy.budget">
             <properties>
                 <property name="outcome" value="pass"/>
@@ -243,6 +312,18 @@ global 0.6185</system-out>
             </properties>
             <system-out>pass: measured 0.1008 J vs reference ≤ 0.3767 J = (½Mv² 0.2843 J + M g d_max + m_ej g H) × 1.1, gap +0.0000 J; tolerance margin 10%
 26.8 % of the budget</system-out>
+        </testcase>
+        <testcase name="energy.budget / ci-cone90-ps2-matched-yade [native]" classname="energy.budget">
+            <properties>
+                <property name="outcome" value="pass"/>
+                <property name="gated" value="true"/>
+                <property name="measured" value="0.1008 J"/>
+                <property name="reference" value="≤ 0.3741 J = (½Mv² 0.2843 J + M g d_max + m_ej g H) × 1.1"/>
+                <property name="tolerance" value="margin 10%"/>
+                <property name="gap" value="0 J"/>
+            </properties>
+            <system-out>pass: measured 0.1008 J vs reference ≤ 0.3741 J = (½Mv² 0.2843 J + M g d_max + m_ej g H) × 1.1, gap +0.0000 J; tolerance margin 10%
+26.9 % of the budget</system-out>
         </testcase>
         <testcase name="ejecta.accounting / ci-cone90-ps2 [native]" classname="ejecta.accounting">
             <properties>
@@ -280,31 +361,43 @@ global 0.6185</system-out>
             <system-out>pass: measured 58.028 g vs reference 0.163 g ≤ m ≤ bed mass 774.4 g, gap +0.0000 g; tolerance inside range
 </system-out>
         </testcase>
+        <testcase name="ejecta.accounting / ci-cone90-ps2-matched-yade [native]" classname="ejecta.accounting">
+            <properties>
+                <property name="outcome" value="pass"/>
+                <property name="gated" value="true"/>
+                <property name="measured" value="55.420 g"/>
+                <property name="reference" value="0.163 g ≤ m ≤ bed mass 774.4 g"/>
+                <property name="tolerance" value="inside range"/>
+                <property name="gap" value="0 g"/>
+            </properties>
+            <system-out>pass: measured 55.420 g vs reference 0.163 g ≤ m ≤ bed mass 774.4 g, gap +0.0000 g; tolerance inside range
+</system-out>
+        </testcase>
     </testsuite>
-    <testsuite name="ci.paperlab" tests="16" skipped="0" errors="0" failures="0">
-        <testcase name="paper.scatter / s14.scatter-5mm.ejected-mass / 2 runs [native] (analogue)" classname="paper.scatter">
+    <testsuite name="ci.paperlab" tests="20" skipped="0" errors="0" failures="0">
+        <testcase name="paper.scatter / s14.scatter-5mm.ejected-mass / 3 runs [native] (analogue)" classname="paper.scatter">
             <properties>
                 <property name="outcome" value="info: outside"/>
                 <property name="gated" value="false"/>
-                <property name="measured" value="58.599 ± 0.8068 g (1σ, n = 2)"/>
+                <property name="measured" value="57.539 ± 1.922 g (1σ, n = 3)"/>
                 <property name="reference" value="28.0343 ± 1.9422 g (1σ, n = 9)"/>
                 <property name="tolerance" value="p ≥ 0.05"/>
-                <property name="gap" value="30.564200000000568 g"/>
+                <property name="gap" value="29.504700000000547 g"/>
             </properties>
-            <system-out>info: outside: measured 58.599 ± 0.8068 g (1σ, n = 2) vs reference 28.0343 ± 1.9422 g (1σ, n = 9), gap +30.5642 g; tolerance p ≥ 0.05, below α by 0.050
-analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; Welch t = 35.420 (df 4.3), p = 0.000; F-test F = s²/σ² = 0.173 (df 1, 8), p = 0.622; α = 0.05</system-out>
+            <system-out>info: outside: measured 57.539 ± 1.922 g (1σ, n = 3) vs reference 28.0343 ± 1.9422 g (1σ, n = 9), gap +29.5047 g; tolerance p ≥ 0.05, below α by 0.050
+analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; Welch t = 22.968 (df 3.5), p = 0.000; F-test F = s²/σ² = 0.979 (df 2, 8), p = 0.833; α = 0.05</system-out>
         </testcase>
-        <testcase name="paper.scatter / s14.scatter-3mm.ejected-mass / 2 runs [native] (analogue)" classname="paper.scatter">
+        <testcase name="paper.scatter / s14.scatter-3mm.ejected-mass / 3 runs [native] (analogue)" classname="paper.scatter">
             <properties>
                 <property name="outcome" value="info: outside"/>
                 <property name="gated" value="false"/>
-                <property name="measured" value="58.599 ± 0.8068 g (1σ, n = 2)"/>
+                <property name="measured" value="57.539 ± 1.922 g (1σ, n = 3)"/>
                 <property name="reference" value="29.383 ± 0.9353 g (1σ, n = 9)"/>
                 <property name="tolerance" value="p ≥ 0.05"/>
-                <property name="gap" value="29.21550000000057 g"/>
+                <property name="gap" value="28.15600000000055 g"/>
             </properties>
-            <system-out>info: outside: measured 58.599 ± 0.8068 g (1σ, n = 2) vs reference 29.383 ± 0.9353 g (1σ, n = 9), gap +29.2155 g; tolerance p ≥ 0.05, below α by 0.049
-analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; Welch t = 44.938 (df 1.7), p = 0.001; F-test F = s²/σ² = 0.744 (df 1, 8), p = 0.827; α = 0.05</system-out>
+            <system-out>info: outside: measured 57.539 ± 1.922 g (1σ, n = 3) vs reference 29.383 ± 0.9353 g (1σ, n = 9), gap +28.1560 g; tolerance p ≥ 0.05, below α by 0.049
+analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; Welch t = 24.431 (df 2.3), p = 0.001; F-test F = s²/σ² = 4.222 (df 2, 8), p = 0.112; α = 0.05</system-out>
         </testcase>
         <testcase name="paper.cone90-range / s14.cone90.ejected-mass-range / ci-cone90-ps2 [native] (analogue)" classname="paper.cone90-range">
             <properties>
@@ -330,7 +423,19 @@ analogue: the run matches the reference&apos;s physics set-up but not its scale 
             <system-out>info: outside: measured 58.028 g vs reference ≈ 25–30 g, gap +28.0280 g; tolerance inside range, outside by 28.0280 g
 analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; the source gives this value only approximately</system-out>
         </testcase>
-        <testcase name="paper.order.cone90-max / s14.order.5mm-eps095.cone90-ejects-most / 3 runs [native] (analogue)" classname="paper.order.cone90-max">
+        <testcase name="paper.cone90-range / s14.cone90.ejected-mass-range / ci-cone90-ps2-matched-yade [native] (analogue)" classname="paper.cone90-range">
+            <properties>
+                <property name="outcome" value="info: outside"/>
+                <property name="gated" value="false"/>
+                <property name="measured" value="55.420 g"/>
+                <property name="reference" value="≈ 25–30 g"/>
+                <property name="tolerance" value="inside range"/>
+                <property name="gap" value="25.420000000000506 g"/>
+            </properties>
+            <system-out>info: outside: measured 55.420 g vs reference ≈ 25–30 g, gap +25.4200 g; tolerance inside range, outside by 25.4200 g
+analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; the source gives this value only approximately</system-out>
+        </testcase>
+        <testcase name="paper.order.cone90-max / s14.order.5mm-eps095.cone90-ejects-most / 4 runs [native] (analogue)" classname="paper.order.cone90-max">
             <properties>
                 <property name="outcome" value="info: within"/>
                 <property name="gated" value="false"/>
@@ -340,9 +445,9 @@ analogue: the run matches the reference&apos;s physics set-up but not its scale 
                 <property name="gap" value="-1.630000000000038 g"/>
             </properties>
             <system-out>info: within: measured cone90 59.169 g vs best other sphere15 60.799 vs reference 5-mm beads, ε_n = 0.95 (PS2, PS4, PS5): of the seven projectiles the 90° cone ejects the most, in each parameter set., gap -1.6300 g; tolerance margin 1.9422 g
-analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; lead of cone90 over the others: -1.630 g; runs: cone90 59.169, cone90 58.028, sphere15 60.799 g</system-out>
+analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; lead of cone90 over the others: -1.630 g; runs: cone90 59.169, cone90 58.028, cone90 55.420, sphere15 60.799 g</system-out>
         </testcase>
-        <testcase name="paper.order.experiment / s14.order.experiment.cone90-ejects-most / 3 runs [native] (analogue)" classname="paper.order.experiment">
+        <testcase name="paper.order.experiment / s14.order.experiment.cone90-ejects-most / 4 runs [native] (analogue)" classname="paper.order.experiment">
             <properties>
                 <property name="outcome" value="info: within"/>
                 <property name="gated" value="false"/>
@@ -352,7 +457,7 @@ analogue: the run matches the reference&apos;s physics set-up but not its scale 
                 <property name="gap" value="-1.630000000000038 g"/>
             </properties>
             <system-out>info: within: measured cone90 59.169 g vs best other sphere15 60.799 vs reference Experiment, 5-mm beads: the 90° cone tended to eject the most (no 15-mm disk was shot into 5-mm beads). The per-shape masses are not available as numbers., gap -1.6300 g; tolerance margin 1.9422 g
-analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; lead of cone90 over the others: -1.630 g; runs: cone90 59.169, cone90 58.028, sphere15 60.799 g</system-out>
+analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; lead of cone90 over the others: -1.630 g; runs: cone90 59.169, cone90 58.028, cone90 55.420, sphere15 60.799 g</system-out>
         </testcase>
         <testcase name="paper.sphere-depth / s14.penetrate.shell.final-depth / ci-sphere15-ps2 [native] (analogue)" classname="paper.sphere-depth">
             <properties>
@@ -402,6 +507,18 @@ analogue: the run matches the reference&apos;s physics set-up but not its scale 
             <system-out>info: within: measured 0.6185 vs reference 0.62, gap -0.0015; tolerance ±0.01
 analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational</system-out>
         </testcase>
+        <testcase name="paper.packing / s14.packing.5mm / ci-cone90-ps2-matched-yade [native] (analogue)" classname="paper.packing">
+            <properties>
+                <property name="outcome" value="info: within"/>
+                <property name="gated" value="false"/>
+                <property name="measured" value="0.6185"/>
+                <property name="reference" value="0.62"/>
+                <property name="tolerance" value="±0.01"/>
+                <property name="gap" value="-0.0015104166667216923 1"/>
+            </properties>
+            <system-out>info: within: measured 0.6185 vs reference 0.62, gap -0.0015; tolerance ±0.01
+analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational</system-out>
+        </testcase>
         <testcase name="paper.packing / s14.packing.3mm / ci-cone90-ps2 [native] (analogue)" classname="paper.packing">
             <properties>
                 <property name="outcome" value="info: outside"/>
@@ -427,6 +544,18 @@ analogue: the run matches the reference&apos;s physics set-up but not its scale 
 analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational</system-out>
         </testcase>
         <testcase name="paper.packing / s14.packing.3mm / ci-cone90-ps2-matched [native] (analogue)" classname="paper.packing">
+            <properties>
+                <property name="outcome" value="info: outside"/>
+                <property name="gated" value="false"/>
+                <property name="measured" value="0.6185"/>
+                <property name="reference" value="0.63"/>
+                <property name="tolerance" value="±0.01"/>
+                <property name="gap" value="-0.011510416666721701 1"/>
+            </properties>
+            <system-out>info: outside: measured 0.6185 vs reference 0.63, gap -0.0115; tolerance ±0.01, outside by 0.0015
+analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational</system-out>
+        </testcase>
+        <testcase name="paper.packing / s14.packing.3mm / ci-cone90-ps2-matched-yade [native] (analogue)" classname="paper.packing">
             <properties>
                 <property name="outcome" value="info: outside"/>
                 <property name="gated" value="false"/>
@@ -474,8 +603,20 @@ analogue: the run matches the reference&apos;s physics set-up but not its scale 
             <system-out>info: outside: measured 0.6185 vs reference ≈ 0.64, gap -0.0215; tolerance ±0.02, outside by 0.0015
 analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; the source gives this value only approximately</system-out>
         </testcase>
+        <testcase name="paper.packing-lab / s14.packing.lab / ci-cone90-ps2-matched-yade [native] (analogue)" classname="paper.packing-lab">
+            <properties>
+                <property name="outcome" value="info: outside"/>
+                <property name="gated" value="false"/>
+                <property name="measured" value="0.6185"/>
+                <property name="reference" value="≈ 0.64"/>
+                <property name="tolerance" value="±0.02"/>
+                <property name="gap" value="-0.02151041666672171 1"/>
+            </properties>
+            <system-out>info: outside: measured 0.6185 vs reference ≈ 0.64, gap -0.0215; tolerance ±0.02, outside by 0.0015
+analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; the source gives this value only approximately</system-out>
+        </testcase>
     </testsuite>
-    <testsuite name="ci.cross-code" tests="54" skipped="0" errors="0" failures="0">
+    <testsuite name="ci.cross-code" tests="68" skipped="0" errors="0" failures="0">
         <testcase name="xcode.ejected-mass / xcode.liggghts.ci-cone90-ps2.ejected_mass / ci-cone90-ps2 [native]" classname="xcode.ejected-mass">
             <properties>
                 <property name="outcome" value="info: within"/>
@@ -570,7 +711,7 @@ conventions differ (slip rule: native pkdgrav, liggghts truncate; walls: native 
                 <property name="gap" value="2.608000000000054 g"/>
             </properties>
             <system-out>info: within: measured 59.169 g vs reference 56.561 g, gap +2.6080 g; tolerance ±10%
-conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on; walls: native exact, yade facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on; walls: native exact, yade facets; tangential stiffness: native ratio, yade yade): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth / xcode.yade.ci-cone90-ps2.penetration_depth_final / ci-cone90-ps2 [native]" classname="xcode.depth">
             <properties>
@@ -582,7 +723,7 @@ conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: 
                 <property name="gap" value="0.5692243484911188 mm"/>
             </properties>
             <system-out>info: within: measured 25.582 mm vs reference 25.01288 mm, gap +0.5692 mm; tolerance ±2.5 mm
-conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on; walls: native exact, yade facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on; walls: native exact, yade facets; tangential stiffness: native ratio, yade yade): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth-series / xcode.yade.ci-cone90-ps2.penetration_depth_final / ci-cone90-ps2 [native]" classname="xcode.depth-series">
             <properties>
@@ -594,7 +735,7 @@ conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: 
                 <property name="gap" value="2.65387242718322 mm"/>
             </properties>
             <system-out>info: outside: measured largest deviation 2.654 mm at t = 0.0231 s vs reference depth_mm series, 268 points, gap +2.6539 mm; tolerance band ±2.5 mm, outside by 0.1539 mm
-268 of 268 reference points inside the run&apos;s time span; conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on; walls: native exact, yade facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+268 of 268 reference points inside the run&apos;s time span; conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on; walls: native exact, yade facets; tangential stiffness: native ratio, yade yade): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth-target / xcode.yade.ci-cone90-ps2.penetration_depth_final / ci-cone90-ps2 [native]" classname="xcode.depth-target">
             <properties>
@@ -606,7 +747,7 @@ conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: 
                 <property name="gap" value="0.5692243484911188 mm"/>
             </properties>
             <system-out>info: within: measured 25.582 mm vs reference 25.01288 mm, gap +0.5692 mm; tolerance ±5%
-conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on; walls: native exact, yade facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on; walls: native exact, yade facets; tangential stiffness: native ratio, yade yade): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth-series-target / xcode.yade.ci-cone90-ps2.penetration_depth_final / ci-cone90-ps2 [native]" classname="xcode.depth-series-target">
             <properties>
@@ -618,7 +759,7 @@ conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: 
                 <property name="gap" value="2.65387242718322 mm"/>
             </properties>
             <system-out>info: outside: measured largest deviation 2.654 mm at t = 0.0231 s vs reference depth_mm series, 268 points, gap +2.6539 mm; tolerance band ±(0 mm + 3%), outside by 2.0539 mm
-268 of 268 reference points inside the run&apos;s time span; conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on; walls: native exact, yade facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+268 of 268 reference points inside the run&apos;s time span; conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on; walls: native exact, yade facets; tangential stiffness: native ratio, yade yade): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth / xcode.yade.ci-cone90-ps2.penetration_depth_max / ci-cone90-ps2 [native]" classname="xcode.depth">
             <properties>
@@ -630,7 +771,7 @@ conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: 
                 <property name="gap" value="0.7784456005491727 mm"/>
             </properties>
             <system-out>info: within: measured 26.060 mm vs reference 25.28163 mm, gap +0.7784 mm; tolerance ±2.5 mm
-conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on; walls: native exact, yade facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on; walls: native exact, yade facets; tangential stiffness: native ratio, yade yade): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.packing / xcode.yade.ci-cone90-ps2.packing_fraction / ci-cone90-ps2 [native]" classname="xcode.packing">
             <properties>
@@ -642,7 +783,7 @@ conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: 
                 <property name="gap" value="0 1"/>
             </properties>
             <system-out>info: within: measured 0.6185 vs reference 0.6184896, gap +0.0000; tolerance ±0.000000001
-conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on; walls: native exact, yade facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on; walls: native exact, yade facets; tangential stiffness: native ratio, yade yade): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.ejected-mass / xcode.liggghts.ci-sphere15-ps2.ejected_mass / ci-sphere15-ps2 [native]" classname="xcode.ejected-mass">
             <properties>
@@ -738,7 +879,7 @@ conventions differ (slip rule: native pkdgrav, liggghts truncate; walls: native 
                 <property name="gap" value="0.9780000000000229 g"/>
             </properties>
             <system-out>info: within: measured 60.799 g vs reference 59.821 g, gap +0.9780 g; tolerance ±10%
-conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on; walls: native exact, yade facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on; walls: native exact, yade facets; tangential stiffness: native ratio, yade yade): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth / xcode.yade.ci-sphere15-ps2.penetration_depth_final / ci-sphere15-ps2 [native]" classname="xcode.depth">
             <properties>
@@ -750,7 +891,7 @@ conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: 
                 <property name="gap" value="5.619836697888985 mm"/>
             </properties>
             <system-out>info: outside: measured 27.003 mm vs reference 21.38273 mm, gap +5.6198 mm; tolerance ±2.5 mm, outside by 3.1198 mm
-conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on; walls: native exact, yade facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on; walls: native exact, yade facets; tangential stiffness: native ratio, yade yade): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth-series / xcode.yade.ci-sphere15-ps2.penetration_depth_final / ci-sphere15-ps2 [native]" classname="xcode.depth-series">
             <properties>
@@ -762,7 +903,7 @@ conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: 
                 <property name="gap" value="5.939517742336072 mm"/>
             </properties>
             <system-out>info: outside: measured largest deviation 5.940 mm at t = 0.0653 s vs reference depth_mm series, 268 points, gap +5.9395 mm; tolerance band ±2.5 mm, outside by 3.4395 mm
-268 of 268 reference points inside the run&apos;s time span; conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on; walls: native exact, yade facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+268 of 268 reference points inside the run&apos;s time span; conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on; walls: native exact, yade facets; tangential stiffness: native ratio, yade yade): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth-target / xcode.yade.ci-sphere15-ps2.penetration_depth_final / ci-sphere15-ps2 [native]" classname="xcode.depth-target">
             <properties>
@@ -774,7 +915,7 @@ conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: 
                 <property name="gap" value="5.619836697888985 mm"/>
             </properties>
             <system-out>info: outside: measured 27.003 mm vs reference 21.38273 mm, gap +5.6198 mm; tolerance ±5%, outside by 4.5507 mm
-conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on; walls: native exact, yade facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on; walls: native exact, yade facets; tangential stiffness: native ratio, yade yade): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth-series-target / xcode.yade.ci-sphere15-ps2.penetration_depth_final / ci-sphere15-ps2 [native]" classname="xcode.depth-series-target">
             <properties>
@@ -786,7 +927,7 @@ conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: 
                 <property name="gap" value="5.939517742336072 mm"/>
             </properties>
             <system-out>info: outside: measured largest deviation 5.940 mm at t = 0.0653 s vs reference depth_mm series, 268 points, gap +5.9395 mm; tolerance band ±(0 mm + 3%), outside by 5.2967 mm
-268 of 268 reference points inside the run&apos;s time span; conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on; walls: native exact, yade facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+268 of 268 reference points inside the run&apos;s time span; conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on; walls: native exact, yade facets; tangential stiffness: native ratio, yade yade): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth / xcode.yade.ci-sphere15-ps2.penetration_depth_max / ci-sphere15-ps2 [native]" classname="xcode.depth">
             <properties>
@@ -798,7 +939,7 @@ conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: 
                 <property name="gap" value="5.92702907910661 mm"/>
             </properties>
             <system-out>info: outside: measured 27.368 mm vs reference 21.4405 mm, gap +5.9270 mm; tolerance ±2.5 mm, outside by 3.4270 mm
-conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on; walls: native exact, yade facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on; walls: native exact, yade facets; tangential stiffness: native ratio, yade yade): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.packing / xcode.yade.ci-sphere15-ps2.packing_fraction / ci-sphere15-ps2 [native]" classname="xcode.packing">
             <properties>
@@ -810,7 +951,7 @@ conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: 
                 <property name="gap" value="0 1"/>
             </properties>
             <system-out>info: within: measured 0.6185 vs reference 0.6184896, gap +0.0000; tolerance ±0.000000001
-conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on; walls: native exact, yade facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on; walls: native exact, yade facets; tangential stiffness: native ratio, yade yade): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.ejected-mass / xcode.liggghts.ci-cone90-ps2-matched.ejected_mass / ci-cone90-ps2-matched [native]" classname="xcode.ejected-mass">
             <properties>
@@ -831,7 +972,7 @@ conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: 
                 <property name="measured" value="24.935 mm"/>
                 <property name="reference" value="25.18898 mm"/>
                 <property name="tolerance" value="±2.5 mm"/>
-                <property name="gap" value="-0.25376194611663294 mm"/>
+                <property name="gap" value="-0.2537619461166294 mm"/>
             </properties>
             <system-out>pass: measured 24.935 mm vs reference 25.18898 mm, gap -0.2538 mm; tolerance ±2.5 mm
 </system-out>
@@ -855,7 +996,7 @@ conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: 
                 <property name="measured" value="24.935 mm"/>
                 <property name="reference" value="25.18898 mm"/>
                 <property name="tolerance" value="±5%"/>
-                <property name="gap" value="-0.25376194611663294 mm"/>
+                <property name="gap" value="-0.2537619461166294 mm"/>
             </properties>
             <system-out>info: within: measured 24.935 mm vs reference 25.18898 mm, gap -0.2538 mm; tolerance ±5%
 </system-out>
@@ -898,39 +1039,39 @@ conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: 
         </testcase>
         <testcase name="xcode.ejected-mass / xcode.yade.ci-cone90-ps2-matched.ejected_mass / ci-cone90-ps2-matched [native]" classname="xcode.ejected-mass">
             <properties>
-                <property name="outcome" value="pass"/>
-                <property name="gated" value="true"/>
+                <property name="outcome" value="info: within"/>
+                <property name="gated" value="false"/>
                 <property name="measured" value="58.028 g"/>
                 <property name="reference" value="56.561 g"/>
                 <property name="tolerance" value="±10%"/>
                 <property name="gap" value="1.4670000000000343 g"/>
             </properties>
-            <system-out>pass: measured 58.028 g vs reference 56.561 g, gap +1.4670 g; tolerance ±10%
-</system-out>
+            <system-out>info: within: measured 58.028 g vs reference 56.561 g, gap +1.4670 g; tolerance ±10%
+conventions differ (tangential stiffness: native ratio, yade yade): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth / xcode.yade.ci-cone90-ps2-matched.penetration_depth_final / ci-cone90-ps2-matched [native]" classname="xcode.depth">
             <properties>
-                <property name="outcome" value="pass"/>
-                <property name="gated" value="true"/>
+                <property name="outcome" value="info: within"/>
+                <property name="gated" value="false"/>
                 <property name="measured" value="24.935 mm"/>
                 <property name="reference" value="25.01288 mm"/>
                 <property name="tolerance" value="±2.5 mm"/>
                 <property name="gap" value="-0.07766343626595784 mm"/>
             </properties>
-            <system-out>pass: measured 24.935 mm vs reference 25.01288 mm, gap -0.0777 mm; tolerance ±2.5 mm
-</system-out>
+            <system-out>info: within: measured 24.935 mm vs reference 25.01288 mm, gap -0.0777 mm; tolerance ±2.5 mm
+conventions differ (tangential stiffness: native ratio, yade yade): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth-series / xcode.yade.ci-cone90-ps2-matched.penetration_depth_final / ci-cone90-ps2-matched [native]" classname="xcode.depth-series">
             <properties>
-                <property name="outcome" value="pass"/>
-                <property name="gated" value="true"/>
+                <property name="outcome" value="info: within"/>
+                <property name="gated" value="false"/>
                 <property name="measured" value="largest deviation 2.039 mm at t = 0.0156 s"/>
                 <property name="reference" value="depth_mm series, 268 points"/>
                 <property name="tolerance" value="band ±2.5 mm"/>
                 <property name="gap" value="2.03896231062096 mm"/>
             </properties>
-            <system-out>pass: measured largest deviation 2.039 mm at t = 0.0156 s vs reference depth_mm series, 268 points, gap +2.0390 mm; tolerance band ±2.5 mm
-268 of 268 reference points inside the run&apos;s time span</system-out>
+            <system-out>info: within: measured largest deviation 2.039 mm at t = 0.0156 s vs reference depth_mm series, 268 points, gap +2.0390 mm; tolerance band ±2.5 mm
+268 of 268 reference points inside the run&apos;s time span; conventions differ (tangential stiffness: native ratio, yade yade): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth-target / xcode.yade.ci-cone90-ps2-matched.penetration_depth_final / ci-cone90-ps2-matched [native]" classname="xcode.depth-target">
             <properties>
@@ -942,7 +1083,7 @@ conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: 
                 <property name="gap" value="-0.07766343626595784 mm"/>
             </properties>
             <system-out>info: within: measured 24.935 mm vs reference 25.01288 mm, gap -0.0777 mm; tolerance ±5%
-</system-out>
+conventions differ (tangential stiffness: native ratio, yade yade): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth-series-target / xcode.yade.ci-cone90-ps2-matched.penetration_depth_final / ci-cone90-ps2-matched [native]" classname="xcode.depth-series-target">
             <properties>
@@ -954,21 +1095,189 @@ conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: 
                 <property name="gap" value="2.0361640224337414 mm"/>
             </properties>
             <system-out>info: outside: measured largest deviation 2.036 mm at t = 0.0153 s vs reference depth_mm series, 268 points, gap +2.0362 mm; tolerance band ±(0 mm + 3%), outside by 1.5443 mm
-268 of 268 reference points inside the run&apos;s time span</system-out>
+268 of 268 reference points inside the run&apos;s time span; conventions differ (tangential stiffness: native ratio, yade yade): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth / xcode.yade.ci-cone90-ps2-matched.penetration_depth_max / ci-cone90-ps2-matched [native]" classname="xcode.depth">
             <properties>
-                <property name="outcome" value="pass"/>
-                <property name="gated" value="true"/>
+                <property name="outcome" value="info: within"/>
+                <property name="gated" value="false"/>
                 <property name="measured" value="25.097 mm"/>
                 <property name="reference" value="25.28163 mm"/>
                 <property name="tolerance" value="±2.5 mm"/>
-                <property name="gap" value="-0.18428879876132598 mm"/>
+                <property name="gap" value="-0.18428879876132243 mm"/>
             </properties>
-            <system-out>pass: measured 25.097 mm vs reference 25.28163 mm, gap -0.1843 mm; tolerance ±2.5 mm
-</system-out>
+            <system-out>info: within: measured 25.097 mm vs reference 25.28163 mm, gap -0.1843 mm; tolerance ±2.5 mm
+conventions differ (tangential stiffness: native ratio, yade yade): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.packing / xcode.yade.ci-cone90-ps2-matched.packing_fraction / ci-cone90-ps2-matched [native]" classname="xcode.packing">
+            <properties>
+                <property name="outcome" value="info: within"/>
+                <property name="gated" value="false"/>
+                <property name="measured" value="0.6185"/>
+                <property name="reference" value="0.6184896"/>
+                <property name="tolerance" value="±0.000000001"/>
+                <property name="gap" value="0 1"/>
+            </properties>
+            <system-out>info: within: measured 0.6185 vs reference 0.6184896, gap +0.0000; tolerance ±0.000000001
+conventions differ (tangential stiffness: native ratio, yade yade): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+        </testcase>
+        <testcase name="xcode.ejected-mass / xcode.liggghts.ci-cone90-ps2-matched-yade.ejected_mass / ci-cone90-ps2-matched-yade [native]" classname="xcode.ejected-mass">
+            <properties>
+                <property name="outcome" value="info: within"/>
+                <property name="gated" value="false"/>
+                <property name="measured" value="55.420 g"/>
+                <property name="reference" value="57.213 g"/>
+                <property name="tolerance" value="±10%"/>
+                <property name="gap" value="-1.7930000000000277 g"/>
+            </properties>
+            <system-out>info: within: measured 55.420 g vs reference 57.213 g, gap -1.7930 g; tolerance ±10%
+conventions differ (tangential stiffness: native yade, liggghts ratio): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+        </testcase>
+        <testcase name="xcode.depth / xcode.liggghts.ci-cone90-ps2-matched-yade.penetration_depth_final / ci-cone90-ps2-matched-yade [native]" classname="xcode.depth">
+            <properties>
+                <property name="outcome" value="info: within"/>
+                <property name="gated" value="false"/>
+                <property name="measured" value="25.995 mm"/>
+                <property name="reference" value="25.18898 mm"/>
+                <property name="tolerance" value="±2.5 mm"/>
+                <property name="gap" value="0.8062456568763281 mm"/>
+            </properties>
+            <system-out>info: within: measured 25.995 mm vs reference 25.18898 mm, gap +0.8062 mm; tolerance ±2.5 mm
+conventions differ (tangential stiffness: native yade, liggghts ratio): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+        </testcase>
+        <testcase name="xcode.depth-series / xcode.liggghts.ci-cone90-ps2-matched-yade.penetration_depth_final / ci-cone90-ps2-matched-yade [native]" classname="xcode.depth-series">
+            <properties>
+                <property name="outcome" value="info: within"/>
+                <property name="gated" value="false"/>
+                <property name="measured" value="largest deviation 0.8218 mm at t = 0.0665 s"/>
+                <property name="reference" value="depth_mm series, 268 points"/>
+                <property name="tolerance" value="band ±2.5 mm"/>
+                <property name="gap" value="0.8218255550431728 mm"/>
+            </properties>
+            <system-out>info: within: measured largest deviation 0.8218 mm at t = 0.0665 s vs reference depth_mm series, 268 points, gap +0.8218 mm; tolerance band ±2.5 mm
+268 of 268 reference points inside the run&apos;s time span; conventions differ (tangential stiffness: native yade, liggghts ratio): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+        </testcase>
+        <testcase name="xcode.depth-target / xcode.liggghts.ci-cone90-ps2-matched-yade.penetration_depth_final / ci-cone90-ps2-matched-yade [native]" classname="xcode.depth-target">
+            <properties>
+                <property name="outcome" value="info: within"/>
+                <property name="gated" value="false"/>
+                <property name="measured" value="25.995 mm"/>
+                <property name="reference" value="25.18898 mm"/>
+                <property name="tolerance" value="±5%"/>
+                <property name="gap" value="0.8062456568763281 mm"/>
+            </properties>
+            <system-out>info: within: measured 25.995 mm vs reference 25.18898 mm, gap +0.8062 mm; tolerance ±5%
+conventions differ (tangential stiffness: native yade, liggghts ratio): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+        </testcase>
+        <testcase name="xcode.depth-series-target / xcode.liggghts.ci-cone90-ps2-matched-yade.penetration_depth_final / ci-cone90-ps2-matched-yade [native]" classname="xcode.depth-series-target">
+            <properties>
+                <property name="outcome" value="info: outside"/>
+                <property name="gated" value="false"/>
+                <property name="measured" value="largest deviation 0.8218 mm at t = 0.0665 s"/>
+                <property name="reference" value="depth_mm series, 268 points"/>
+                <property name="tolerance" value="band ±(0 mm + 3%)"/>
+                <property name="gap" value="0.8218255550431728 mm"/>
+            </properties>
+            <system-out>info: outside: measured largest deviation 0.8218 mm at t = 0.0665 s vs reference depth_mm series, 268 points, gap +0.8218 mm; tolerance band ±(0 mm + 3%), outside by 0.0627 mm
+268 of 268 reference points inside the run&apos;s time span; conventions differ (tangential stiffness: native yade, liggghts ratio): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+        </testcase>
+        <testcase name="xcode.depth / xcode.liggghts.ci-cone90-ps2-matched-yade.penetration_depth_max / ci-cone90-ps2-matched-yade [native]" classname="xcode.depth">
+            <properties>
+                <property name="outcome" value="info: within"/>
+                <property name="gated" value="false"/>
+                <property name="measured" value="26.204 mm"/>
+                <property name="reference" value="25.55723 mm"/>
+                <property name="tolerance" value="±2.5 mm"/>
+                <property name="gap" value="0.6463164258101308 mm"/>
+            </properties>
+            <system-out>info: within: measured 26.204 mm vs reference 25.55723 mm, gap +0.6463 mm; tolerance ±2.5 mm
+conventions differ (tangential stiffness: native yade, liggghts ratio): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+        </testcase>
+        <testcase name="xcode.packing / xcode.liggghts.ci-cone90-ps2-matched-yade.packing_fraction / ci-cone90-ps2-matched-yade [native]" classname="xcode.packing">
+            <properties>
+                <property name="outcome" value="info: within"/>
+                <property name="gated" value="false"/>
+                <property name="measured" value="0.6185"/>
+                <property name="reference" value="0.6184896"/>
+                <property name="tolerance" value="±0.000000001"/>
+                <property name="gap" value="0 1"/>
+            </properties>
+            <system-out>info: within: measured 0.6185 vs reference 0.6184896, gap +0.0000; tolerance ±0.000000001
+conventions differ (tangential stiffness: native yade, liggghts ratio): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+        </testcase>
+        <testcase name="xcode.ejected-mass / xcode.yade.ci-cone90-ps2-matched-yade.ejected_mass / ci-cone90-ps2-matched-yade [native]" classname="xcode.ejected-mass">
+            <properties>
+                <property name="outcome" value="pass"/>
+                <property name="gated" value="true"/>
+                <property name="measured" value="55.420 g"/>
+                <property name="reference" value="56.561 g"/>
+                <property name="tolerance" value="±10%"/>
+                <property name="gap" value="-1.1410000000000196 g"/>
+            </properties>
+            <system-out>pass: measured 55.420 g vs reference 56.561 g, gap -1.1410 g; tolerance ±10%
+</system-out>
+        </testcase>
+        <testcase name="xcode.depth / xcode.yade.ci-cone90-ps2-matched-yade.penetration_depth_final / ci-cone90-ps2-matched-yade [native]" classname="xcode.depth">
+            <properties>
+                <property name="outcome" value="pass"/>
+                <property name="gated" value="true"/>
+                <property name="measured" value="25.995 mm"/>
+                <property name="reference" value="25.01288 mm"/>
+                <property name="tolerance" value="±2.5 mm"/>
+                <property name="gap" value="0.9823441667270032 mm"/>
+            </properties>
+            <system-out>pass: measured 25.995 mm vs reference 25.01288 mm, gap +0.9823 mm; tolerance ±2.5 mm
+</system-out>
+        </testcase>
+        <testcase name="xcode.depth-series / xcode.yade.ci-cone90-ps2-matched-yade.penetration_depth_final / ci-cone90-ps2-matched-yade [native]" classname="xcode.depth-series">
+            <properties>
+                <property name="outcome" value="pass"/>
+                <property name="gated" value="true"/>
+                <property name="measured" value="largest deviation 2.302 mm at t = 0.0150 s"/>
+                <property name="reference" value="depth_mm series, 268 points"/>
+                <property name="tolerance" value="band ±2.5 mm"/>
+                <property name="gap" value="2.3019967680040345 mm"/>
+            </properties>
+            <system-out>pass: measured largest deviation 2.302 mm at t = 0.0150 s vs reference depth_mm series, 268 points, gap +2.3020 mm; tolerance band ±2.5 mm
+268 of 268 reference points inside the run&apos;s time span</system-out>
+        </testcase>
+        <testcase name="xcode.depth-target / xcode.yade.ci-cone90-ps2-matched-yade.penetration_depth_final / ci-cone90-ps2-matched-yade [native]" classname="xcode.depth-target">
+            <properties>
+                <property name="outcome" value="info: within"/>
+                <property name="gated" value="false"/>
+                <property name="measured" value="25.995 mm"/>
+                <property name="reference" value="25.01288 mm"/>
+                <property name="tolerance" value="±5%"/>
+                <property name="gap" value="0.9823441667270032 mm"/>
+            </properties>
+            <system-out>info: within: measured 25.995 mm vs reference 25.01288 mm, gap +0.9823 mm; tolerance ±5%
+</system-out>
+        </testcase>
+        <testcase name="xcode.depth-series-target / xcode.yade.ci-cone90-ps2-matched-yade.penetration_depth_final / ci-cone90-ps2-matched-yade [native]" classname="xcode.depth-series-target">
+            <properties>
+                <property name="outcome" value="info: outside"/>
+                <property name="gated" value="false"/>
+                <property name="measured" value="largest deviation 2.295 mm at t = 0.0135 s"/>
+                <property name="reference" value="depth_mm series, 268 points"/>
+                <property name="tolerance" value="band ±(0 mm + 3%)"/>
+                <property name="gap" value="2.2948893283582574 mm"/>
+            </properties>
+            <system-out>info: outside: measured largest deviation 2.295 mm at t = 0.0135 s vs reference depth_mm series, 268 points, gap +2.2949 mm; tolerance band ±(0 mm + 3%), outside by 1.8292 mm
+268 of 268 reference points inside the run&apos;s time span</system-out>
+        </testcase>
+        <testcase name="xcode.depth / xcode.yade.ci-cone90-ps2-matched-yade.penetration_depth_max / ci-cone90-ps2-matched-yade [native]" classname="xcode.depth">
+            <properties>
+                <property name="outcome" value="pass"/>
+                <property name="gated" value="true"/>
+                <property name="measured" value="26.204 mm"/>
+                <property name="reference" value="25.28163 mm"/>
+                <property name="tolerance" value="±2.5 mm"/>
+                <property name="gap" value="0.9219152816712359 mm"/>
+            </properties>
+            <system-out>pass: measured 26.204 mm vs reference 25.28163 mm, gap +0.9219 mm; tolerance ±2.5 mm
+</system-out>
+        </testcase>
+        <testcase name="xcode.packing / xcode.yade.ci-cone90-ps2-matched-yade.packing_fraction / ci-cone90-ps2-matched-yade [native]" classname="xcode.packing">
             <properties>
                 <property name="outcome" value="pass"/>
                 <property name="gated" value="true"/>
