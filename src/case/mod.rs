@@ -203,7 +203,8 @@ pub enum WallMesh {
     Exact,
     /// The triangle meshes the decks give LIGGGHTS and YADE (side wall a 128-sided prism, curved
     /// projectile edges 64 segments), one contact per facet, as those codes do: a grain on an
-    /// edge or at a vertex touches every facet that shares it. For comparison with the mesh codes.
+    /// edge or at a vertex touches every facet that shares it. A sphere preset stays a sphere
+    /// (both codes run it as one large particle). For comparison with the mesh codes.
     Facets,
 }
 
@@ -520,7 +521,8 @@ impl Case {
             ));
         }
         let wall_mesh = f.contact.wall_mesh.unwrap_or_default();
-        if wall_mesh == WallMesh::Facets && p.model != ProjectileModel::FreeSphere {
+        // The sphere presets stay one sphere, as in the mesh codes (one large particle).
+        if wall_mesh == WallMesh::Facets && sphere_radius.is_none() {
             for (k, s) in parts.iter().enumerate() {
                 crate::engine::walls::mesh::shape_triangles(s, crate::engine::walls::mesh::PROJECTILE_SEGMENTS)
                     .map_err(|e| format!("contact.wall_mesh = \"facets\": projectile part {k}: {e}"))?;

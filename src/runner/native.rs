@@ -84,7 +84,9 @@ pub fn projectile_body(case: &Case, tip: DVec3) -> Body {
     let p = &case.projectile;
     let vel = DVec3::new(0.0, 0.0, -case.impact_speed);
     let shapes: Vec<Shape> = match case.wall_mesh {
+        // A sphere preset stays a sphere, as in the mesh codes (one large particle).
         WallMesh::Exact => p.parts.clone(),
+        WallMesh::Facets if p.sphere_radius.is_some() => p.parts.clone(),
         WallMesh::Facets => {
             let facets: Vec<_> = p
                 .parts
@@ -496,6 +498,13 @@ mod tests {
         let exact = projectile_body(&plain, DVec3::ZERO);
         assert!((tip_z(&p) - tip_z(&exact)).abs() < 1e-15, "{} vs {}", tip_z(&p), tip_z(&exact));
         assert_eq!(impact_container(&plain).n_parts(), 2);
+        let sphere = Case::from_toml(
+            &text.replace("[contact]\n", "[contact]\nwall_mesh = \"facets\"\n").replace("\"cone90\"", "\"sphere15\""),
+            Path::new("sphere"),
+        )
+        .unwrap();
+        assert_eq!(projectile_body(&sphere, DVec3::ZERO).n_parts(), 1, "the sphere preset stays one shell");
+        assert_eq!(impact_container(&sphere).n_parts(), 257);
     }
 
     /// The CI case and bed with everything at rest after `min_time`, one grain against the side
