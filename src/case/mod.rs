@@ -146,6 +146,27 @@ pub struct ProjectileSetup {
     pub reduced_mass: ReducedMass,
 }
 
+impl ProjectileSetup {
+    /// True for the sphere presets, which every engine can run as one sphere (the mesh codes as
+    /// one large particle).
+    pub fn is_sphere(&self) -> bool {
+        self.sphere_radius.is_some()
+    }
+
+    /// The wall parts as triangles (body frame, m) with `segments` around curved edges: the
+    /// decks' STL mesh and the native `contact.wall_mesh = "facets"`. Err names a part without
+    /// a mesh (a plane, a custom shell).
+    pub fn facets(&self, segments: usize) -> Result<Vec<crate::engine::walls::mesh::Facet>, String> {
+        let mut out = Vec::new();
+        for (k, s) in self.parts.iter().enumerate() {
+            let t = crate::engine::walls::mesh::shape_triangles(s, segments)
+                .map_err(|e| format!("projectile part {k}: {e}"))?;
+            out.extend(t);
+        }
+        Ok(out)
+    }
+}
+
 /// Run control, resolved.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct RunControl {
@@ -520,14 +541,6 @@ impl Case {
                 footprint
             ));
         }
-        let wall_mesh = f.contact.wall_mesh.unwrap_or_default();
-        // The sphere presets stay one sphere, as in the mesh codes (one large particle).
-        if wall_mesh == WallMesh::Facets && sphere_radius.is_none() {
-            for (k, s) in parts.iter().enumerate() {
-                crate::engine::walls::mesh::shape_triangles(s, crate::engine::walls::mesh::PROJECTILE_SEGMENTS)
-                    .map_err(|e| format!("contact.wall_mesh = \"facets\": projectile part {k}: {e}"))?;
-            }
-        }
         let projectile = ProjectileSetup {
             name: if p.parts.is_some() {
                 "custom".into()
@@ -543,6 +556,13 @@ impl Case {
             inertia,
             reduced_mass,
         };
+        let wall_mesh = f.contact.wall_mesh.unwrap_or_default();
+        // The sphere presets stay one sphere, as in the mesh codes (one large particle).
+        if wall_mesh == WallMesh::Facets && !projectile.is_sphere() {
+            projectile
+                .facets(crate::engine::walls::mesh::PROJECTILE_SEGMENTS)
+                .map_err(|e| format!("contact.wall_mesh = \"facets\": {e}"))?;
+        }
 
         // ---- impact
         let point = match (f.impact.point, f.impact.scatter_point) {

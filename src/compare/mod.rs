@@ -450,66 +450,61 @@ fn gap_outside(x: f64, lo: f64, hi: f64) -> f64 {
     }
 }
 
-/// The contact conventions (slip rule, tensile clipping) an engine applies to a case: native
-/// follows the case's options; LIGGGHTS truncates the tangential spring and clips when the case
-/// does (`limitForce on`); YADE truncates and always clips. `None` for an engine ejecta does not
-/// know (a user's lab record).
-fn conventions(engine: &str, o: &crate::engine::ContactOptions) -> Option<(crate::engine::SlipRule, bool)> {
+/// The contact conventions an engine applies to a case.
+#[derive(Clone, Copy, PartialEq)]
+struct Conventions {
+    slip: crate::engine::SlipRule,
+    clip: bool,
+    walls: WallMesh,
+    kt: KtConvention,
+}
+
+/// The conventions `engine` applies to `case`: native follows the case; LIGGGHTS truncates the
+/// tangential spring, clips when the case does (`limitForce on`), sets k_t as the case does and
+/// runs the decks' triangle meshes; YADE truncates, always clips, ties k_s to t_c and e_t and
+/// runs the same meshes. `None` for an engine ejecta does not know (a user's lab record).
+fn conventions(engine: &str, case: &Case) -> Option<Conventions> {
     use crate::engine::SlipRule;
+    let o = &case.options;
     match engine {
-        "native" => Some((o.slip_rule, o.clip_tensile)),
-        "liggghts" => Some((SlipRule::Truncate, o.clip_tensile)),
-        "yade" => Some((SlipRule::Truncate, true)),
+        "native" => {
+            Some(Conventions { slip: o.slip_rule, clip: o.clip_tensile, walls: case.wall_mesh, kt: case.kt_convention })
+        }
+        "liggghts" => Some(Conventions {
+            slip: SlipRule::Truncate,
+            clip: o.clip_tensile,
+            walls: WallMesh::Facets,
+            kt: KtConvention::Ratio,
+        }),
+        "yade" => {
+            Some(Conventions { slip: SlipRule::Truncate, clip: true, walls: WallMesh::Facets, kt: KtConvention::Yade })
+        }
         _ => None,
     }
 }
 
-/// How `engine` and `other` differ in tensile clipping on a case with options `o`, in words, or
-/// `None` if they clip alike or either engine is unknown.
-fn clipping_difference(other: &str, engine: &str, o: &crate::engine::ContactOptions) -> Option<String> {
-    let (a, b) = (conventions(engine, o)?.1, conventions(other, o)?.1);
+/// How `engine` and `other` differ in tensile clipping on `case`, in words, or `None` if they
+/// clip alike or either engine is unknown.
+fn clipping_difference(other: &str, engine: &str, case: &Case) -> Option<String> {
+    let (a, b) = (conventions(engine, case)?.clip, conventions(other, case)?.clip);
     let on = |c: bool| if c { "on" } else { "off" };
     (a != b).then(|| format!("tensile clipping: {engine} {}, {other} {}", on(a), on(b)))
-}
-
-/// The wall representation an engine uses for a case whose native walls are `native`: the mesh
-/// codes always run the decks' triangle meshes (one contact per facet).
-fn walls_of(engine: &str, native: WallMesh) -> Option<WallMesh> {
-    match engine {
-        "native" => Some(native),
-        "liggghts" | "yade" => Some(WallMesh::Facets),
-        _ => None,
-    }
-}
-
-/// The tangential-stiffness convention an engine uses for a case whose native one is `native`:
-/// LIGGGHTS sets k_t as the case does, YADE ties k_s to t_c and e_t.
-fn kt_of(engine: &str, native: KtConvention) -> Option<KtConvention> {
-    match engine {
-        "native" => Some(native),
-        "liggghts" => Some(KtConvention::Ratio),
-        "yade" => Some(KtConvention::Yade),
-        _ => None,
-    }
 }
 
 /// How the conventions of `engine`'s run of `case` differ from those `other` applies to the same
 /// case, or `None` if they match or either engine is unknown.
 fn convention_difference(other: &str, engine: &str, case: &Case) -> Option<String> {
-    let o = &case.options;
-    let (a, b) = (conventions(engine, o)?, conventions(other, o)?);
-    let (wa, wb) = (walls_of(engine, case.wall_mesh)?, walls_of(other, case.wall_mesh)?);
-    let (ka, kb) = (kt_of(engine, case.kt_convention)?, kt_of(other, case.kt_convention)?);
+    let (a, b) = (conventions(engine, case)?, conventions(other, case)?);
     let mut d = Vec::new();
-    if a.0 != b.0 {
-        d.push(format!("slip rule: {engine} {:?}, {other} {:?}", a.0, b.0).to_lowercase());
+    if a.slip != b.slip {
+        d.push(format!("slip rule: {engine} {:?}, {other} {:?}", a.slip, b.slip).to_lowercase());
     }
-    d.extend(clipping_difference(other, engine, o));
-    if wa != wb {
-        d.push(format!("walls: {engine} {:?}, {other} {:?}", wa, wb).to_lowercase());
+    d.extend(clipping_difference(other, engine, case));
+    if a.walls != b.walls {
+        d.push(format!("walls: {engine} {:?}, {other} {:?}", a.walls, b.walls).to_lowercase());
     }
-    if ka != kb {
-        d.push(format!("tangential stiffness: {engine} {:?}, {other} {:?}", ka, kb).to_lowercase());
+    if a.kt != b.kt {
+        d.push(format!("tangential stiffness: {engine} {:?}, {other} {:?}", a.kt, b.kt).to_lowercase());
     }
     (!d.is_empty()).then(|| d.join("; "))
 }

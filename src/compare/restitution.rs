@@ -136,13 +136,13 @@ pub fn verdicts(native: &[RestitutionRow], refs: &ReferenceSet, cases: &[Case], 
                 ),
             );
             // Only tensile clipping acts in a head-on collision (the slip rule does not).
-            match case.filter(|k| conventions(other, &k.options).is_some()) {
+            match case.filter(|k| conventions(other, k).is_some()) {
                 None => {
                     v.gated = false;
                     add_detail(&mut v, "the case or the engine's conventions are unknown here: informational");
                 }
                 Some(k) => {
-                    if let Some(diff) = clipping_difference(other, "native", &k.options) {
+                    if let Some(diff) = clipping_difference(other, "native", k) {
                         v.gated = false;
                         add_detail(&mut v, &convention_note(&diff));
                     }

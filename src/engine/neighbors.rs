@@ -238,11 +238,13 @@ impl NeighborList {
             .collect();
         let wall_entries: Vec<(u32, u32, History)> = chunked_collect(n, |range, out| {
             for a in range {
+                let reach = rad[a] + skin;
+                let pad = reach * (1.0 + 1e-6); // well above the supports' rounding
+                // The corners of the grain's reach box.
+                let (upper, lower) = (pos[a] + pad, pos[a] - pad);
                 for (w, shape) in walls.iter().enumerate() {
-                    let reach = rad[a] + skin;
                     let (blo, bhi) = boxes[w];
-                    let pad = reach * (1.0 + 1e-6); // well above the supports' rounding
-                    if pos[a].cmplt(blo - pad).any() || pos[a].cmpgt(bhi + pad).any() {
+                    if upper.cmplt(blo).any() || lower.cmpgt(bhi).any() {
                         continue;
                     }
                     if shape.closest_point(pos[a], reach).is_some() {

@@ -395,7 +395,7 @@ fn check_case_form(engine: Engine, case: &Case) -> Result<ProjectileForm, Extern
             Err(engine.unsupported(case, "the 6-DOF projectile model is not generated yet (use reactive1d)"))
         }
         ProjectileModel::FreeSphere => Ok(ProjectileForm::Sphere),
-        ProjectileModel::Reactive1d if case.projectile.sphere_radius.is_some() => Ok(ProjectileForm::Sphere),
+        ProjectileModel::Reactive1d if case.projectile.is_sphere() => Ok(ProjectileForm::Sphere),
         ProjectileModel::Reactive1d => Ok(ProjectileForm::Mesh),
     }
 }
@@ -418,10 +418,7 @@ fn meshes(
         files.push(("floor.stl".to_string(), stl::ascii("floor", &stl::square(r + opts.box_margin - 1e-3, 0.0))));
     }
     if form == ProjectileForm::Mesh {
-        let mut tris = Vec::new();
-        for s in &case.projectile.parts {
-            tris.extend(stl::shape_triangles(s, opts.projectile_segments).map_err(|e| engine.unsupported(case, e))?);
-        }
+        let tris = case.projectile.facets(opts.projectile_segments).map_err(|e| engine.unsupported(case, e))?;
         files.push(("projectile.stl".to_string(), stl::ascii("projectile", &tris)));
     }
     Ok(files)

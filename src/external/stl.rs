@@ -2,7 +2,7 @@
 //! floor, and the projectile's wall parts. LIGGGHTS (`fix mesh/surface`) and YADE (`ymport.stl`)
 //! read the same files, so both codes see the same facets.
 
-pub use crate::engine::walls::mesh::{Facet, open_cylinder, shape_triangles, square};
+pub use crate::engine::walls::mesh::{Facet, open_cylinder, square};
 use glam::DVec3;
 use std::fmt::Write;
 

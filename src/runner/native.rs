@@ -83,18 +83,11 @@ pub fn impact_container(case: &Case) -> Body {
 pub fn projectile_body(case: &Case, tip: DVec3) -> Body {
     let p = &case.projectile;
     let vel = DVec3::new(0.0, 0.0, -case.impact_speed);
-    let shapes: Vec<Shape> = match case.wall_mesh {
-        // A sphere preset stays a sphere, as in the mesh codes (one large particle).
-        WallMesh::Exact => p.parts.clone(),
-        WallMesh::Facets if p.sphere_radius.is_some() => p.parts.clone(),
-        WallMesh::Facets => {
-            let facets: Vec<_> = p
-                .parts
-                .iter()
-                .flat_map(|s| mesh::shape_triangles(s, mesh::PROJECTILE_SEGMENTS).expect("validated by the case"))
-                .collect();
-            mesh::as_triangles(&facets)
-        }
+    // A sphere preset stays a sphere, as in the mesh codes (one large particle).
+    let shapes: Vec<Shape> = if case.wall_mesh == WallMesh::Facets && !p.is_sphere() {
+        mesh::as_triangles(&p.facets(mesh::PROJECTILE_SEGMENTS).expect("checked when the case was resolved"))
+    } else {
+        p.parts.clone()
     };
     let parts = |shift: DVec3| -> Vec<BodyPart> {
         shapes

@@ -36,33 +36,42 @@ impl Triangle {
         if hn * hn >= reach * reach * nu.length_squared() {
             return None;
         }
-        let (d1, d2) = (ab.dot(ap), ac.dot(ap));
-        let q = if d1 <= 0.0 && d2 <= 0.0 {
-            a
-        } else {
-            let bp = p - b;
-            let (d3, d4) = (ab.dot(bp), ac.dot(bp));
-            let cp = p - c;
-            let (d5, d6) = (ab.dot(cp), ac.dot(cp));
-            let vc = d1 * d4 - d3 * d2;
-            let vb = d5 * d2 - d1 * d6;
-            let va = d3 * d6 - d5 * d4;
-            if d3 >= 0.0 && d4 <= d3 {
-                b
-            } else if vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0 {
-                a + (d1 / (d1 - d3)) * ab
-            } else if d6 >= 0.0 && d5 <= d6 {
-                c
-            } else if vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0 {
-                a + (d2 / (d2 - d6)) * ac
-            } else if va <= 0.0 && d4 - d3 >= 0.0 && d5 - d6 >= 0.0 {
-                b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b)
-            } else {
-                let inv = 1.0 / (va + vb + vc);
-                a + ab * (vb * inv) + ac * (vc * inv)
-            }
-        };
+        let q = self.closest(p, ab, ac, ap);
         super::within(p, q, reach)
+    }
+
+    /// Ericson's region tests in his order, each quantity computed only when a test needs it.
+    #[inline]
+    fn closest(&self, p: DVec3, ab: DVec3, ac: DVec3, ap: DVec3) -> DVec3 {
+        let [a, b, c] = self.vertices;
+        let (d1, d2) = (ab.dot(ap), ac.dot(ap));
+        if d1 <= 0.0 && d2 <= 0.0 {
+            return a;
+        }
+        let bp = p - b;
+        let (d3, d4) = (ab.dot(bp), ac.dot(bp));
+        if d3 >= 0.0 && d4 <= d3 {
+            return b;
+        }
+        let vc = d1 * d4 - d3 * d2;
+        if vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0 {
+            return a + (d1 / (d1 - d3)) * ab;
+        }
+        let cp = p - c;
+        let (d5, d6) = (ab.dot(cp), ac.dot(cp));
+        if d6 >= 0.0 && d5 <= d6 {
+            return c;
+        }
+        let vb = d5 * d2 - d1 * d6;
+        if vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0 {
+            return a + (d2 / (d2 - d6)) * ac;
+        }
+        let va = d3 * d6 - d5 * d4;
+        if va <= 0.0 && d4 - d3 >= 0.0 && d5 - d6 >= 0.0 {
+            return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
+        }
+        let inv = 1.0 / (va + vb + vc);
+        a + ab * (vb * inv) + ac * (vc * inv)
     }
 
     /// Largest x·`dir` (metres) over the triangle (`dir` unit): attained at a vertex.

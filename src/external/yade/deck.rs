@@ -116,7 +116,7 @@ pub fn viscel_pairs(case: &Case, form: ProjectileForm) -> Result<Vec<(PairConsta
 /// The tangential stiffness YADE realises for each pair of `case` (grain–grain, grain–wall,
 /// grain–projectile; N/m), the native engine's `contact.kt_convention = "yade"`.
 pub fn yade_kt(case: &Case) -> Result<[f64; 3], ExternalError> {
-    let form = if case.projectile.sphere_radius.is_some() { ProjectileForm::Sphere } else { ProjectileForm::Mesh };
+    let form = if case.projectile.is_sphere() { ProjectileForm::Sphere } else { ProjectileForm::Mesh };
     let vp = viscel_pairs(case, form)?;
     Ok([vp[0].1.ks, vp[1].1.ks, vp[2].1.ks])
 }
