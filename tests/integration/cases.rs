@@ -7,7 +7,7 @@ use ejecta::case::suite::Suite;
 #[test]
 fn every_ci_and_bench_case_resolves() {
     let mut n = 0;
-    let files = ["cases/ci", "cases/bench"].into_iter().flat_map(|d| std::fs::read_dir(root().join(d)).unwrap());
+    let files = ["cases/ci", "cases/bench", "cases/diagnostics/friction-split"].into_iter().flat_map(|d| std::fs::read_dir(root().join(d)).unwrap());
     for e in files {
         let p = e.unwrap().path();
         if p.extension().is_some_and(|x| x == "toml") {
@@ -22,7 +22,49 @@ fn every_ci_and_bench_case_resolves() {
             n += 1;
         }
     }
-    assert!(n >= 5, "{n} case and suite files");
+    assert!(n >= 11, "{n} case and suite files");
+}
+
+/// The friction split (README, cross-code results) switches friction per pair and changes
+/// nothing else: μ_s per (grain–grain, grain–wall, grain–projectile) pair as its names say.
+#[test]
+fn friction_split_switches_only_friction() {
+    let dir = root().join("cases/diagnostics/friction-split");
+    let load = |n: &str| Case::from_file(&dir.join(format!("{n}.toml"))).unwrap_or_else(|e| panic!("{n}: {e}"));
+    let all = load("all");
+    let mu = |c: &Case| [c.materials.grain.mu_s, c.materials.wall.mu_s, c.materials.projectile.mu_s];
+    assert_eq!(mu(&all), [0.09; 3]);
+    for (name, want) in [
+        ("none", [0.0, 0.0, 0.0]),
+        ("grains", [0.09, 0.0, 0.0]),
+        ("surfaces", [0.0, 0.09, 0.09]),
+        ("projectile", [0.0, 0.0, 0.09]),
+        ("all-et1", [0.09; 3]),
+    ] {
+        let c = load(name);
+        assert_eq!(mu(&c), want, "{name}");
+        assert_eq!(c.bed.hash(), all.bed.hash(), "{name}: same bed");
+        assert_eq!((c.h, c.kn, c.kt_convention, c.wall_mesh), (all.h, all.kn, all.kt_convention, all.wall_mesh), "{name}");
+        let eps_t = if name == "all-et1" { 1.0 } else { all.materials.grain.eps_t };
+        assert_eq!(c.materials.grain.eps_t, eps_t, "{name}");
+    }
+}
+
+/// The accelerated paper baseline differs from the baseline only in the two result-changing
+/// speed-ups of issue #6 (sleeping and the energy stop rule): same bed, constants and impact.
+#[test]
+fn fast_paper_baseline_differs_only_in_the_speed_ups() {
+    let dir = root().join("cases/paper");
+    let base = Case::from_file(&dir.join("baseline-5mm-ps2-cone90.toml")).unwrap();
+    let fast = Case::from_file(&dir.join("baseline-5mm-ps2-cone90-fast.toml")).unwrap();
+    assert_eq!(base.run.sleep_speed, 0.0);
+    assert_eq!((fast.run.sleep_speed, fast.run.sleep_time), (1e-4, 1e-3));
+    assert_eq!(fast.run.stop_rule, ejecta::case::StopRule::Energy);
+    let mut same = fast.clone();
+    same.name = base.name.clone();
+    same.description = base.description.clone();
+    same.run = base.run.clone();
+    assert_eq!(same, base);
 }
 
 #[test]
