@@ -400,6 +400,38 @@ fn check_case_form(engine: Engine, case: &Case) -> Result<ProjectileForm, Extern
     }
 }
 
+/// Deck notes for the options of `case` that only the native engine has: each code runs every
+/// grain to `run.max_time` (the native stop rule, sleeping and the native-only contact switches
+/// have no counterpart in the deck), so a user comparing run lengths or costs sees why.
+fn native_only_notes(engine: Engine, case: &Case) -> Vec<String> {
+    use crate::case::{KtConvention, StopRule};
+    let mut notes = vec![format!(
+        "run length: always run.max_time = {} s; the native stop rule ({}) has no counterpart in this deck",
+        num(case.run.max_time),
+        match case.run.stop_rule {
+            StopRule::Rest => "rest",
+            StopRule::Energy => "energy",
+        }
+    )];
+    if case.run.sleep_speed > 0.0 {
+        notes.push(format!(
+            "run.sleep_speed = {} m/s is a native speed-up: {} integrates every grain at every step",
+            num(case.run.sleep_speed),
+            match engine {
+                Engine::Liggghts => "LIGGGHTS",
+                Engine::Yade => "YADE",
+            }
+        ));
+    }
+    if engine == Engine::Liggghts && case.kt_convention == KtConvention::Yade {
+        notes.push(format!(
+            "contact.kt_convention = \"yade\" is native-only: this deck uses the case's k_t = {} N/m",
+            num(case.kt)
+        ));
+    }
+    notes
+}
+
 /// Meshes: container side (circumscribed prism of radius R, 0..H), for LIGGGHTS the lab floor
 /// (square of half-width R + margin − 1 mm at z = 0; YADE uses an infinite `utils.wall`) and, for
 /// a mesh projectile, its parts in the body frame (tip at the origin).
@@ -839,6 +871,24 @@ pub fn execute(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The decks say which case options only the native engine has (they always run to max_time).
+    #[test]
+    fn decks_name_the_native_only_options() {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+        let fast = Case::from_file(&root.join("cases/paper/baseline-5mm-ps2-cone90-fast.toml")).unwrap();
+        let n = native_only_notes(Engine::Yade, &fast);
+        assert!(n[0].contains("max_time = 1.0 s") && n[0].contains("(energy)"), "{n:?}");
+        assert!(n.iter().any(|l| l.contains("sleep_speed = 0.0001 m/s") && l.contains("YADE")), "{n:?}");
+        let base = Case::from_file(&root.join("cases/paper/baseline-5mm-ps2-cone90.toml")).unwrap();
+        assert_eq!(native_only_notes(Engine::Liggghts, &base).len(), 1, "only the run length");
+        let yk = Case::from_file(&root.join("cases/diagnostics/friction-split/all.toml")).unwrap();
+        assert!(native_only_notes(Engine::Liggghts, &yk).iter().any(|l| l.contains("kt_convention")));
+        assert!(
+            !native_only_notes(Engine::Yade, &yk).iter().any(|l| l.contains("kt_convention")),
+            "YADE runs its own k_s"
+        );
+    }
 
     #[test]
     fn liggghts_dump_parses_grains_only() {

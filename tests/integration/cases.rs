@@ -7,7 +7,9 @@ use ejecta::case::suite::Suite;
 #[test]
 fn every_ci_and_bench_case_resolves() {
     let mut n = 0;
-    let files = ["cases/ci", "cases/bench", "cases/diagnostics/friction-split"].into_iter().flat_map(|d| std::fs::read_dir(root().join(d)).unwrap());
+    let files = ["cases/ci", "cases/bench", "cases/diagnostics/friction-split"]
+        .into_iter()
+        .flat_map(|d| std::fs::read_dir(root().join(d)).unwrap());
     for e in files {
         let p = e.unwrap().path();
         if p.extension().is_some_and(|x| x == "toml") {
@@ -44,7 +46,11 @@ fn friction_split_switches_only_friction() {
         let c = load(name);
         assert_eq!(mu(&c), want, "{name}");
         assert_eq!(c.bed.hash(), all.bed.hash(), "{name}: same bed");
-        assert_eq!((c.h, c.kn, c.kt_convention, c.wall_mesh), (all.h, all.kn, all.kt_convention, all.wall_mesh), "{name}");
+        assert_eq!(
+            (c.h, c.kn, c.kt_convention, c.wall_mesh),
+            (all.h, all.kn, all.kt_convention, all.wall_mesh),
+            "{name}"
+        );
         let eps_t = if name == "all-et1" { 1.0 } else { all.materials.grain.eps_t };
         assert_eq!(c.materials.grain.eps_t, eps_t, "{name}");
     }

@@ -16,7 +16,7 @@ use crate::bed::Bed;
 use crate::case::{Case, ProjectileModel};
 use crate::external::{
     DeckOptions, Engine, ExternalError, Manifest, Pair, PairConstants, ProjectileForm, Schedule, check_case, meshes,
-    num, pair_constants,
+    native_only_notes, num, pair_constants,
 };
 use crate::runner::native::initial_tip;
 use std::f64::consts::PI;
@@ -225,6 +225,8 @@ pub fn generate(case: &Case, bed: &Bed, opts: &DeckOptions) -> Result<Deck, Exte
             if p.model == ProjectileModel::FreeSphere { ", free (6 DOF)" } else { ", 1 DOF along z (setforce 0 0 NULL)" }
         )),
     }
+
+    notes.extend(native_only_notes(engine, case));
 
     // ---- in.liggghts
     let mut s = String::new();

@@ -15,7 +15,7 @@ use crate::bed::Bed;
 use crate::case::{Case, ProjectileModel};
 use crate::external::{
     Deck, DeckOptions, Engine, ExternalError, Manifest, Pair, PairConstants, ProjectileForm, Schedule, check_case,
-    meshes, num, pair_constants,
+    meshes, native_only_notes, num, pair_constants,
 };
 use crate::runner::native::initial_tip;
 use serde::{Deserialize, Serialize};
@@ -213,6 +213,8 @@ pub fn generate(case: &Case, bed: &Bed, opts: &DeckOptions) -> Result<Deck, Exte
             if p.model == ProjectileModel::FreeSphere { ", free" } else { ", blockedDOFs xyXYZ" }
         )),
     }
+
+    notes.extend(native_only_notes(engine, case));
 
     // ---- bed.txt
     let mut bedtxt = String::from("# x y z r vx vy vz wx wy wz mass   (ymport.text reads the first four columns)\n");

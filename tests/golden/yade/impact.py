@@ -10,6 +10,7 @@
 # - grain-projectile: YADE M = 8.15e-5 kg (physical mu = 0.000163 kg); tc = 2.9777407606612948e-5 s, en = 0.36603523320339076, et = 1.0 give kn = 999999.9999999998 N/m (case 1000000.0), cn = 5.501458983906551 kg/s (case 5.501458983906551), ks = 259188.386545481 N/m (case kt 285714.2857142857, -9.28 %), cs = -0.0 kg/s (case -0.0)
 # - container side: a circumscribed 128-sided prism of facets (faces tangent to R = 0.04 m); floor: utils.wall at z = 0 (infinite, as the native plane). YADE facets do not merge contacts at shared edges: a grain touching an edge (or the cone's apex) of k facets feels k contact forces
 # - projectile: clump of STL facets (64 segments), each facet given the grain mass so that appendClumped works and YADE's M = m/2; clump mass 0.0047 kg, blockedDOFs xyXYZ
+# - run length: always run.max_time = 0.08 s; the native stop rule (rest) has no counterpart in this deck
 import sys, time
 import yade, yade.config
 from yade import ymport, utils
