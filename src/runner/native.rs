@@ -203,26 +203,44 @@ fn projectile(w: &World) -> &Body {
 
 /// The stop rule (module docs; `run.stop_rule` chooses the test for grains near the rim).
 fn decided(w: &World, case: &Case) -> bool {
-    if w.time < case.run.min_time {
-        return false;
-    }
+    w.time >= case.run.min_time && projectile(w).vel.length() < case.run.rest_speed && undecided(w, case) == 0
+}
+
+/// Grains whose fate the stop rule still waits for: near the rim height and neither at rest nor
+/// (with `stop_rule = "energy"`) unable to rise to the rim.
+fn undecided(w: &World, case: &Case) -> usize {
     let rest = case.run.rest_speed;
-    let pb = projectile(w);
-    if pb.vel.length() >= rest {
-        return false;
-    }
     let bd = case.run.ballistic_height * case.bed.grain_diameter;
     let (rc, hc) = (case.bed.container_radius, case.bed.container_height);
     let p = &w.particles;
     let energy = case.run.stop_rule == crate::case::StopRule::Energy;
-    (0..p.len()).all(|i| {
-        let x = p.pos[i];
-        let r2 = x.x * x.x + x.y * x.y;
-        let near = x.z >= hc - bd && x.z <= hc + bd && r2 <= (rc + bd) * (rc + bd);
-        !near
-            || p.vel[i].length() < rest
-            || (energy && x.z < hc && 0.5 * p.vel[i].length_squared() < case.gravity * (hc - x.z))
-    })
+    (0..p.len())
+        .filter(|&i| {
+            let x = p.pos[i];
+            let r2 = x.x * x.x + x.y * x.y;
+            let near = x.z >= hc - bd && x.z <= hc + bd && r2 <= (rc + bd) * (rc + bd);
+            near && p.vel[i].length() >= rest
+                && !(energy && x.z < hc && 0.5 * p.vel[i].length_squared() < case.gravity * (hc - x.z))
+        })
+        .count()
+}
+
+/// The progress line of an impact run: ejected mass, depth and projectile speed, the grains the
+/// stop rule still waits for, and with sleeping on the share of grains asleep.
+fn progress_line(w: &World, case: &Case, row: &SeriesRow) -> String {
+    let mut s = format!(
+        "ejected {:.2} g, depth {:.1} mm, v {:.3} m/s, {} undecided",
+        row.ejected_g,
+        row.depth_mm,
+        row.vz_m_s,
+        undecided(w, case)
+    );
+    let sleep = w.cfg.sleep;
+    if sleep.on() {
+        let n = w.particles.quiet.iter().filter(|&&q| sleep.asleep(q)).count();
+        s.push_str(&format!(", {:.0} % asleep", 100.0 * n as f64 / w.particles.len().max(1) as f64));
+    }
+    s
 }
 
 fn sample(st: &mut RunState, case: &Case, c: &Container) -> SeriesRow {
@@ -356,12 +374,7 @@ fn drive(
             write_snapshot(dir, &label, &st.world.particles, &init)?;
             st.next_snapshot += 1;
         }
-        progress.update(
-            "impact",
-            st.world.time,
-            case.run.max_time,
-            &format!("ejected {:.2} g, depth {:.1} mm, v {:.3} m/s", row.ejected_g, row.depth_mm, row.vz_m_s),
-        );
+        progress.update("impact", st.world.time, case.run.max_time, &progress_line(&st.world, case, &row));
         if decided(&st.world, case) {
             stop_reason = "fate_decided".to_string();
             break;
@@ -516,8 +529,26 @@ mod tests {
         w.particles.pos[0] = DVec3::new(rc - s, 0.0, hc - 0.01);
         w.particles.vel[0] = v;
         let rest = decided(&w, &case);
+        assert_eq!(undecided(&w, &case), usize::from(!rest), "one grain moves");
         case.run.stop_rule = crate::case::StopRule::Energy;
-        (rest, decided(&w, &case))
+        let energy = decided(&w, &case);
+        assert_eq!(undecided(&w, &case), usize::from(!energy));
+        let row = SeriesRow {
+            t_s: w.time,
+            tip_z_m: 0.0,
+            vz_m_s: 0.0,
+            fz_n: 0.0,
+            depth_mm: 0.0,
+            ejected_g: 0.0,
+            kinetic_j: 0.0,
+        };
+        assert!(progress_line(&w, &case, &row).ends_with(&format!("{} undecided", usize::from(!energy))));
+        w.cfg.sleep = crate::engine::world::Sleep { speed: 1e-4, steps: 10 };
+        let half = w.particles.len() / 2;
+        w.particles.quiet[..half].fill(10);
+        let line = progress_line(&w, &case, &row);
+        assert!(line.ends_with(", 50 % asleep"), "{line}");
+        (rest, energy)
     }
 
     #[test]
