@@ -882,7 +882,7 @@ mod tests {
         assert!(n.iter().any(|l| l.contains("sleep_speed = 0.0001 m/s") && l.contains("YADE")), "{n:?}");
         let base = Case::from_file(&root.join("cases/paper/baseline-5mm-ps2-cone90.toml")).unwrap();
         assert_eq!(native_only_notes(Engine::Liggghts, &base).len(), 1, "only the run length");
-        let yk = Case::from_file(&root.join("cases/diagnostics/friction-split/all.toml")).unwrap();
+        let yk = Case::from_file(&root.join("cases/diagnostics/friction-split/base.toml")).unwrap();
         assert!(native_only_notes(Engine::Liggghts, &yk).iter().any(|l| l.contains("kt_convention")));
         assert!(
             !native_only_notes(Engine::Yade, &yk).iter().any(|l| l.contains("kt_convention")),

@@ -24,18 +24,21 @@ fn every_ci_and_bench_case_resolves() {
             n += 1;
         }
     }
-    assert!(n >= 11, "{n} case and suite files");
+    assert!(n >= 7, "{n} case and suite files");
 }
 
 /// The friction split (README, cross-code results) switches friction per pair and changes
 /// nothing else: μ_s per (grain–grain, grain–wall, grain–projectile) pair as its names say.
 #[test]
 fn friction_split_switches_only_friction() {
-    let dir = root().join("cases/diagnostics/friction-split");
-    let load = |n: &str| Case::from_file(&dir.join(format!("{n}.toml"))).unwrap_or_else(|e| panic!("{n}: {e}"));
-    let all = load("all");
+    let s = Suite::from_file(&root().join("cases/diagnostics/friction-split/suite.toml")).unwrap();
+    assert_eq!(s.cases.len(), 6);
+    let get = |n: &str| {
+        s.cases.iter().find(|c| c.name == format!("diag-friction-{n}")).unwrap_or_else(|| panic!("{n} missing"))
+    };
+    let all = get("all");
     let mu = |c: &Case| [c.materials.grain.mu_s, c.materials.wall.mu_s, c.materials.projectile.mu_s];
-    assert_eq!(mu(&all), [0.09; 3]);
+    assert_eq!(mu(all), [0.09; 3]);
     for (name, want) in [
         ("none", [0.0, 0.0, 0.0]),
         ("grains", [0.09, 0.0, 0.0]),
@@ -43,16 +46,16 @@ fn friction_split_switches_only_friction() {
         ("projectile", [0.0, 0.0, 0.09]),
         ("all-et1", [0.09; 3]),
     ] {
-        let c = load(name);
-        assert_eq!(mu(&c), want, "{name}");
-        assert_eq!(c.bed.hash(), all.bed.hash(), "{name}: same bed");
-        assert_eq!(
-            (c.h, c.kn, c.kt_convention, c.wall_mesh),
-            (all.h, all.kn, all.kt_convention, all.wall_mesh),
-            "{name}"
-        );
+        let c = get(name);
+        assert_eq!(mu(c), want, "{name}");
         let eps_t = if name == "all-et1" { 1.0 } else { all.materials.grain.eps_t };
         assert_eq!(c.materials.grain.eps_t, eps_t, "{name}");
+        // Everything but the friction (and ε_t) is the base's.
+        let mut same = c.clone();
+        same.name = all.name.clone();
+        same.description = all.description.clone();
+        same.materials = all.materials;
+        assert_eq!(&same, all, "{name}");
     }
 }
 
