@@ -32,7 +32,7 @@ fn every_ci_and_bench_case_resolves() {
 #[test]
 fn friction_split_switches_only_friction() {
     let s = Suite::from_file(&root().join("cases/diagnostics/friction-split/suite.toml")).unwrap();
-    assert_eq!(s.cases.len(), 6);
+    assert_eq!(s.cases.len(), 8);
     let get = |n: &str| {
         s.cases.iter().find(|c| c.name == format!("diag-friction-{n}")).unwrap_or_else(|| panic!("{n} missing"))
     };
@@ -56,6 +56,12 @@ fn friction_split_switches_only_friction() {
         same.description = all.description.clone();
         same.materials = all.materials;
         assert_eq!(&same, all, "{name}");
+    }
+    for (name, want) in [("sphere-all", [0.09; 3]), ("sphere-none", [0.0; 3])] {
+        let c = get(name);
+        assert_eq!(mu(c), want, "{name}");
+        assert!(c.projectile.is_sphere() && c.run.max_time == 0.08, "{name}");
+        assert_eq!((c.options, c.kt_convention, c.bed.hash()), (all.options, all.kt_convention, all.bed.hash()), "{name}");
     }
 }
 
