@@ -61,7 +61,11 @@ fn friction_split_switches_only_friction() {
         let c = get(name);
         assert_eq!(mu(c), want, "{name}");
         assert!(c.projectile.is_sphere() && c.run.max_time == 0.08, "{name}");
-        assert_eq!((c.options, c.kt_convention, c.bed.hash()), (all.options, all.kt_convention, all.bed.hash()), "{name}");
+        assert_eq!(
+            (c.options, c.kt_convention, c.bed.hash()),
+            (all.options, all.kt_convention, all.bed.hash()),
+            "{name}"
+        );
     }
 }
 
