@@ -356,4 +356,25 @@ mod base_tests {
         let e = read_tolerances(&child).unwrap_err().to_string();
         assert!(e.contains("\"no.such.rule\" is not a rule of the base file"), "{e}");
     }
+
+    /// The committed tolerance files for suites cut before the ejecta settle (the live cross-code
+    /// CI suite, the diagnostic suites) load and keep every rule of the default file but the two
+    /// that need a finished run.
+    #[test]
+    fn the_cut_suite_tolerance_files_drop_only_the_settling_rules() {
+        let dir = std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/reference"));
+        let full = read_tolerances(&dir.join("tolerances.toml")).unwrap();
+        for f in ["tolerances-xcode.toml", "tolerances-diagnostics.toml"] {
+            let t = read_tolerances(&dir.join(f)).unwrap_or_else(|e| panic!("{f}: {e}"));
+            assert_eq!(t.checks.len(), full.checks.len(), "{f}");
+            let mut dropped: Vec<&str> = full
+                .invariants
+                .iter()
+                .filter(|i| !t.invariants.iter().any(|k| k.id == i.id))
+                .map(|i| i.id.as_str())
+                .collect();
+            dropped.sort();
+            assert_eq!(dropped, ["ejecta.settled", "run.fate-decided"], "{f}");
+        }
+    }
 }
