@@ -415,12 +415,8 @@ fn native_only_notes(engine: Engine, case: &Case) -> Vec<String> {
     )];
     if case.run.sleep_speed > 0.0 {
         notes.push(format!(
-            "run.sleep_speed = {} m/s is a native speed-up: {} integrates every grain at every step",
-            num(case.run.sleep_speed),
-            match engine {
-                Engine::Liggghts => "LIGGGHTS",
-                Engine::Yade => "YADE",
-            }
+            "run.sleep_speed = {} m/s is a native speed-up: this deck integrates every grain at every step",
+            num(case.run.sleep_speed)
         ));
     }
     if engine == Engine::Liggghts && case.kt_convention == KtConvention::Yade {
@@ -879,7 +875,7 @@ mod tests {
         let fast = Case::from_file(&root.join("cases/paper/baseline-5mm-ps2-cone90-fast.toml")).unwrap();
         let n = native_only_notes(Engine::Yade, &fast);
         assert!(n[0].contains("max_time = 1.0 s") && n[0].contains("(energy)"), "{n:?}");
-        assert!(n.iter().any(|l| l.contains("sleep_speed = 0.0001 m/s") && l.contains("YADE")), "{n:?}");
+        assert!(n.iter().any(|l| l.contains("sleep_speed = 0.0001 m/s")), "{n:?}");
         let base = Case::from_file(&root.join("cases/paper/baseline-5mm-ps2-cone90.toml")).unwrap();
         assert_eq!(native_only_notes(Engine::Liggghts, &base).len(), 1, "only the run length");
         let yk = Case::from_file(&root.join("cases/diagnostics/friction-split/base.toml")).unwrap();

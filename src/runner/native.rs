@@ -201,9 +201,10 @@ fn projectile(w: &World) -> &Body {
     &w.bodies[PROJECTILE]
 }
 
-/// The stop rule (module docs; `run.stop_rule` chooses the test for grains near the rim).
-fn decided(w: &World, case: &Case) -> bool {
-    w.time >= case.run.min_time && projectile(w).vel.length() < case.run.rest_speed && undecided(w, case) == 0
+/// The stop rule (module docs; `run.stop_rule` chooses the test for grains near the rim), given
+/// the count of [`undecided`] grains.
+fn decided(w: &World, case: &Case, undecided: usize) -> bool {
+    undecided == 0 && w.time >= case.run.min_time && projectile(w).vel.length() < case.run.rest_speed
 }
 
 /// Grains whose fate the stop rule still waits for: near the rim height and neither at rest nor
@@ -227,13 +228,10 @@ fn undecided(w: &World, case: &Case) -> usize {
 
 /// The progress line of an impact run: ejected mass, depth and projectile speed, the grains the
 /// stop rule still waits for, and with sleeping on the share of grains asleep.
-fn progress_line(w: &World, case: &Case, row: &SeriesRow) -> String {
+fn progress_line(w: &World, row: &SeriesRow, undecided: usize) -> String {
     let mut s = format!(
-        "ejected {:.2} g, depth {:.1} mm, v {:.3} m/s, {} undecided",
-        row.ejected_g,
-        row.depth_mm,
-        row.vz_m_s,
-        undecided(w, case)
+        "ejected {:.2} g, depth {:.1} mm, v {:.3} m/s, {undecided} undecided",
+        row.ejected_g, row.depth_mm, row.vz_m_s
     );
     let sleep = w.cfg.sleep;
     if sleep.on() {
@@ -374,8 +372,9 @@ fn drive(
             write_snapshot(dir, &label, &st.world.particles, &init)?;
             st.next_snapshot += 1;
         }
-        progress.update("impact", st.world.time, case.run.max_time, &progress_line(&st.world, case, &row));
-        if decided(&st.world, case) {
+        let waiting = undecided(&st.world, case);
+        progress.update("impact", st.world.time, case.run.max_time, &progress_line(&st.world, &row, waiting));
+        if decided(&st.world, case, waiting) {
             stop_reason = "fate_decided".to_string();
             break;
         }
@@ -528,10 +527,10 @@ mod tests {
         let (rc, hc, s) = (case.bed.container_radius, case.bed.container_height, case.bed.grain_diameter / 2.0);
         w.particles.pos[0] = DVec3::new(rc - s, 0.0, hc - 0.01);
         w.particles.vel[0] = v;
-        let rest = decided(&w, &case);
+        let rest = decided(&w, &case, undecided(&w, &case));
         assert_eq!(undecided(&w, &case), usize::from(!rest), "one grain moves");
         case.run.stop_rule = crate::case::StopRule::Energy;
-        let energy = decided(&w, &case);
+        let energy = decided(&w, &case, undecided(&w, &case));
         assert_eq!(undecided(&w, &case), usize::from(!energy));
         let row = SeriesRow {
             t_s: w.time,
@@ -542,11 +541,13 @@ mod tests {
             ejected_g: 0.0,
             kinetic_j: 0.0,
         };
-        assert!(progress_line(&w, &case, &row).ends_with(&format!("{} undecided", usize::from(!energy))));
+        assert!(
+            progress_line(&w, &row, undecided(&w, &case)).ends_with(&format!("{} undecided", usize::from(!energy)))
+        );
         w.cfg.sleep = crate::engine::world::Sleep { speed: 1e-4, steps: 10 };
         let half = w.particles.len() / 2;
         w.particles.quiet[..half].fill(10);
-        let line = progress_line(&w, &case, &row);
+        let line = progress_line(&w, &row, 0);
         assert!(line.ends_with(", 50 % asleep"), "{line}");
         (rest, energy)
     }
