@@ -5,7 +5,7 @@
 use crate::bed::Bed;
 use crate::case::Case;
 use crate::engine::World;
-use crate::engine::world::StageTimes;
+use crate::engine::world::{HeapBreakdown, StageTimes};
 use crate::runner::native;
 use serde::Serialize;
 use std::time::Instant;
@@ -47,6 +47,8 @@ pub struct PhaseResult {
     pub pairs_per_grain: f64,
     /// Heap bytes per grain held by the engine (particles, lists with contact history, buffers).
     pub heap_bytes_per_grain: f64,
+    /// The native engine's heap by component (bytes, whole world; absent for LIGGGHTS).
+    pub heap: Option<HeapBreakdown>,
     /// Final-state hash (for checking that thread counts agree).
     pub state_hash: String,
 }
@@ -86,6 +88,7 @@ fn measure(
         rebuilds: w.nl.rebuilds - r0,
         pairs_per_grain: w.nl.n_pairs() as f64 / n.max(1) as f64,
         heap_bytes_per_grain: w.heap_bytes() as f64 / n.max(1) as f64,
+        heap: Some(w.heap_breakdown()),
         state_hash: w.state_hash(),
     })
 }
@@ -169,6 +172,7 @@ pub fn liggghts_phase(
         // LIGGGHTS' own report of its memory per process (all allocations, meshes included).
         heap_bytes_per_grain: crate::external::liggghts::parse::memory_bytes(&log).unwrap_or(f64::NAN)
             / n.max(1) as f64,
+        heap: None,
         state_hash: String::new(),
     })
 }

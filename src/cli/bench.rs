@@ -229,4 +229,20 @@ fn print_row(r: &PhaseResult, json: bool) {
         r.pairs_per_grain,
         r.heap_bytes_per_grain
     );
+    if let Some(m) = &r.heap {
+        let g = |b: usize| b as f64 / r.n_grains.max(1) as f64;
+        println!(
+            "{:10} {:7} heap B/grain: particles {:.0}, predicted v/ω {:.0}, rebuild ref {:.0}, pair index {:.0}, \
+             pair history {:.0}, pair buffer {:.0}, walls {:.0}",
+            r.bed,
+            r.phase,
+            g(m.particles),
+            g(m.predicted),
+            g(m.rebuild_ref),
+            g(m.pair_index),
+            g(m.pair_history),
+            g(m.pair_buffer),
+            g(m.walls)
+        );
+    }
 }

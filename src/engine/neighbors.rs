@@ -279,12 +279,25 @@ impl NeighborList {
         perm
     }
 
-    /// Heap memory of the lists (bytes).
-    pub fn heap_bytes(&self) -> usize {
+    /// Heap memory of the pair list's index arrays: row offsets, partners and the transposed
+    /// index (bytes).
+    pub fn pair_index_bytes(&self) -> usize {
         (self.row_start.capacity() + self.partner.capacity() + self.col_start.capacity() + self.col_pair.capacity()) * 4
-            + self.history.capacity() * std::mem::size_of::<History>()
-            + (self.wall_particle.capacity() + self.wall_index.capacity()) * 4
+    }
+
+    /// Heap memory of the pairs' contact history (bytes).
+    pub fn pair_history_bytes(&self) -> usize {
+        self.history.capacity() * std::mem::size_of::<History>()
+    }
+
+    /// Heap memory of the wall-candidate list with its contact history (bytes).
+    pub fn wall_bytes(&self) -> usize {
+        (self.wall_particle.capacity() + self.wall_index.capacity()) * 4
             + self.wall_history.capacity() * std::mem::size_of::<History>()
-            + self.ref_pos.capacity() * 24
+    }
+
+    /// Heap memory of the positions at the last rebuild (bytes).
+    pub fn ref_pos_bytes(&self) -> usize {
+        self.ref_pos.capacity() * std::mem::size_of::<DVec3>()
     }
 }

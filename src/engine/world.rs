@@ -153,6 +153,40 @@ pub struct StageTimes {
     pub integrate: Duration,
 }
 
+/// Heap memory of a [`World`] by component (bytes), as `ejecta bench` reports it.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
+pub struct HeapBreakdown {
+    /// Particle state: id, position, velocity, spin, force, torque, radius, mass, material,
+    /// sleep counter.
+    pub particles: usize,
+    /// Per-grain step scratch: predicted velocity and spin, wake flags.
+    pub predicted: usize,
+    /// Positions at the last neighbour rebuild (the skin test).
+    pub rebuild_ref: usize,
+    /// Pair list: row offsets, partners and the transposed index of the gather.
+    pub pair_index: usize,
+    /// Contact history of the candidate pairs (tangential spring, previous normal, age).
+    pub pair_history: usize,
+    /// Partner-side force and torque of each pair, and its contact flag (the deterministic
+    /// two-phase gather).
+    pub pair_buffer: usize,
+    /// Wall candidates with their contact history and per-candidate force buffer.
+    pub walls: usize,
+}
+
+impl HeapBreakdown {
+    /// Sum of every component (bytes).
+    pub fn total(&self) -> usize {
+        self.particles
+            + self.predicted
+            + self.rebuild_ref
+            + self.pair_index
+            + self.pair_history
+            + self.pair_buffer
+            + self.walls
+    }
+}
+
 /// Why a run stopped early: a NaN or an overlap beyond the fatal limit.
 #[derive(Clone, Debug, PartialEq, thiserror::Error, Serialize, Deserialize)]
 #[error("diverged at step {step} (t = {time:.6e} s), particle {particle}: {reason}")]
@@ -191,6 +225,15 @@ impl Energy {
 
 /// Partner-side (force, torque) of one pair contact, gathered per particle in pair order.
 type PairOut = (DVec3, DVec3);
+
+/// `v.resize(n, x)` without the amortised doubling of `Vec`'s growth: a per-pair buffer that
+/// grows by a few pairs at a rebuild would otherwise hold up to twice the memory it uses.
+fn resize_exact<T: Clone>(v: &mut Vec<T>, n: usize, x: T) {
+    if n > v.capacity() {
+        v.reserve_exact(n - v.len());
+    }
+    v.resize(n, x);
+}
 
 #[derive(Clone, Copy, Default)]
 struct WallOut {
@@ -551,8 +594,8 @@ impl World {
             let p = &mut self.particles;
             let s = &mut self.scratch;
             let n = p.len();
-            s.vpred.resize(n, DVec3::ZERO);
-            s.wpred.resize(n, DVec3::ZERO);
+            resize_exact(&mut s.vpred, n, DVec3::ZERO);
+            resize_exact(&mut s.wpred, n, DVec3::ZERO);
             let refs = (self.nl.ref_pos.len() == n).then_some(&self.nl.ref_pos);
             let (pos, vel, omega) = (&mut p.pos, &mut p.vel, &mut p.omega);
             let (force, torque, mass, radius) = (&p.force, &p.torque, &p.mass, &p.radius);
@@ -715,9 +758,9 @@ impl World {
         let p = &mut self.particles;
         let s = &mut self.scratch;
         let mats = &self.materials;
-        s.pair_buf.resize(nl.partner.len(), (DVec3::ZERO, DVec3::ZERO));
-        s.pair_active.resize(nl.partner.len(), 0);
-        s.wake.resize(n, 0);
+        resize_exact(&mut s.pair_buf, nl.partner.len(), (DVec3::ZERO, DVec3::ZERO));
+        resize_exact(&mut s.pair_active, nl.partner.len(), 0);
+        resize_exact(&mut s.wake, n, 0);
         let sleep = self.cfg.sleep;
 
         // Phase A: rows in parallel. Split histories and buffers at chunk boundaries. Only pairs in
@@ -885,7 +928,7 @@ impl World {
         let bodies = &self.bodies;
         let mats = &self.materials;
         let m = nl.wall_particle.len();
-        s.wall_buf.resize(m, WallOut::default());
+        resize_exact(&mut s.wall_buf, m, WallOut::default());
         let (wpart, widx) = (&nl.wall_particle, &nl.wall_index);
         let (pos, radius, mass, material) = (&p.pos, &p.radius, &p.mass, &p.material);
         let (vpred, wpred, omega) = (&s.vpred, &s.wpred, &p.omega);
@@ -1158,15 +1201,24 @@ impl World {
         hasher.hex()
     }
 
+    /// Heap memory held by particles, lists and scratch buffers (bytes), by component.
+    pub fn heap_breakdown(&self) -> HeapBreakdown {
+        let s = &self.scratch;
+        let v3 = std::mem::size_of::<DVec3>();
+        HeapBreakdown {
+            particles: self.particles.heap_bytes(),
+            predicted: (s.vpred.capacity() + s.wpred.capacity()) * v3 + s.wake.capacity(),
+            rebuild_ref: self.nl.ref_pos_bytes(),
+            pair_index: self.nl.pair_index_bytes(),
+            pair_history: self.nl.pair_history_bytes(),
+            pair_buffer: s.pair_buf.capacity() * std::mem::size_of::<PairOut>() + s.pair_active.capacity(),
+            walls: self.nl.wall_bytes() + s.wall_buf.capacity() * std::mem::size_of::<WallOut>(),
+        }
+    }
+
     /// Heap memory held by particles, lists and scratch buffers (bytes).
     pub fn heap_bytes(&self) -> usize {
-        let s = &self.scratch;
-        self.particles.heap_bytes()
-            + self.nl.heap_bytes()
-            + (s.vpred.capacity() + s.wpred.capacity()) * 24
-            + s.pair_buf.capacity() * 48
-            + s.pair_active.capacity()
-            + s.wall_buf.capacity() * std::mem::size_of::<WallOut>()
+        self.heap_breakdown().total()
     }
 
     /// Ensures forces are evaluated for the current state (for inspection before the first step).

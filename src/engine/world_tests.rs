@@ -151,3 +151,39 @@ fn a_grain_on_a_shared_facet_edge_has_one_contact_per_facet() {
     let edge = force_z(square(), DVec3::ZERO);
     assert!((edge - 2.0 * exact).abs() < 1e-12, "shared edge: {edge} N, expected 2 × {exact} N");
 }
+
+/// The per-pair buffers grow to the largest pair count seen and no further: `Vec`'s amortised
+/// doubling would hold up to twice the pair buffer's memory after a rebuild that adds a few pairs
+/// (measured: 865 instead of 672 B/grain in the impact phase of the 5k bench bed).
+#[test]
+fn heap_breakdown_sums_and_pair_buffers_hold_no_growth_slack() {
+    let (r, m) = (0.0025, 1.63e-4);
+    let kn = 1e5;
+    let mat = PairMaterial { kn, kt: 2.0 / 7.0 * kn, eps_n: 0.5, eps_t: 0.5, mu_s: 0.3, mu_r: 0.0, mu_t: 0.0 };
+    let h = crate::model::Oscillator::from_restitution(kn, m, 0.5).duration() / 50.0;
+    let mut p = Particles::default();
+    for ix in 0..6 {
+        for iy in 0..6 {
+            for iz in 0..6 {
+                let x = DVec3::new(ix as f64, iy as f64, iz as f64) * 2.3 * r + DVec3::new(0.0, 0.0, r);
+                p.push(x, DVec3::ZERO, r, m, 0);
+            }
+        }
+    }
+    let plane =
+        BodyPart { shape: Shape::Plane(Plane { origin: DVec3::ZERO, normal: DVec3::Z }), material: 1, spin: 0.0 };
+    let bodies = vec![Body::walls("floor", vec![plane], Prescribed::default())];
+    let mats = MaterialTable::uniform(2, PairLaw::from(&mat));
+    let cfg = WorldConfig { h, gravity: DVec3::new(0.0, 0.0, -9.81), skin: 0.05 * r, ..WorldConfig::default() };
+    let mut w = World::new(p, bodies, mats, cfg);
+    let (mut most, first) = (0, w.nl.rebuilds);
+    for _ in 0..20_000 {
+        w.step().unwrap();
+        most = most.max(w.nl.n_pairs());
+        let b = w.heap_breakdown();
+        assert_eq!(b.pair_buffer, most * (48 + 1), "pair buffer holds {} B for {most} pairs", b.pair_buffer);
+        assert_eq!(b.total(), w.heap_bytes());
+    }
+    assert!(w.nl.rebuilds > first + 10, "the lattice must collapse through many rebuilds");
+    assert!(most >= 150, "the settled columns must close up (5 contacts each): {most} pairs");
+}
