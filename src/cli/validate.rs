@@ -261,6 +261,9 @@ fn run_all(
     notes: &mut Vec<String>,
 ) -> Result<Vec<RunData>, InputError> {
     let mut runs = Vec::new();
+    // External runs of this invocation by engine and deck fingerprint: a case whose deck differs
+    // from an earlier one only in comments (native-only options, names) reuses that run.
+    let mut ran: std::collections::HashMap<(String, String), (String, PathBuf)> = Default::default();
     let n = suite.cases.len() * engines.len();
     let mut bar = SuiteBar::new(n, a.quiet);
     let mut k = 0;
@@ -295,7 +298,23 @@ fn run_all(
                         wall_limit: external::RunOptions::default().wall_limit,
                         command,
                     };
-                    external::run(e, case, &bed, &dir, &ropts)
+                    e.locate().and_then(|_| external::deck(e, case, &bed, &ropts.deck)).and_then(|deck| {
+                        let key = (engine.clone(), external::deck_fingerprint(&deck));
+                        if let Some((first, from)) = ran.get(&key) {
+                            notes.push(format!(
+                                "{} [{engine}]: its deck differs from {first}'s only in comments, so {engine} ran \
+                                 once for both ({} reused)",
+                                case.name,
+                                from.display()
+                            ));
+                            return external::execute_from(e, case, &bed, &deck, &dir, &ropts, from);
+                        }
+                        let r = external::execute(e, case, &bed, &deck, &dir, &ropts)?;
+                        if r.status == ejecta::runner::Status::Ok {
+                            ran.insert(key, (case.name.clone(), dir.clone()));
+                        }
+                        Ok(r)
+                    })
                 };
                 match result {
                     Ok(result) => {

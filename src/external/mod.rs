@@ -780,6 +780,23 @@ pub fn run(engine: Engine, case: &Case, bed: &Bed, dir: &Path, opts: &RunOptions
     execute(engine, case, bed, &deck, dir, opts)
 }
 
+/// Fingerprint of what an external code runs (hex SHA-256): every deck file except the manifest
+/// `deck.json`, with whole-line `#` comments removed (both codes' comment syntax). Two cases whose
+/// decks share it differ only in native-only options, names and descriptions, so one run of the
+/// code serves both (see [`execute_from`]).
+pub fn deck_fingerprint(deck: &Deck) -> String {
+    let mut text = String::new();
+    for (name, body) in deck.files.iter().filter(|(n, _)| n != "deck.json") {
+        text.push_str(name);
+        text.push('\n');
+        for line in body.lines().filter(|l| !l.trim_start().starts_with('#')) {
+            text.push_str(line);
+            text.push('\n');
+        }
+    }
+    crate::provenance::sha256_hex(text)
+}
+
 /// Writes `deck` into `dir/deck`, runs it and builds the result (see [`run`]).
 pub fn execute(
     engine: Engine,
@@ -790,6 +807,53 @@ pub fn execute(
     opts: &RunOptions,
 ) -> Result<RunResult, ExternalError> {
     let binary = engine.locate()?;
+    let deck_dir = prepare_dir(case, deck, dir)?;
+    let log = dir.join("log");
+    let started = crate::provenance::utc_now();
+    let mut cmd = match engine {
+        Engine::Liggghts => liggghts::run::command(&binary, &deck.manifest, opts.deck.threads),
+        Engine::Yade => yade::run::command(&binary, &deck.manifest, opts.deck.threads),
+    };
+    cmd.current_dir(&deck_dir);
+    let end = run_process(&mut cmd, &log, opts.wall_limit)?;
+    collect(engine, case, bed, deck, dir, opts, &end, started)
+}
+
+/// The result of `deck` built from the outputs of an earlier, successful run of a deck with the
+/// same [`deck_fingerprint`] in run directory `from`: its log and `deck/out/` are copied into
+/// `dir` (next to this case's own deck) and parsed for this case, without running the code again.
+/// The wall time and start time are the earlier run's.
+pub fn execute_from(
+    engine: Engine,
+    case: &Case,
+    bed: &Bed,
+    deck: &Deck,
+    dir: &Path,
+    opts: &RunOptions,
+    from: &Path,
+) -> Result<RunResult, ExternalError> {
+    let earlier = runner::read_result(from)
+        .map_err(|e| ExternalError::Parse { path: from.to_path_buf(), message: e.to_string() })?;
+    if from == dir || earlier.status != Status::Ok {
+        return Err(ExternalError::Parse {
+            path: from.to_path_buf(),
+            message: "only a successful run in another directory can be reused".into(),
+        });
+    }
+    let deck_dir = prepare_dir(case, deck, dir)?;
+    let (src_out, dst_out) = (from.join("deck").join("out"), deck_dir.join("out"));
+    for entry in std::fs::read_dir(&src_out).map_err(io_err(&src_out))? {
+        let entry = entry.map_err(io_err(&src_out))?;
+        let to = dst_out.join(entry.file_name());
+        std::fs::copy(entry.path(), &to).map_err(io_err(&to))?;
+    }
+    std::fs::copy(from.join("log"), dir.join("log")).map_err(io_err(&dir.join("log")))?;
+    let end = ProcessEnd { code: Some(0), timed_out: false, wall_s: earlier.wall_time_s };
+    collect(engine, case, bed, deck, dir, opts, &end, earlier.provenance.started_utc.clone())
+}
+
+/// Creates `dir` with the case and a fresh `deck/` (its `out/` empty); returns the deck directory.
+fn prepare_dir(case: &Case, deck: &Deck, dir: &Path) -> Result<PathBuf, ExternalError> {
     std::fs::create_dir_all(dir).map_err(io_err(dir))?;
     let _ = std::fs::remove_file(dir.join("result.json"));
     let case_json = serde_json::to_string_pretty(case).expect("case serialises");
@@ -799,14 +863,24 @@ pub fn execute(
         std::fs::remove_dir_all(&deck_dir).map_err(io_err(&deck_dir))?;
     }
     deck.write(&deck_dir)?;
+    Ok(deck_dir)
+}
+
+/// Checks the finished process and its log, parses the outputs in `dir/deck/out` and writes the
+/// run's result (status `failed` with the log's tail on any error).
+#[allow(clippy::too_many_arguments)]
+fn collect(
+    engine: Engine,
+    case: &Case,
+    bed: &Bed,
+    deck: &Deck,
+    dir: &Path,
+    opts: &RunOptions,
+    end: &ProcessEnd,
+    started: String,
+) -> Result<RunResult, ExternalError> {
+    let deck_dir = dir.join("deck");
     let log = dir.join("log");
-    let started = crate::provenance::utc_now();
-    let mut cmd = match engine {
-        Engine::Liggghts => liggghts::run::command(&binary, &deck.manifest, opts.deck.threads),
-        Engine::Yade => yade::run::command(&binary, &deck.manifest, opts.deck.threads),
-    };
-    cmd.current_dir(&deck_dir);
-    let end = run_process(&mut cmd, &log, opts.wall_limit)?;
     let log_text = std::fs::read(&log).map(|b| String::from_utf8_lossy(&b).into_owned()).unwrap_or_default();
     let version = match engine {
         Engine::Liggghts => liggghts::parse::version(&log_text),

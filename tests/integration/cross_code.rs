@@ -128,6 +128,29 @@ fn yade_deck_of_the_ci_case_matches_its_golden_file() {
     check_golden(Engine::Yade);
 }
 
+/// One external run serves cases whose decks differ only in comments (`validate` reuses it): the
+/// native-only k_s convention and the name leave both decks' fingerprints unchanged; friction
+/// changes them.
+#[test]
+fn deck_fingerprint_ignores_native_only_options_but_not_physics() {
+    let c = case("cases/ci/cone90-ps2.toml");
+    let bed = lattice_bed(&c, 2);
+    let mut yk = c.clone();
+    yk.name = "other-name".into();
+    yk.kt_convention = ejecta::case::KtConvention::Yade;
+    let mut mu = c.clone();
+    mu.materials.grain.mu_s += 0.05;
+    for engine in [Engine::Liggghts, Engine::Yade] {
+        let fp =
+            |c: &Case| external::deck_fingerprint(&external::deck(engine, c, &bed, &DeckOptions::default()).unwrap());
+        let d0 = external::deck(engine, &c, &bed, &DeckOptions::default()).unwrap();
+        let d1 = external::deck(engine, &yk, &bed, &DeckOptions::default()).unwrap();
+        assert_ne!(d0.files, d1.files, "{engine:?}: the decks differ in their notes");
+        assert_eq!(fp(&c), fp(&yk), "{engine:?}: same run");
+        assert_ne!(fp(&c), fp(&mu), "{engine:?}: friction changes the deck");
+    }
+}
+
 // ---------------------------------------------------------------- real runs
 
 fn tiny() -> (Case, Bed) {
