@@ -282,7 +282,8 @@ struct Scratch {
     body_radius: Vec<f64>,
 }
 
-/// Read-only inputs of the pair phase (phase A of [`World::compute_forces`]).
+/// Read-only inputs of the contact phase (phase A of [`World::compute_forces`]): grains, pairs
+/// and wall candidates.
 struct PairInputs<'a> {
     pos: &'a [DVec3],
     radius: &'a [f64],
@@ -300,6 +301,13 @@ struct PairInputs<'a> {
     warn: f64,
     fatal: f64,
     sleep: Sleep,
+    wall_particle: &'a [u32],
+    wall_index: &'a [u32],
+    bodies: &'a [Body],
+    shapes: &'a [Shape],
+    owners: &'a [(u16, u16)],
+    body_vpred: &'a [DVec3],
+    body_wpred: &'a [DVec3],
 }
 
 /// Phase A for the rows of work item `c`: each pair once, history in place, own-row sums into
@@ -334,6 +342,7 @@ fn pair_rows<const SLEEP: bool>(
         warn,
         fatal,
         sleep,
+        ..
     } = *inp;
     let vs2 = sleep.speed2();
     let asleep = |i: usize| SLEEP && sleep.asleep(quiet[i]);
@@ -439,6 +448,203 @@ fn pair_rows<const SLEEP: bool>(
         to[a] = tsum;
         if SLEEP {
             wk[a] = wake_i as u8;
+        }
+    }
+    d
+}
+
+/// Phase A for the wall candidates of work item `c` (its grains' candidates, from `e0` on):
+/// history in place, the grain side added to `fo`/`to` after the rows, the body side into
+/// `out` for the serial body sums.
+#[inline(never)]
+#[allow(clippy::too_many_arguments)]
+fn wall_rows(
+    inp: &PairInputs,
+    c: usize,
+    e0: usize,
+    fo: &mut [DVec3],
+    to: &mut [DVec3],
+    hist: &mut [History],
+    out: &mut [WallOut],
+    wk: &mut [u8],
+) -> ChunkDiag {
+    let PairInputs {
+        pos,
+        radius,
+        mass,
+        material,
+        vpred,
+        wpred,
+        omega,
+        quiet,
+        mats,
+        opts,
+        h,
+        warn,
+        fatal,
+        sleep,
+        wall_particle: wpart,
+        wall_index: widx,
+        bodies,
+        shapes,
+        owners,
+        body_vpred: bv,
+        body_wpred: bw,
+        ..
+    } = *inp;
+    let base = c * CHUNK;
+    let mut d = ChunkDiag::NONE;
+    for k in 0..hist.len() {
+        'eval: {
+            let e = e0 + k;
+            let i = wpart[e] as usize;
+            let w = widx[e] as usize;
+            let (b, part) = owners[w];
+            let body = &bodies[b as usize];
+            let grain_asleep = sleep.asleep(quiet[i]);
+            if grain_asleep && !body.moves() {
+                // A sleeping grain on a static wall: frozen, history kept.
+                out[k] = WallOut::default();
+                break 'eval;
+            }
+            let si = radius[i];
+            let mi = mass[i];
+            let ii = 0.4 * mi * si * si;
+            let hk = &mut hist[k];
+            let mu = match (body.is_dynamic(), body.reduced_mass) {
+                (true, ReducedMass::True) => mi * body.mass / (mi + body.mass),
+                _ => mi,
+            };
+            let (vb, wb) = (bv[b as usize], bw[b as usize]);
+            let res: Option<(Geometry, Kinematics, DVec3, u16)> = match &body.geometry {
+                BodyGeometry::Walls(parts) => {
+                    let bp = &parts[part as usize];
+                    shapes[w].closest_point(pos[i], si).map(|q| {
+                        let rel = q - pos[i];
+                        let dist = rel.length();
+                        let nrm = if dist > 0.0 { rel / dist } else { DVec3::Z };
+                        let axis_spin = if bp.spin != 0.0 {
+                            let (o, ax) = super::body::spin_axis(&shapes[w]);
+                            (bp.spin * ax, o)
+                        } else {
+                            (DVec3::ZERO, DVec3::ZERO)
+                        };
+                        let wall_w = wb + axis_spin.0;
+                        let vq = vb + wb.cross(q - body.pos) + axis_spin.0.cross(q - axis_spin.1);
+                        let lp = dist;
+                        let rl = match opts.rolling_lever {
+                            RollingLever::Legacy => lp,
+                            RollingLever::ReducedRadius => si,
+                        };
+                        let wi = wpred[i];
+                        (
+                            Geometry {
+                                n: nrm,
+                                overlap: si - dist,
+                                lp,
+                                ln: 0.0,
+                                roll_lp: rl,
+                                roll_ln: 0.0,
+                                rc: (si * si - lp * lp).max(0.0).sqrt(),
+                                sqrt_mu: mu.sqrt(),
+                            },
+                            Kinematics {
+                                u: vq - vpred[i] + lp * nrm.cross(wi),
+                                spin_sum: omega[i] + wall_w,
+                                v_rot: lp * omega[i].cross(nrm),
+                                roll_compliance: lp * rl / ii,
+                                twist_rate: (body.omega() + axis_spin.0 - omega[i]).dot(nrm),
+                                twist_compliance: 1.0 / ii,
+                            },
+                            q,
+                            bp.material,
+                        )
+                    })
+                }
+                BodyGeometry::Sphere { radius: rb, material: mb } => {
+                    let rho = body.pos - pos[i];
+                    let d2 = rho.length_squared();
+                    let rsum = si + rb;
+                    if d2 < rsum * rsum && d2 > 0.0 {
+                        let dist = d2.sqrt();
+                        let nrm = rho / dist;
+                        let lp = (si * si - rb * rb + d2) / (2.0 * dist);
+                        let ln = dist - lp;
+                        let (rl_p, rl_n) = match opts.rolling_lever {
+                            RollingLever::Legacy => (lp, ln),
+                            RollingLever::ReducedRadius => {
+                                let r = si * rb / rsum;
+                                (r, r)
+                            }
+                        };
+                        let ib_inv = nrm.dot(body.inv_inertia_world() * nrm);
+                        let wi = wpred[i];
+                        Some((
+                            Geometry {
+                                n: nrm,
+                                overlap: rsum - dist,
+                                lp,
+                                ln,
+                                roll_lp: rl_p,
+                                roll_ln: rl_n,
+                                rc: (si * si - lp * lp).max(0.0).sqrt(),
+                                sqrt_mu: mu.sqrt(),
+                            },
+                            Kinematics {
+                                u: vb - vpred[i] + ln * nrm.cross(wb) + lp * nrm.cross(wi),
+                                spin_sum: omega[i] + body.omega(),
+                                v_rot: lp * omega[i].cross(nrm) - ln * body.omega().cross(nrm),
+                                roll_compliance: lp * rl_p / ii + ln * rl_n * ib_inv,
+                                twist_rate: (body.omega() - omega[i]).dot(nrm),
+                                twist_compliance: 1.0 / ii + ib_inv,
+                            },
+                            pos[i] + lp * nrm,
+                            *mb,
+                        ))
+                    } else {
+                        None
+                    }
+                }
+            };
+            match res {
+                None => {
+                    if hk.age != 0 {
+                        hk.reset();
+                    }
+                    out[k] = WallOut::default();
+                }
+                Some((geom, kin, q, mat)) => {
+                    let ratio = geom.overlap / si;
+                    d.max_ratio = d.max_ratio.max(ratio);
+                    if ratio > warn {
+                        d.above += 1;
+                    }
+                    if ratio > fatal {
+                        d.fatal.get_or_insert((i, ratio));
+                        out[k] = WallOut::default();
+                        break 'eval;
+                    }
+                    let law = mats.get(material[i], mat);
+                    let o: Output = contact::evaluate(law, &opts, &geom, &kin, hk, h);
+                    let body_torque = match body.geometry {
+                        BodyGeometry::Walls(_) => (q - body.pos).cross(-o.f) + o.tn,
+                        BodyGeometry::Sphere { .. } => o.tn,
+                    };
+                    // A moving body wakes a sleeping grain it touches (a body at rest
+                    // still feels the grain's reaction).
+                    let wake = grain_asleep && bv[b as usize].length_squared() > sleep.speed2();
+                    out[k] = WallOut { f: o.f, tp: o.tp, body_torque, wake };
+                }
+            }
+        }
+        // Added to the own-row sums in candidate order, zeros included (as the serial
+        // apply of earlier builds did: the sums stay bit-identical).
+        let o = &out[k];
+        let a = wpart[e0 + k] as usize - base;
+        fo[a] += o.f;
+        to[a] += o.tp;
+        if o.wake {
+            wk[a] = 1;
         }
     }
     d
@@ -785,6 +991,26 @@ impl World {
                 start = end;
             }
         }
+        // The wall candidates (sorted by grain) of each work item, with their histories and
+        // output slots.
+        let m = nl.wall_particle.len();
+        resize_exact(&mut s.wall_buf, m, WallOut::default());
+        let mut wall_parts: Vec<(usize, &mut [History], &mut [WallOut])> = Vec::new();
+        {
+            let mut hrest: &mut [History] = &mut nl.wall_history;
+            let mut orest: &mut [WallOut] = &mut s.wall_buf;
+            let mut start = 0usize;
+            for c in 0..n.div_ceil(CHUNK) {
+                let end = start + nl.wall_particle[start..].partition_point(|&i| (i as usize) < (c + 1) * CHUNK);
+                let (h1, h2) = std::mem::take(&mut hrest).split_at_mut(end - start);
+                let (o1, o2) = std::mem::take(&mut orest).split_at_mut(end - start);
+                wall_parts.push((start, h1, o1));
+                hrest = h2;
+                orest = o2;
+                start = end;
+            }
+            debug_assert_eq!(start, m, "wall candidates must be sorted by grain");
+        }
         let inp = PairInputs {
             pos: &p.pos,
             radius: &p.radius,
@@ -802,30 +1028,58 @@ impl World {
             warn,
             fatal,
             sleep,
+            wall_particle: &nl.wall_particle,
+            wall_index: &nl.wall_index,
+            bodies: &self.bodies,
+            shapes: &s.shapes,
+            owners: &s.owners,
+            body_vpred: &s.body_vpred,
+            body_wpred: &s.body_wpred,
         };
-        let diag = p
+        // Each work item: its rows, then its grains' wall candidates (added to the own-row sums
+        // in candidate order). The thread time of each part apportions the phase's wall time
+        // between the pair and wall stages.
+        let (diag, rows_t, walls_t) = p
             .force
             .par_chunks_mut(CHUNK)
             .zip(p.torque.par_chunks_mut(CHUNK))
             .zip(hist_parts.into_par_iter().zip(buf_parts.into_par_iter()))
-            .zip(s.wake.par_chunks_mut(CHUNK))
+            .zip(s.wake.par_chunks_mut(CHUNK).zip(wall_parts.into_par_iter()))
             .enumerate()
-            .map(|(c, (((fo, to), (hist, (buf, act))), wk))| {
-                if sleep.on() {
+            .map(|(c, (((fo, to), (hist, (buf, act))), (wk, (e0, whist, wout))))| {
+                let t = Instant::now();
+                let d = if sleep.on() {
                     pair_rows::<true>(&inp, c, fo, to, hist, buf, act, wk)
                 } else {
                     pair_rows::<false>(&inp, c, fo, to, hist, buf, act, wk)
-                }
+                };
+                let tw = Instant::now();
+                let dw = wall_rows(&inp, c, e0, fo, to, whist, wout, wk);
+                (d.merge(dw), tw - t, tw.elapsed())
             })
-            .reduce(|| ChunkDiag::NONE, ChunkDiag::merge);
+            .reduce(
+                || (ChunkDiag::NONE, Duration::ZERO, Duration::ZERO),
+                |a, b| (a.0.merge(b.0), a.1 + b.1, a.2 + b.2),
+            );
 
         let t1 = Instant::now();
-        self.times.pairs += t1 - t0;
-
-        // Phase C: grain–wall contacts (added to the own-row sums in candidate order).
-        let wall_diag = self.wall_contacts();
+        // The body side of the wall contacts, serial in candidate order.
+        for b in self.bodies.iter_mut() {
+            b.force = DVec3::ZERO;
+            b.torque = DVec3::ZERO;
+        }
+        for (e, o) in self.scratch.wall_buf.iter().enumerate() {
+            let (b, _) = self.scratch.owners[self.nl.wall_index[e] as usize];
+            let body = &mut self.bodies[b as usize];
+            body.force -= o.f;
+            body.torque += o.body_torque;
+        }
         let t2 = Instant::now();
-        self.times.walls += t2 - t1;
+        let phase = (t1 - t0).as_secs_f64();
+        let busy = (rows_t + walls_t).as_secs_f64();
+        let wall_share = if busy > 0.0 { walls_t.as_secs_f64() / busy } else { 0.0 };
+        self.times.walls += Duration::from_secs_f64(phase * wall_share) + (t2 - t1);
+        self.times.pairs += Duration::from_secs_f64(phase * (1.0 - wall_share));
 
         // Phase B: gather the partner side in pair order, then the closing kick.
         let bad = {
@@ -902,7 +1156,7 @@ impl World {
             return Err(self.diverged(i, "non-finite velocity or spin".into()));
         }
 
-        let total = diag.merge(wall_diag);
+        let total = diag;
         self.overlaps.max_ratio = self.overlaps.max_ratio.max(total.max_ratio);
         self.overlaps.above_warn += total.above;
         if let Some((i, r)) = total.fatal {
@@ -916,194 +1170,6 @@ impl World {
             ));
         }
         Ok(())
-    }
-
-    fn wall_contacts(&mut self) -> ChunkDiag {
-        let h = self.cfg.h;
-        let opts = self.cfg.options;
-        let (warn, fatal) = (self.cfg.overlap_warn, self.cfg.overlap_fatal);
-        let nl = &mut self.nl;
-        let p = &mut self.particles;
-        let s = &mut self.scratch;
-        let bodies = &self.bodies;
-        let mats = &self.materials;
-        let m = nl.wall_particle.len();
-        resize_exact(&mut s.wall_buf, m, WallOut::default());
-        let (wpart, widx) = (&nl.wall_particle, &nl.wall_index);
-        let (pos, radius, mass, material) = (&p.pos, &p.radius, &p.mass, &p.material);
-        let (vpred, wpred, omega) = (&s.vpred, &s.wpred, &p.omega);
-        let (shapes, owners, bv, bw) = (&s.shapes, &s.owners, &s.body_vpred, &s.body_wpred);
-        let (quiet, sleep) = (&p.quiet, self.cfg.sleep);
-        let diag = nl
-            .wall_history
-            .par_chunks_mut(CHUNK)
-            .zip(s.wall_buf.par_chunks_mut(CHUNK))
-            .enumerate()
-            .map(|(c, (hist, out))| {
-                let mut d = ChunkDiag::NONE;
-                for k in 0..hist.len() {
-                    let e = c * CHUNK + k;
-                    let i = wpart[e] as usize;
-                    let w = widx[e] as usize;
-                    let (b, part) = owners[w];
-                    let body = &bodies[b as usize];
-                    let grain_asleep = sleep.asleep(quiet[i]);
-                    if grain_asleep && !body.moves() {
-                        // A sleeping grain on a static wall: frozen, history kept.
-                        out[k] = WallOut::default();
-                        continue;
-                    }
-                    let si = radius[i];
-                    let mi = mass[i];
-                    let ii = 0.4 * mi * si * si;
-                    let hk = &mut hist[k];
-                    let mu = match (body.is_dynamic(), body.reduced_mass) {
-                        (true, ReducedMass::True) => mi * body.mass / (mi + body.mass),
-                        _ => mi,
-                    };
-                    let (vb, wb) = (bv[b as usize], bw[b as usize]);
-                    let res: Option<(Geometry, Kinematics, DVec3, u16)> = match &body.geometry {
-                        BodyGeometry::Walls(parts) => {
-                            let bp = &parts[part as usize];
-                            shapes[w].closest_point(pos[i], si).map(|q| {
-                                let rel = q - pos[i];
-                                let dist = rel.length();
-                                let nrm = if dist > 0.0 { rel / dist } else { DVec3::Z };
-                                let axis_spin = if bp.spin != 0.0 {
-                                    let (o, ax) = super::body::spin_axis(&shapes[w]);
-                                    (bp.spin * ax, o)
-                                } else {
-                                    (DVec3::ZERO, DVec3::ZERO)
-                                };
-                                let wall_w = wb + axis_spin.0;
-                                let vq = vb + wb.cross(q - body.pos) + axis_spin.0.cross(q - axis_spin.1);
-                                let lp = dist;
-                                let rl = match opts.rolling_lever {
-                                    RollingLever::Legacy => lp,
-                                    RollingLever::ReducedRadius => si,
-                                };
-                                let wi = wpred[i];
-                                (
-                                    Geometry {
-                                        n: nrm,
-                                        overlap: si - dist,
-                                        lp,
-                                        ln: 0.0,
-                                        roll_lp: rl,
-                                        roll_ln: 0.0,
-                                        rc: (si * si - lp * lp).max(0.0).sqrt(),
-                                        sqrt_mu: mu.sqrt(),
-                                    },
-                                    Kinematics {
-                                        u: vq - vpred[i] + lp * nrm.cross(wi),
-                                        spin_sum: omega[i] + wall_w,
-                                        v_rot: lp * omega[i].cross(nrm),
-                                        roll_compliance: lp * rl / ii,
-                                        twist_rate: (body.omega() + axis_spin.0 - omega[i]).dot(nrm),
-                                        twist_compliance: 1.0 / ii,
-                                    },
-                                    q,
-                                    bp.material,
-                                )
-                            })
-                        }
-                        BodyGeometry::Sphere { radius: rb, material: mb } => {
-                            let rho = body.pos - pos[i];
-                            let d2 = rho.length_squared();
-                            let rsum = si + rb;
-                            if d2 < rsum * rsum && d2 > 0.0 {
-                                let dist = d2.sqrt();
-                                let nrm = rho / dist;
-                                let lp = (si * si - rb * rb + d2) / (2.0 * dist);
-                                let ln = dist - lp;
-                                let (rl_p, rl_n) = match opts.rolling_lever {
-                                    RollingLever::Legacy => (lp, ln),
-                                    RollingLever::ReducedRadius => {
-                                        let r = si * rb / rsum;
-                                        (r, r)
-                                    }
-                                };
-                                let ib_inv = nrm.dot(body.inv_inertia_world() * nrm);
-                                let wi = wpred[i];
-                                Some((
-                                    Geometry {
-                                        n: nrm,
-                                        overlap: rsum - dist,
-                                        lp,
-                                        ln,
-                                        roll_lp: rl_p,
-                                        roll_ln: rl_n,
-                                        rc: (si * si - lp * lp).max(0.0).sqrt(),
-                                        sqrt_mu: mu.sqrt(),
-                                    },
-                                    Kinematics {
-                                        u: vb - vpred[i] + ln * nrm.cross(wb) + lp * nrm.cross(wi),
-                                        spin_sum: omega[i] + body.omega(),
-                                        v_rot: lp * omega[i].cross(nrm) - ln * body.omega().cross(nrm),
-                                        roll_compliance: lp * rl_p / ii + ln * rl_n * ib_inv,
-                                        twist_rate: (body.omega() - omega[i]).dot(nrm),
-                                        twist_compliance: 1.0 / ii + ib_inv,
-                                    },
-                                    pos[i] + lp * nrm,
-                                    *mb,
-                                ))
-                            } else {
-                                None
-                            }
-                        }
-                    };
-                    match res {
-                        None => {
-                            if hk.age != 0 {
-                                hk.reset();
-                            }
-                            out[k] = WallOut::default();
-                        }
-                        Some((geom, kin, q, mat)) => {
-                            let ratio = geom.overlap / si;
-                            d.max_ratio = d.max_ratio.max(ratio);
-                            if ratio > warn {
-                                d.above += 1;
-                            }
-                            if ratio > fatal {
-                                d.fatal.get_or_insert((i, ratio));
-                                out[k] = WallOut::default();
-                                continue;
-                            }
-                            let law = mats.get(material[i], mat);
-                            let o: Output = contact::evaluate(law, &opts, &geom, &kin, hk, h);
-                            let body_torque = match body.geometry {
-                                BodyGeometry::Walls(_) => (q - body.pos).cross(-o.f) + o.tn,
-                                BodyGeometry::Sphere { .. } => o.tn,
-                            };
-                            // A moving body wakes a sleeping grain it touches (a body at rest
-                            // still feels the grain's reaction).
-                            let wake = grain_asleep && bv[b as usize].length_squared() > sleep.speed2();
-                            out[k] = WallOut { f: o.f, tp: o.tp, body_torque, wake };
-                        }
-                    }
-                }
-                d
-            })
-            .reduce(|| ChunkDiag::NONE, ChunkDiag::merge);
-
-        for b in self.bodies.iter_mut() {
-            b.force = DVec3::ZERO;
-            b.torque = DVec3::ZERO;
-        }
-        for (e, o) in s.wall_buf.iter().enumerate() {
-            let i = nl.wall_particle[e] as usize;
-            if o.wake {
-                s.wake[i] = 1;
-            }
-            p.force[i] += o.f;
-            p.torque[i] += o.tp;
-            let (b, _) = s.owners[nl.wall_index[e] as usize];
-            let body = &mut self.bodies[b as usize];
-            body.force -= o.f;
-            body.torque += o.body_torque;
-        }
-        diag
     }
 
     /// Energy budget at the current state (J). Spring energy counts contacts active last step.
