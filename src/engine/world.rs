@@ -5,8 +5,9 @@
 //! 2. drift r ← r + h v; prescribed bodies placed at X(t + h), dynamic bodies drifted;
 //! 3. neighbour check: rebuild if a grain moved > skin/2, or a grain plus a wall > skin;
 //! 4. predicted velocities v_pred = v + (h/2) a_n used by every dashpot (spec §2);
-//! 5. contacts: pairs in parallel (each once, history in place), gathered per particle in a fixed
-//!    order; grain–wall contacts in parallel, applied in candidate order;
+//! 5. contacts: pairs in parallel (each once, history in place), and in the same work items each
+//!    grain's wall candidates after its rows, added in candidate order; the partner side gathered
+//!    per particle in a fixed order; the bodies' sums serial in candidate order;
 //! 6. closing kick with the new accelerations; NaN and overlap guards.
 //!
 //! Every reduction uses fixed chunks, so results are bit-identical for any number of threads.
