@@ -126,6 +126,59 @@ pub fn static_phase(
     measure(label, "static", w, threads, warmup, steps)
 }
 
+/// The settled bed of `case` copied `tiles` times side by side on one floor, each copy in its own
+/// container side wall, the projectile parked above the first ([`static_case`]): a bed of
+/// `tiles` × N grains with the local structure of the original, for measuring how the cost per
+/// particle-step scales with N (issue #6: flat to ≈210k grains) before a bed that large is
+/// prepared. Copies sit on a square-ish grid with 5 mm between containers.
+///
+/// Panics if `tiles` is 0.
+pub fn tiled_world(case: &Case, bed: &Bed, tiles: usize, steps: u64) -> World {
+    assert!(tiles > 0, "at least one tile");
+    let (w0, _, _) = native::build_world(&static_case(case, steps), bed);
+    let pitch = 2.0 * case.bed.container_radius + 5e-3;
+    let cols = (tiles as f64).sqrt().ceil() as usize;
+    let mut particles = crate::engine::Particles::default();
+    let mut bodies = Vec::new();
+    for t in 0..tiles {
+        let shift = glam::DVec3::new((t % cols) as f64 * pitch, (t / cols) as f64 * pitch, 0.0);
+        let p = &w0.particles;
+        for i in 0..p.len() {
+            particles.push(p.pos[i] + shift, p.vel[i], p.radius[i], p.mass[i], p.material[i]);
+        }
+        for b in &w0.bodies {
+            if t > 0 && b.is_dynamic() {
+                continue; // one projectile
+            }
+            let mut b = b.clone();
+            if t > 0 {
+                // The floor (an infinite plane) once; the side wall of every copy.
+                if let crate::engine::BodyGeometry::Walls(parts) = &mut b.geometry {
+                    parts.retain(|q| !matches!(q.shape, crate::engine::Shape::Plane(_)));
+                }
+                b.name = format!("{}-{t}", b.name);
+            }
+            b.pos += shift;
+            b.pos0 += shift;
+            bodies.push(b);
+        }
+    }
+    World::new(particles, bodies, w0.materials.clone(), w0.cfg.clone())
+}
+
+/// The static phase of [`tiled_world`]: `steps` timed steps after `warmup`.
+pub fn tiled_static_phase(
+    label: &str,
+    case: &Case,
+    bed: &Bed,
+    tiles: usize,
+    threads: usize,
+    warmup: u64,
+    steps: u64,
+) -> Result<PhaseResult, crate::engine::Diverged> {
+    measure(&format!("{label}x{tiles}"), "static", tiled_world(case, bed, tiles, steps), threads, warmup, steps)
+}
+
 /// Throughput of LIGGGHTS on the same bed, constants and steps: the deck of `case` (use
 /// [`static_case`] or [`impact_case`]) without intermediate dumps, run in `dir` on `ranks` MPI
 /// ranks; timed by LIGGGHTS' own loop time.
@@ -196,4 +249,37 @@ pub fn peak_rss_bytes() -> Option<u64> {
     let line = s.lines().find(|l| l.starts_with("VmHWM:"))?;
     let kb: u64 = line.split_whitespace().nth(1)?.parse().ok()?;
     Some(kb * 1024)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::path::Path;
+
+    /// The copies of a tiled bed do not touch each other: each keeps the pair count of the
+    /// original bed, there is one floor and one projectile, and the settled copies stay at rest.
+    #[test]
+    fn tiled_bed_copies_are_independent_and_settled() {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+        let case = Case::from_file(&root.join("cases/ci/cone90-ps2.toml")).unwrap();
+        let bed = Bed::load_cached(&root.join("beds"), &case.bed).unwrap().expect("CI bed committed");
+        let n = bed.particles.len();
+        let (mut one, _, _) = native::build_world(&static_case(&case, 50), &bed);
+        let mut four = tiled_world(&case, &bed, 4, 50);
+        assert_eq!(four.particles.len(), 4 * n);
+        assert_eq!(four.bodies.iter().filter(|b| b.is_dynamic()).count(), 1, "one projectile");
+        let planes = four
+            .bodies
+            .iter()
+            .flat_map(|b| b.world_shapes())
+            .filter(|s| matches!(s, crate::engine::Shape::Plane(_)))
+            .count();
+        assert_eq!(planes, 1, "one floor");
+        one.run_steps(50).unwrap();
+        four.run_steps(50).unwrap();
+        assert_eq!(four.nl.n_pairs(), 4 * one.nl.n_pairs(), "no pairs between copies");
+        let vmax = |w: &World| w.particles.vel.iter().map(|v| v.length()).fold(0.0, f64::max);
+        let (v1, v4) = (vmax(&one), vmax(&four));
+        assert!(v4 < 2.0 * v1 + 1e-3, "the copies stay as settled as the original: {v4:e} vs {v1:e} m/s");
+    }
 }

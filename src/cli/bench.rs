@@ -46,6 +46,11 @@ pub struct Args {
     /// Override the case's time step (s) (e.g. 3e-7 with --kn 1e7).
     #[arg(long)]
     h: Option<f64>,
+    /// Also measure the static phase of this many side-by-side copies of each bed (e.g. 40 copies
+    /// of the 5,233-grain bed = 209,320 grains, for the cost-per-grain scaling to the 3-mm bed's
+    /// ≈210k before that bed is prepared).
+    #[arg(long)]
+    tiles: Option<usize>,
 }
 
 pub fn run(a: Args) -> Result<Outcome, InputError> {
@@ -62,6 +67,9 @@ pub fn run(a: Args) -> Result<Outcome, InputError> {
     };
     if a.threads.is_empty() || a.threads.contains(&0) {
         return Err(anyhow!("--threads takes positive thread counts, e.g. 1,2").into());
+    }
+    if a.tiles == Some(0) {
+        return Err(anyhow!("--tiles takes a positive number of copies, e.g. 40").into());
     }
     let mut results: Vec<PhaseResult> = Vec::new();
     for path in &cases {
@@ -117,6 +125,13 @@ pub fn run(a: Args) -> Result<Outcome, InputError> {
                 eprintln!("bench {label}: impact, {t} thread(s), {steps} steps ({} ms)", a.impact_ms);
                 let r = bench::impact_phase(&label, &case, &bed, t, steps)
                     .map_err(|e| anyhow!("impact phase diverged: {e}"))?;
+                print_row(&r, a.json);
+                results.push(r);
+            }
+            if let Some(n) = a.tiles {
+                eprintln!("bench {label}: static, {n} copies ({} grains), {t} thread(s)", n * bed.particles.len());
+                let r = bench::tiled_static_phase(&label, &case, &bed, n, t, 200, a.static_steps)
+                    .map_err(|e| anyhow!("tiled static phase diverged: {e}"))?;
                 print_row(&r, a.json);
                 results.push(r);
             }
