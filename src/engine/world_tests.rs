@@ -152,11 +152,8 @@ fn a_grain_on_a_shared_facet_edge_has_one_contact_per_facet() {
     assert!((edge - 2.0 * exact).abs() < 1e-12, "shared edge: {edge} N, expected 2 × {exact} N");
 }
 
-/// The per-pair buffers grow to the largest pair count seen and no further: `Vec`'s amortised
-/// doubling would hold up to twice the pair buffer's memory after a rebuild that adds a few pairs
-/// (measured: 865 instead of 672 B/grain in the impact phase of the 5k bench bed).
-#[test]
-fn heap_breakdown_sums_and_pair_buffers_hold_no_growth_slack() {
+/// 216 grains on a loose 6×6×6 lattice above a floor, falling into columns (many rebuilds).
+fn falling_lattice() -> World {
     let (r, m) = (0.0025, 1.63e-4);
     let kn = 1e5;
     let mat = PairMaterial { kn, kt: 2.0 / 7.0 * kn, eps_n: 0.5, eps_t: 0.5, mu_s: 0.3, mu_r: 0.0, mu_t: 0.0 };
@@ -175,7 +172,15 @@ fn heap_breakdown_sums_and_pair_buffers_hold_no_growth_slack() {
     let bodies = vec![Body::walls("floor", vec![plane], Prescribed::default())];
     let mats = MaterialTable::uniform(2, PairLaw::from(&mat));
     let cfg = WorldConfig { h, gravity: DVec3::new(0.0, 0.0, -9.81), skin: 0.05 * r, ..WorldConfig::default() };
-    let mut w = World::new(p, bodies, mats, cfg);
+    World::new(p, bodies, mats, cfg)
+}
+
+/// The per-pair buffers grow to the largest pair count seen and no further: `Vec`'s amortised
+/// doubling would hold up to twice the pair buffer's memory after a rebuild that adds a few pairs
+/// (measured: 865 instead of 672 B/grain in the impact phase of the 5k bench bed).
+#[test]
+fn heap_breakdown_sums_and_pair_buffers_hold_no_growth_slack() {
+    let mut w = falling_lattice();
     let (mut most, first) = (0, w.nl.rebuilds);
     for _ in 0..20_000 {
         w.step().unwrap();
