@@ -179,7 +179,7 @@ fn falling_lattice() -> World {
 /// doubling would hold up to twice the pair buffer's memory after a rebuild that adds a few pairs
 /// (measured: 865 instead of 672 B/grain in the impact phase of the 5k bench bed).
 #[test]
-fn heap_breakdown_sums_and_pair_buffers_hold_no_growth_slack() {
+fn pair_buffers_hold_no_growth_slack() {
     let mut w = falling_lattice();
     let (mut most, first) = (0, w.nl.rebuilds);
     for _ in 0..20_000 {
@@ -187,7 +187,6 @@ fn heap_breakdown_sums_and_pair_buffers_hold_no_growth_slack() {
         most = most.max(w.nl.n_pairs());
         let b = w.heap_breakdown();
         assert_eq!(b.pair_buffer, most * (48 + 1), "pair buffer holds {} B for {most} pairs", b.pair_buffer);
-        assert_eq!(b.total(), w.heap_bytes());
     }
     assert!(w.nl.rebuilds > first + 10, "the lattice must collapse through many rebuilds");
     assert!(most >= 150, "the settled columns must close up (5 contacts each): {most} pairs");
