@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<testsuites name="ejecta validate ci" tests="120" skipped="0" failures="0" errors="0" time="557.874">
+<testsuites name="ejecta validate ci" tests="120" skipped="0" failures="0" errors="0" time="0.033">
     <testsuite name="ci.invariant" tests="32" skipped="0" errors="0" failures="0">
         <testcase name="run.status / ci-cone90-ps2 [native]" classname="run.status">
             <properties>
@@ -118,12 +118,12 @@ ejected mass between 60.799 and 60.799 g in that window</system-out>
                 <property name="outcome" value="pass"/>
                 <property name="gated" value="true"/>
                 <property name="measured" value="0.1630 g"/>
-                <property name="reference" value="≤ 2% of 58.028 g over the last 10.000 ms"/>
-                <property name="tolerance" value="≤ 1.161 g"/>
+                <property name="reference" value="≤ 2% of 54.931 g over the last 10.000 ms"/>
+                <property name="tolerance" value="≤ 1.099 g"/>
                 <property name="gap" value="0 g"/>
             </properties>
-            <system-out>pass: measured 0.1630 g vs reference ≤ 2% of 58.028 g over the last 10.000 ms, gap +0.0000 g; tolerance ≤ 1.161 g
-ejected mass between 57.865 and 58.028 g in that window</system-out>
+            <system-out>pass: measured 0.1630 g vs reference ≤ 2% of 54.931 g over the last 10.000 ms, gap +0.0000 g; tolerance ≤ 1.099 g
+ejected mass between 54.768 and 54.931 g in that window</system-out>
         </testcase>
         <testcase name="ejecta.settled / ci-cone90-ps2-matched-yade [native]" classname="ejecta.settled">
             <properties>
@@ -163,11 +163,11 @@ ejected mass between 55.257 and 55.420 g in that window</system-out>
             <properties>
                 <property name="outcome" value="pass"/>
                 <property name="gated" value="true"/>
-                <property name="measured" value="final 24.935 mm, max 25.097 mm"/>
+                <property name="measured" value="final 24.605 mm, max 24.930 mm"/>
                 <property name="reference" value="0 &lt; final ≤ max"/>
                 <property name="tolerance" value="exact"/>
             </properties>
-            <system-out>pass: measured final 24.935 mm, max 25.097 mm vs reference 0 &lt; final ≤ max; tolerance exact
+            <system-out>pass: measured final 24.605 mm, max 24.930 mm vs reference 0 &lt; final ≤ max; tolerance exact
 </system-out>
         </testcase>
         <testcase name="run.depth-order / ci-cone90-ps2-matched-yade [native]" classname="run.depth-order">
@@ -257,12 +257,12 @@ global 0.6185</system-out>
             <properties>
                 <property name="outcome" value="pass"/>
                 <property name="gated" value="true"/>
-                <property name="measured" value="4.234 %"/>
+                <property name="measured" value="4.233 %"/>
                 <property name="reference" value="2 × v√(m/k_n)/R = 2 × 5.618 % (k_n = 1e6 N/m)"/>
                 <property name="tolerance" value="≤ 11.235 %"/>
                 <property name="gap" value="0 %"/>
             </properties>
-            <system-out>pass: measured 4.234 % vs reference 2 × v√(m/k_n)/R = 2 × 5.618 % (k_n = 1e6 N/m), gap +0.0000 %; tolerance ≤ 11.235 %
+            <system-out>pass: measured 4.233 % vs reference 2 × v√(m/k_n)/R = 2 × 5.618 % (k_n = 1e6 N/m), gap +0.0000 %; tolerance ≤ 11.235 %
 463 contact-steps above 3 %</system-out>
         </testcase>
         <testcase name="contact.overlap / ci-cone90-ps2-matched-yade [native]" classname="contact.overlap">
@@ -306,12 +306,12 @@ global 0.6185</system-out>
                 <property name="outcome" value="pass"/>
                 <property name="gated" value="true"/>
                 <property name="measured" value="0.1008 J"/>
-                <property name="reference" value="≤ 0.3767 J = (½Mv² 0.2843 J + M g d_max + m_ej g H) × 1.1"/>
+                <property name="reference" value="≤ 0.3741 J = (½Mv² 0.2843 J + M g d_max + m_ej g H) × 1.1"/>
                 <property name="tolerance" value="margin 10%"/>
                 <property name="gap" value="0 J"/>
             </properties>
-            <system-out>pass: measured 0.1008 J vs reference ≤ 0.3767 J = (½Mv² 0.2843 J + M g d_max + m_ej g H) × 1.1, gap +0.0000 J; tolerance margin 10%
-26.8 % of the budget</system-out>
+            <system-out>pass: measured 0.1008 J vs reference ≤ 0.3741 J = (½Mv² 0.2843 J + M g d_max + m_ej g H) × 1.1, gap +0.0000 J; tolerance margin 10%
+26.9 % of the budget</system-out>
         </testcase>
         <testcase name="energy.budget / ci-cone90-ps2-matched-yade [native]" classname="energy.budget">
             <properties>
@@ -353,12 +353,12 @@ global 0.6185</system-out>
             <properties>
                 <property name="outcome" value="pass"/>
                 <property name="gated" value="true"/>
-                <property name="measured" value="58.028 g"/>
+                <property name="measured" value="54.931 g"/>
                 <property name="reference" value="0.163 g ≤ m ≤ bed mass 774.4 g"/>
                 <property name="tolerance" value="inside range"/>
                 <property name="gap" value="0 g"/>
             </properties>
-            <system-out>pass: measured 58.028 g vs reference 0.163 g ≤ m ≤ bed mass 774.4 g, gap +0.0000 g; tolerance inside range
+            <system-out>pass: measured 54.931 g vs reference 0.163 g ≤ m ≤ bed mass 774.4 g, gap +0.0000 g; tolerance inside range
 </system-out>
         </testcase>
         <testcase name="ejecta.accounting / ci-cone90-ps2-matched-yade [native]" classname="ejecta.accounting">
@@ -379,25 +379,25 @@ global 0.6185</system-out>
             <properties>
                 <property name="outcome" value="info: outside"/>
                 <property name="gated" value="false"/>
-                <property name="measured" value="57.539 ± 1.922 g (1σ, n = 3)"/>
+                <property name="measured" value="56.507 ± 2.319 g (1σ, n = 3)"/>
                 <property name="reference" value="28.0343 ± 1.9422 g (1σ, n = 9)"/>
                 <property name="tolerance" value="p ≥ 0.05"/>
-                <property name="gap" value="29.504700000000547 g"/>
+                <property name="gap" value="28.47236666666719 g"/>
             </properties>
-            <system-out>info: outside: measured 57.539 ± 1.922 g (1σ, n = 3) vs reference 28.0343 ± 1.9422 g (1σ, n = 9), gap +29.5047 g; tolerance p ≥ 0.05, below α by 0.050
-analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; Welch t = 22.968 (df 3.5), p = 0.000; F-test F = s²/σ² = 0.979 (df 2, 8), p = 0.833; α = 0.05</system-out>
+            <system-out>info: outside: measured 56.507 ± 2.319 g (1σ, n = 3) vs reference 28.0343 ± 1.9422 g (1σ, n = 9), gap +28.4724 g; tolerance p ≥ 0.05, below α by 0.050
+analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; Welch t = 19.148 (df 3.0), p = 0.000; F-test F = s²/σ² = 1.425 (df 2, 8), p = 0.591; α = 0.05</system-out>
         </testcase>
         <testcase name="paper.scatter / s14.scatter-3mm.ejected-mass / 3 runs [native] (analogue)" classname="paper.scatter">
             <properties>
                 <property name="outcome" value="info: outside"/>
                 <property name="gated" value="false"/>
-                <property name="measured" value="57.539 ± 1.922 g (1σ, n = 3)"/>
+                <property name="measured" value="56.507 ± 2.319 g (1σ, n = 3)"/>
                 <property name="reference" value="29.383 ± 0.9353 g (1σ, n = 9)"/>
                 <property name="tolerance" value="p ≥ 0.05"/>
-                <property name="gap" value="28.15600000000055 g"/>
+                <property name="gap" value="27.123666666667194 g"/>
             </properties>
-            <system-out>info: outside: measured 57.539 ± 1.922 g (1σ, n = 3) vs reference 29.383 ± 0.9353 g (1σ, n = 9), gap +28.1560 g; tolerance p ≥ 0.05, below α by 0.049
-analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; Welch t = 24.431 (df 2.3), p = 0.001; F-test F = s²/σ² = 4.222 (df 2, 8), p = 0.112; α = 0.05</system-out>
+            <system-out>info: outside: measured 56.507 ± 2.319 g (1σ, n = 3) vs reference 29.383 ± 0.9353 g (1σ, n = 9), gap +27.1237 g; tolerance p ≥ 0.05, below α by 0.048
+analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; Welch t = 19.734 (df 2.2), p = 0.002; F-test F = s²/σ² = 6.145 (df 2, 8), p = 0.048; α = 0.05</system-out>
         </testcase>
         <testcase name="paper.cone90-range / s14.cone90.ejected-mass-range / ci-cone90-ps2 [native] (analogue)" classname="paper.cone90-range">
             <properties>
@@ -415,12 +415,12 @@ analogue: the run matches the reference&apos;s physics set-up but not its scale 
             <properties>
                 <property name="outcome" value="info: outside"/>
                 <property name="gated" value="false"/>
-                <property name="measured" value="58.028 g"/>
+                <property name="measured" value="54.931 g"/>
                 <property name="reference" value="≈ 25–30 g"/>
                 <property name="tolerance" value="inside range"/>
-                <property name="gap" value="28.02800000000056 g"/>
+                <property name="gap" value="24.931000000000495 g"/>
             </properties>
-            <system-out>info: outside: measured 58.028 g vs reference ≈ 25–30 g, gap +28.0280 g; tolerance inside range, outside by 28.0280 g
+            <system-out>info: outside: measured 54.931 g vs reference ≈ 25–30 g, gap +24.9310 g; tolerance inside range, outside by 24.9310 g
 analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; the source gives this value only approximately</system-out>
         </testcase>
         <testcase name="paper.cone90-range / s14.cone90.ejected-mass-range / ci-cone90-ps2-matched-yade [native] (analogue)" classname="paper.cone90-range">
@@ -445,7 +445,7 @@ analogue: the run matches the reference&apos;s physics set-up but not its scale 
                 <property name="gap" value="-1.630000000000038 g"/>
             </properties>
             <system-out>info: within: measured cone90 59.169 g vs best other sphere15 60.799 vs reference 5-mm beads, ε_n = 0.95 (PS2, PS4, PS5): of the seven projectiles the 90° cone ejects the most, in each parameter set., gap -1.6300 g; tolerance margin 1.9422 g
-analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; lead of cone90 over the others: -1.630 g; runs: cone90 59.169, cone90 58.028, cone90 55.420, sphere15 60.799 g</system-out>
+analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; lead of cone90 over the others: -1.630 g; runs: cone90 59.169, cone90 54.931, cone90 55.420, sphere15 60.799 g</system-out>
         </testcase>
         <testcase name="paper.order.experiment / s14.order.experiment.cone90-ejects-most / 4 runs [native] (analogue)" classname="paper.order.experiment">
             <properties>
@@ -457,7 +457,7 @@ analogue: the run matches the reference&apos;s physics set-up but not its scale 
                 <property name="gap" value="-1.630000000000038 g"/>
             </properties>
             <system-out>info: within: measured cone90 59.169 g vs best other sphere15 60.799 vs reference Experiment, 5-mm beads: the 90° cone tended to eject the most (no 15-mm disk was shot into 5-mm beads). The per-shape masses are not available as numbers., gap -1.6300 g; tolerance margin 1.9422 g
-analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; lead of cone90 over the others: -1.630 g; runs: cone90 59.169, cone90 58.028, cone90 55.420, sphere15 60.799 g</system-out>
+analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; lead of cone90 over the others: -1.630 g; runs: cone90 59.169, cone90 54.931, cone90 55.420, sphere15 60.799 g</system-out>
         </testcase>
         <testcase name="paper.sphere-depth / s14.penetrate.shell.final-depth / ci-sphere15-ps2 [native] (analogue)" classname="paper.sphere-depth">
             <properties>
@@ -627,7 +627,7 @@ analogue: the run matches the reference&apos;s physics set-up but not its scale 
                 <property name="gap" value="2.1190000000000495 g"/>
             </properties>
             <system-out>info: within: measured 59.169 g vs reference 57.05 g, gap +2.1190 g; tolerance ±10%
-conventions differ (slip rule: native pkdgrav, liggghts truncate; walls: native exact, liggghts facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+conventions differ (slip rule: native pkdgrav, liggghts truncate; spring frame: native pkdgrav, liggghts project; walls: native exact, liggghts facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth / xcode.liggghts.ci-cone90-ps2.penetration_depth_final / ci-cone90-ps2 [native]" classname="xcode.depth">
             <properties>
@@ -636,10 +636,10 @@ conventions differ (slip rule: native pkdgrav, liggghts truncate; walls: native 
                 <property name="measured" value="25.582 mm"/>
                 <property name="reference" value="25.00824 mm"/>
                 <property name="tolerance" value="±2.5 mm"/>
-                <property name="gap" value="0.5738631498128512 mm"/>
+                <property name="gap" value="0.5738631498128548 mm"/>
             </properties>
             <system-out>info: within: measured 25.582 mm vs reference 25.00824 mm, gap +0.5739 mm; tolerance ±2.5 mm
-conventions differ (slip rule: native pkdgrav, liggghts truncate; walls: native exact, liggghts facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+conventions differ (slip rule: native pkdgrav, liggghts truncate; spring frame: native pkdgrav, liggghts project; walls: native exact, liggghts facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth-series / xcode.liggghts.ci-cone90-ps2.penetration_depth_final / ci-cone90-ps2 [native]" classname="xcode.depth-series">
             <properties>
@@ -651,7 +651,7 @@ conventions differ (slip rule: native pkdgrav, liggghts truncate; walls: native 
                 <property name="gap" value="1.0375676920869097 mm"/>
             </properties>
             <system-out>info: within: measured largest deviation 1.038 mm at t = 0.0300 s vs reference depth_mm series, 268 points, gap +1.0376 mm; tolerance band ±2.5 mm
-268 of 268 reference points inside the run&apos;s time span; conventions differ (slip rule: native pkdgrav, liggghts truncate; walls: native exact, liggghts facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+268 of 268 reference points inside the run&apos;s time span; conventions differ (slip rule: native pkdgrav, liggghts truncate; spring frame: native pkdgrav, liggghts project; walls: native exact, liggghts facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth-target / xcode.liggghts.ci-cone90-ps2.penetration_depth_final / ci-cone90-ps2 [native]" classname="xcode.depth-target">
             <properties>
@@ -660,10 +660,10 @@ conventions differ (slip rule: native pkdgrav, liggghts truncate; walls: native 
                 <property name="measured" value="25.582 mm"/>
                 <property name="reference" value="25.00824 mm"/>
                 <property name="tolerance" value="±5%"/>
-                <property name="gap" value="0.5738631498128512 mm"/>
+                <property name="gap" value="0.5738631498128548 mm"/>
             </properties>
             <system-out>info: within: measured 25.582 mm vs reference 25.00824 mm, gap +0.5739 mm; tolerance ±5%
-conventions differ (slip rule: native pkdgrav, liggghts truncate; walls: native exact, liggghts facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+conventions differ (slip rule: native pkdgrav, liggghts truncate; spring frame: native pkdgrav, liggghts project; walls: native exact, liggghts facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth-series-target / xcode.liggghts.ci-cone90-ps2.penetration_depth_final / ci-cone90-ps2 [native]" classname="xcode.depth-series-target">
             <properties>
@@ -675,7 +675,7 @@ conventions differ (slip rule: native pkdgrav, liggghts truncate; walls: native 
                 <property name="gap" value="1.0366563148737171 mm"/>
             </properties>
             <system-out>info: outside: measured largest deviation 1.037 mm at t = 0.0297 s vs reference depth_mm series, 268 points, gap +1.0367 mm; tolerance band ±(0 mm + 3%), outside by 0.3260 mm
-268 of 268 reference points inside the run&apos;s time span; conventions differ (slip rule: native pkdgrav, liggghts truncate; walls: native exact, liggghts facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+268 of 268 reference points inside the run&apos;s time span; conventions differ (slip rule: native pkdgrav, liggghts truncate; spring frame: native pkdgrav, liggghts project; walls: native exact, liggghts facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth / xcode.liggghts.ci-cone90-ps2.penetration_depth_max / ci-cone90-ps2 [native]" classname="xcode.depth">
             <properties>
@@ -687,7 +687,7 @@ conventions differ (slip rule: native pkdgrav, liggghts truncate; walls: native 
                 <property name="gap" value="0.8256114428984738 mm"/>
             </properties>
             <system-out>info: within: measured 26.060 mm vs reference 25.23446 mm, gap +0.8256 mm; tolerance ±2.5 mm
-conventions differ (slip rule: native pkdgrav, liggghts truncate; walls: native exact, liggghts facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+conventions differ (slip rule: native pkdgrav, liggghts truncate; spring frame: native pkdgrav, liggghts project; walls: native exact, liggghts facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.packing / xcode.liggghts.ci-cone90-ps2.packing_fraction / ci-cone90-ps2 [native]" classname="xcode.packing">
             <properties>
@@ -699,7 +699,7 @@ conventions differ (slip rule: native pkdgrav, liggghts truncate; walls: native 
                 <property name="gap" value="0 1"/>
             </properties>
             <system-out>info: within: measured 0.6185 vs reference 0.6184896, gap +0.0000; tolerance ±0.000000001
-conventions differ (slip rule: native pkdgrav, liggghts truncate; walls: native exact, liggghts facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+conventions differ (slip rule: native pkdgrav, liggghts truncate; spring frame: native pkdgrav, liggghts project; walls: native exact, liggghts facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.ejected-mass / xcode.yade.ci-cone90-ps2.ejected_mass / ci-cone90-ps2 [native]" classname="xcode.ejected-mass">
             <properties>
@@ -720,7 +720,7 @@ conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: 
                 <property name="measured" value="25.582 mm"/>
                 <property name="reference" value="25.01288 mm"/>
                 <property name="tolerance" value="±2.5 mm"/>
-                <property name="gap" value="0.5692243484911188 mm"/>
+                <property name="gap" value="0.5692243484911224 mm"/>
             </properties>
             <system-out>info: within: measured 25.582 mm vs reference 25.01288 mm, gap +0.5692 mm; tolerance ±2.5 mm
 conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on; walls: native exact, yade facets; tangential stiffness: native ratio, yade yade): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
@@ -744,7 +744,7 @@ conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: 
                 <property name="measured" value="25.582 mm"/>
                 <property name="reference" value="25.01288 mm"/>
                 <property name="tolerance" value="±5%"/>
-                <property name="gap" value="0.5692243484911188 mm"/>
+                <property name="gap" value="0.5692243484911224 mm"/>
             </properties>
             <system-out>info: within: measured 25.582 mm vs reference 25.01288 mm, gap +0.5692 mm; tolerance ±5%
 conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on; walls: native exact, yade facets; tangential stiffness: native ratio, yade yade): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
@@ -795,7 +795,7 @@ conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: 
                 <property name="gap" value="3.423000000000073 g"/>
             </properties>
             <system-out>info: within: measured 60.799 g vs reference 57.376 g, gap +3.4230 g; tolerance ±10%
-conventions differ (slip rule: native pkdgrav, liggghts truncate; walls: native exact, liggghts facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+conventions differ (slip rule: native pkdgrav, liggghts truncate; spring frame: native pkdgrav, liggghts project; walls: native exact, liggghts facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth / xcode.liggghts.ci-sphere15-ps2.penetration_depth_final / ci-sphere15-ps2 [native]" classname="xcode.depth">
             <properties>
@@ -807,7 +807,7 @@ conventions differ (slip rule: native pkdgrav, liggghts truncate; walls: native 
                 <property name="gap" value="2.541673416359565 mm"/>
             </properties>
             <system-out>info: outside: measured 27.003 mm vs reference 24.46089 mm, gap +2.5417 mm; tolerance ±2.5 mm, outside by 0.0417 mm
-conventions differ (slip rule: native pkdgrav, liggghts truncate; walls: native exact, liggghts facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+conventions differ (slip rule: native pkdgrav, liggghts truncate; spring frame: native pkdgrav, liggghts project; walls: native exact, liggghts facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth-series / xcode.liggghts.ci-sphere15-ps2.penetration_depth_final / ci-sphere15-ps2 [native]" classname="xcode.depth-series">
             <properties>
@@ -819,7 +819,7 @@ conventions differ (slip rule: native pkdgrav, liggghts truncate; walls: native 
                 <property name="gap" value="2.8846855712905644 mm"/>
             </properties>
             <system-out>info: outside: measured largest deviation 2.885 mm at t = 0.0608 s vs reference depth_mm series, 268 points, gap +2.8847 mm; tolerance band ±2.5 mm, outside by 0.3847 mm
-268 of 268 reference points inside the run&apos;s time span; conventions differ (slip rule: native pkdgrav, liggghts truncate; walls: native exact, liggghts facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+268 of 268 reference points inside the run&apos;s time span; conventions differ (slip rule: native pkdgrav, liggghts truncate; spring frame: native pkdgrav, liggghts project; walls: native exact, liggghts facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth-target / xcode.liggghts.ci-sphere15-ps2.penetration_depth_final / ci-sphere15-ps2 [native]" classname="xcode.depth-target">
             <properties>
@@ -831,7 +831,7 @@ conventions differ (slip rule: native pkdgrav, liggghts truncate; walls: native 
                 <property name="gap" value="2.541673416359565 mm"/>
             </properties>
             <system-out>info: outside: measured 27.003 mm vs reference 24.46089 mm, gap +2.5417 mm; tolerance ±5%, outside by 1.3186 mm
-conventions differ (slip rule: native pkdgrav, liggghts truncate; walls: native exact, liggghts facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+conventions differ (slip rule: native pkdgrav, liggghts truncate; spring frame: native pkdgrav, liggghts project; walls: native exact, liggghts facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth-series-target / xcode.liggghts.ci-sphere15-ps2.penetration_depth_final / ci-sphere15-ps2 [native]" classname="xcode.depth-series-target">
             <properties>
@@ -843,7 +843,7 @@ conventions differ (slip rule: native pkdgrav, liggghts truncate; walls: native 
                 <property name="gap" value="2.8841784034582147 mm"/>
             </properties>
             <system-out>info: outside: measured largest deviation 2.884 mm at t = 0.0602 s vs reference depth_mm series, 268 points, gap +2.8842 mm; tolerance band ±(0 mm + 3%), outside by 2.1549 mm
-268 of 268 reference points inside the run&apos;s time span; conventions differ (slip rule: native pkdgrav, liggghts truncate; walls: native exact, liggghts facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+268 of 268 reference points inside the run&apos;s time span; conventions differ (slip rule: native pkdgrav, liggghts truncate; spring frame: native pkdgrav, liggghts project; walls: native exact, liggghts facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth / xcode.liggghts.ci-sphere15-ps2.penetration_depth_max / ci-sphere15-ps2 [native]" classname="xcode.depth">
             <properties>
@@ -852,10 +852,10 @@ conventions differ (slip rule: native pkdgrav, liggghts truncate; walls: native 
                 <property name="measured" value="27.368 mm"/>
                 <property name="reference" value="24.52122 mm"/>
                 <property name="tolerance" value="±2.5 mm"/>
-                <property name="gap" value="2.846309086348544 mm"/>
+                <property name="gap" value="2.8463090863485405 mm"/>
             </properties>
             <system-out>info: outside: measured 27.368 mm vs reference 24.52122 mm, gap +2.8463 mm; tolerance ±2.5 mm, outside by 0.3463 mm
-conventions differ (slip rule: native pkdgrav, liggghts truncate; walls: native exact, liggghts facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+conventions differ (slip rule: native pkdgrav, liggghts truncate; spring frame: native pkdgrav, liggghts project; walls: native exact, liggghts facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.packing / xcode.liggghts.ci-sphere15-ps2.packing_fraction / ci-sphere15-ps2 [native]" classname="xcode.packing">
             <properties>
@@ -867,7 +867,7 @@ conventions differ (slip rule: native pkdgrav, liggghts truncate; walls: native 
                 <property name="gap" value="0 1"/>
             </properties>
             <system-out>info: within: measured 0.6185 vs reference 0.6184896, gap +0.0000; tolerance ±0.000000001
-conventions differ (slip rule: native pkdgrav, liggghts truncate; walls: native exact, liggghts facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+conventions differ (slip rule: native pkdgrav, liggghts truncate; spring frame: native pkdgrav, liggghts project; walls: native exact, liggghts facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.ejected-mass / xcode.yade.ci-sphere15-ps2.ejected_mass / ci-sphere15-ps2 [native]" classname="xcode.ejected-mass">
             <properties>
@@ -936,7 +936,7 @@ conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: 
                 <property name="measured" value="27.368 mm"/>
                 <property name="reference" value="21.4405 mm"/>
                 <property name="tolerance" value="±2.5 mm"/>
-                <property name="gap" value="5.92702907910661 mm"/>
+                <property name="gap" value="5.927029079106607 mm"/>
             </properties>
             <system-out>info: outside: measured 27.368 mm vs reference 21.4405 mm, gap +5.9270 mm; tolerance ±2.5 mm, outside by 3.4270 mm
 conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on; walls: native exact, yade facets; tangential stiffness: native ratio, yade yade): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
@@ -957,72 +957,72 @@ conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: 
             <properties>
                 <property name="outcome" value="pass"/>
                 <property name="gated" value="true"/>
-                <property name="measured" value="58.028 g"/>
+                <property name="measured" value="54.931 g"/>
                 <property name="reference" value="57.213 g"/>
                 <property name="tolerance" value="±10%"/>
-                <property name="gap" value="0.8150000000000261 g"/>
+                <property name="gap" value="-2.282000000000039 g"/>
             </properties>
-            <system-out>pass: measured 58.028 g vs reference 57.213 g, gap +0.8150 g; tolerance ±10%
+            <system-out>pass: measured 54.931 g vs reference 57.213 g, gap -2.2820 g; tolerance ±10%
 </system-out>
         </testcase>
         <testcase name="xcode.depth / xcode.liggghts.ci-cone90-ps2-matched.penetration_depth_final / ci-cone90-ps2-matched [native]" classname="xcode.depth">
             <properties>
                 <property name="outcome" value="pass"/>
                 <property name="gated" value="true"/>
-                <property name="measured" value="24.935 mm"/>
+                <property name="measured" value="24.605 mm"/>
                 <property name="reference" value="25.18898 mm"/>
                 <property name="tolerance" value="±2.5 mm"/>
-                <property name="gap" value="-0.2537619461166294 mm"/>
+                <property name="gap" value="-0.5841257791528989 mm"/>
             </properties>
-            <system-out>pass: measured 24.935 mm vs reference 25.18898 mm, gap -0.2538 mm; tolerance ±2.5 mm
+            <system-out>pass: measured 24.605 mm vs reference 25.18898 mm, gap -0.5841 mm; tolerance ±2.5 mm
 </system-out>
         </testcase>
         <testcase name="xcode.depth-series / xcode.liggghts.ci-cone90-ps2-matched.penetration_depth_final / ci-cone90-ps2-matched [native]" classname="xcode.depth-series">
             <properties>
                 <property name="outcome" value="pass"/>
                 <property name="gated" value="true"/>
-                <property name="measured" value="largest deviation -0.9534 mm at t = 0.0371 s"/>
+                <property name="measured" value="largest deviation -0.7641 mm at t = 0.0356 s"/>
                 <property name="reference" value="depth_mm series, 268 points"/>
                 <property name="tolerance" value="band ±2.5 mm"/>
-                <property name="gap" value="-0.9534365278303802 mm"/>
+                <property name="gap" value="-0.7640697466708737 mm"/>
             </properties>
-            <system-out>pass: measured largest deviation -0.9534 mm at t = 0.0371 s vs reference depth_mm series, 268 points, gap -0.9534 mm; tolerance band ±2.5 mm
+            <system-out>pass: measured largest deviation -0.7641 mm at t = 0.0356 s vs reference depth_mm series, 268 points, gap -0.7641 mm; tolerance band ±2.5 mm
 268 of 268 reference points inside the run&apos;s time span</system-out>
         </testcase>
         <testcase name="xcode.depth-target / xcode.liggghts.ci-cone90-ps2-matched.penetration_depth_final / ci-cone90-ps2-matched [native]" classname="xcode.depth-target">
             <properties>
                 <property name="outcome" value="info: within"/>
                 <property name="gated" value="false"/>
-                <property name="measured" value="24.935 mm"/>
+                <property name="measured" value="24.605 mm"/>
                 <property name="reference" value="25.18898 mm"/>
                 <property name="tolerance" value="±5%"/>
-                <property name="gap" value="-0.2537619461166294 mm"/>
+                <property name="gap" value="-0.5841257791528989 mm"/>
             </properties>
-            <system-out>info: within: measured 24.935 mm vs reference 25.18898 mm, gap -0.2538 mm; tolerance ±5%
+            <system-out>info: within: measured 24.605 mm vs reference 25.18898 mm, gap -0.5841 mm; tolerance ±5%
 </system-out>
         </testcase>
         <testcase name="xcode.depth-series-target / xcode.liggghts.ci-cone90-ps2-matched.penetration_depth_final / ci-cone90-ps2-matched [native]" classname="xcode.depth-series-target">
             <properties>
                 <property name="outcome" value="info: outside"/>
                 <property name="gated" value="false"/>
-                <property name="measured" value="largest deviation -0.9526 mm at t = 0.0365 s"/>
+                <property name="measured" value="largest deviation -0.7641 mm at t = 0.0356 s"/>
                 <property name="reference" value="depth_mm series, 268 points"/>
                 <property name="tolerance" value="band ±(0 mm + 3%)"/>
-                <property name="gap" value="-0.9525753539015298 mm"/>
+                <property name="gap" value="-0.7640697466708737 mm"/>
             </properties>
-            <system-out>info: outside: measured largest deviation -0.9526 mm at t = 0.0365 s vs reference depth_mm series, 268 points, gap -0.9526 mm; tolerance band ±(0 mm + 3%), outside by 0.1980 mm
+            <system-out>info: outside: measured largest deviation -0.7641 mm at t = 0.0356 s vs reference depth_mm series, 268 points, gap -0.7641 mm; tolerance band ±(0 mm + 3%), outside by 0.0119 mm
 268 of 268 reference points inside the run&apos;s time span</system-out>
         </testcase>
         <testcase name="xcode.depth / xcode.liggghts.ci-cone90-ps2-matched.penetration_depth_max / ci-cone90-ps2-matched [native]" classname="xcode.depth">
             <properties>
                 <property name="outcome" value="pass"/>
                 <property name="gated" value="true"/>
-                <property name="measured" value="25.097 mm"/>
+                <property name="measured" value="24.930 mm"/>
                 <property name="reference" value="25.55723 mm"/>
                 <property name="tolerance" value="±2.5 mm"/>
-                <property name="gap" value="-0.4598876546224311 mm"/>
+                <property name="gap" value="-0.6270167700359579 mm"/>
             </properties>
-            <system-out>pass: measured 25.097 mm vs reference 25.55723 mm, gap -0.4599 mm; tolerance ±2.5 mm
+            <system-out>pass: measured 24.930 mm vs reference 25.55723 mm, gap -0.6270 mm; tolerance ±2.5 mm
 </system-out>
         </testcase>
         <testcase name="xcode.packing / xcode.liggghts.ci-cone90-ps2-matched.packing_fraction / ci-cone90-ps2-matched [native]" classname="xcode.packing">
@@ -1041,73 +1041,73 @@ conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: 
             <properties>
                 <property name="outcome" value="info: within"/>
                 <property name="gated" value="false"/>
-                <property name="measured" value="58.028 g"/>
+                <property name="measured" value="54.931 g"/>
                 <property name="reference" value="56.561 g"/>
                 <property name="tolerance" value="±10%"/>
-                <property name="gap" value="1.4670000000000343 g"/>
+                <property name="gap" value="-1.630000000000031 g"/>
             </properties>
-            <system-out>info: within: measured 58.028 g vs reference 56.561 g, gap +1.4670 g; tolerance ±10%
-conventions differ (tangential stiffness: native ratio, yade yade): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+            <system-out>info: within: measured 54.931 g vs reference 56.561 g, gap -1.6300 g; tolerance ±10%
+conventions differ (spring frame: native project, yade pkdgrav; tangential stiffness: native ratio, yade yade): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth / xcode.yade.ci-cone90-ps2-matched.penetration_depth_final / ci-cone90-ps2-matched [native]" classname="xcode.depth">
             <properties>
                 <property name="outcome" value="info: within"/>
                 <property name="gated" value="false"/>
-                <property name="measured" value="24.935 mm"/>
+                <property name="measured" value="24.605 mm"/>
                 <property name="reference" value="25.01288 mm"/>
                 <property name="tolerance" value="±2.5 mm"/>
-                <property name="gap" value="-0.07766343626595784 mm"/>
+                <property name="gap" value="-0.40802726930222377 mm"/>
             </properties>
-            <system-out>info: within: measured 24.935 mm vs reference 25.01288 mm, gap -0.0777 mm; tolerance ±2.5 mm
-conventions differ (tangential stiffness: native ratio, yade yade): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+            <system-out>info: within: measured 24.605 mm vs reference 25.01288 mm, gap -0.4080 mm; tolerance ±2.5 mm
+conventions differ (spring frame: native project, yade pkdgrav; tangential stiffness: native ratio, yade yade): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth-series / xcode.yade.ci-cone90-ps2-matched.penetration_depth_final / ci-cone90-ps2-matched [native]" classname="xcode.depth-series">
             <properties>
                 <property name="outcome" value="info: within"/>
                 <property name="gated" value="false"/>
-                <property name="measured" value="largest deviation 2.039 mm at t = 0.0156 s"/>
+                <property name="measured" value="largest deviation 2.328 mm at t = 0.0189 s"/>
                 <property name="reference" value="depth_mm series, 268 points"/>
                 <property name="tolerance" value="band ±2.5 mm"/>
-                <property name="gap" value="2.03896231062096 mm"/>
+                <property name="gap" value="2.327821073042589 mm"/>
             </properties>
-            <system-out>info: within: measured largest deviation 2.039 mm at t = 0.0156 s vs reference depth_mm series, 268 points, gap +2.0390 mm; tolerance band ±2.5 mm
-268 of 268 reference points inside the run&apos;s time span; conventions differ (tangential stiffness: native ratio, yade yade): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+            <system-out>info: within: measured largest deviation 2.328 mm at t = 0.0189 s vs reference depth_mm series, 268 points, gap +2.3278 mm; tolerance band ±2.5 mm
+268 of 268 reference points inside the run&apos;s time span; conventions differ (spring frame: native project, yade pkdgrav; tangential stiffness: native ratio, yade yade): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth-target / xcode.yade.ci-cone90-ps2-matched.penetration_depth_final / ci-cone90-ps2-matched [native]" classname="xcode.depth-target">
             <properties>
                 <property name="outcome" value="info: within"/>
                 <property name="gated" value="false"/>
-                <property name="measured" value="24.935 mm"/>
+                <property name="measured" value="24.605 mm"/>
                 <property name="reference" value="25.01288 mm"/>
                 <property name="tolerance" value="±5%"/>
-                <property name="gap" value="-0.07766343626595784 mm"/>
+                <property name="gap" value="-0.40802726930222377 mm"/>
             </properties>
-            <system-out>info: within: measured 24.935 mm vs reference 25.01288 mm, gap -0.0777 mm; tolerance ±5%
-conventions differ (tangential stiffness: native ratio, yade yade): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+            <system-out>info: within: measured 24.605 mm vs reference 25.01288 mm, gap -0.4080 mm; tolerance ±5%
+conventions differ (spring frame: native project, yade pkdgrav; tangential stiffness: native ratio, yade yade): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth-series-target / xcode.yade.ci-cone90-ps2-matched.penetration_depth_final / ci-cone90-ps2-matched [native]" classname="xcode.depth-series-target">
             <properties>
                 <property name="outcome" value="info: outside"/>
                 <property name="gated" value="false"/>
-                <property name="measured" value="largest deviation 2.036 mm at t = 0.0153 s"/>
+                <property name="measured" value="largest deviation 2.319 mm at t = 0.0150 s"/>
                 <property name="reference" value="depth_mm series, 268 points"/>
                 <property name="tolerance" value="band ±(0 mm + 3%)"/>
-                <property name="gap" value="2.0361640224337414 mm"/>
+                <property name="gap" value="2.318992918548311 mm"/>
             </properties>
-            <system-out>info: outside: measured largest deviation 2.036 mm at t = 0.0153 s vs reference depth_mm series, 268 points, gap +2.0362 mm; tolerance band ±(0 mm + 3%), outside by 1.5443 mm
-268 of 268 reference points inside the run&apos;s time span; conventions differ (tangential stiffness: native ratio, yade yade): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+            <system-out>info: outside: measured largest deviation 2.319 mm at t = 0.0150 s vs reference depth_mm series, 268 points, gap +2.3190 mm; tolerance band ±(0 mm + 3%), outside by 1.8315 mm
+268 of 268 reference points inside the run&apos;s time span; conventions differ (spring frame: native project, yade pkdgrav; tangential stiffness: native ratio, yade yade): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth / xcode.yade.ci-cone90-ps2-matched.penetration_depth_max / ci-cone90-ps2-matched [native]" classname="xcode.depth">
             <properties>
                 <property name="outcome" value="info: within"/>
                 <property name="gated" value="false"/>
-                <property name="measured" value="25.097 mm"/>
+                <property name="measured" value="24.930 mm"/>
                 <property name="reference" value="25.28163 mm"/>
                 <property name="tolerance" value="±2.5 mm"/>
-                <property name="gap" value="-0.18428879876132243 mm"/>
+                <property name="gap" value="-0.3514179141748528 mm"/>
             </properties>
-            <system-out>info: within: measured 25.097 mm vs reference 25.28163 mm, gap -0.1843 mm; tolerance ±2.5 mm
-conventions differ (tangential stiffness: native ratio, yade yade): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+            <system-out>info: within: measured 24.930 mm vs reference 25.28163 mm, gap -0.3514 mm; tolerance ±2.5 mm
+conventions differ (spring frame: native project, yade pkdgrav; tangential stiffness: native ratio, yade yade): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.packing / xcode.yade.ci-cone90-ps2-matched.packing_fraction / ci-cone90-ps2-matched [native]" classname="xcode.packing">
             <properties>
@@ -1119,7 +1119,7 @@ conventions differ (tangential stiffness: native ratio, yade yade): a model diff
                 <property name="gap" value="0 1"/>
             </properties>
             <system-out>info: within: measured 0.6185 vs reference 0.6184896, gap +0.0000; tolerance ±0.000000001
-conventions differ (tangential stiffness: native ratio, yade yade): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+conventions differ (spring frame: native project, yade pkdgrav; tangential stiffness: native ratio, yade yade): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.ejected-mass / xcode.liggghts.ci-cone90-ps2-matched-yade.ejected_mass / ci-cone90-ps2-matched-yade [native]" classname="xcode.ejected-mass">
             <properties>
@@ -1131,7 +1131,7 @@ conventions differ (tangential stiffness: native ratio, yade yade): a model diff
                 <property name="gap" value="-1.7930000000000277 g"/>
             </properties>
             <system-out>info: within: measured 55.420 g vs reference 57.213 g, gap -1.7930 g; tolerance ±10%
-conventions differ (tangential stiffness: native yade, liggghts ratio): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+conventions differ (spring frame: native pkdgrav, liggghts project; tangential stiffness: native yade, liggghts ratio): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth / xcode.liggghts.ci-cone90-ps2-matched-yade.penetration_depth_final / ci-cone90-ps2-matched-yade [native]" classname="xcode.depth">
             <properties>
@@ -1143,7 +1143,7 @@ conventions differ (tangential stiffness: native yade, liggghts ratio): a model 
                 <property name="gap" value="0.8062456568763281 mm"/>
             </properties>
             <system-out>info: within: measured 25.995 mm vs reference 25.18898 mm, gap +0.8062 mm; tolerance ±2.5 mm
-conventions differ (tangential stiffness: native yade, liggghts ratio): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+conventions differ (spring frame: native pkdgrav, liggghts project; tangential stiffness: native yade, liggghts ratio): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth-series / xcode.liggghts.ci-cone90-ps2-matched-yade.penetration_depth_final / ci-cone90-ps2-matched-yade [native]" classname="xcode.depth-series">
             <properties>
@@ -1155,7 +1155,7 @@ conventions differ (tangential stiffness: native yade, liggghts ratio): a model 
                 <property name="gap" value="0.8218255550431728 mm"/>
             </properties>
             <system-out>info: within: measured largest deviation 0.8218 mm at t = 0.0665 s vs reference depth_mm series, 268 points, gap +0.8218 mm; tolerance band ±2.5 mm
-268 of 268 reference points inside the run&apos;s time span; conventions differ (tangential stiffness: native yade, liggghts ratio): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+268 of 268 reference points inside the run&apos;s time span; conventions differ (spring frame: native pkdgrav, liggghts project; tangential stiffness: native yade, liggghts ratio): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth-target / xcode.liggghts.ci-cone90-ps2-matched-yade.penetration_depth_final / ci-cone90-ps2-matched-yade [native]" classname="xcode.depth-target">
             <properties>
@@ -1167,7 +1167,7 @@ conventions differ (tangential stiffness: native yade, liggghts ratio): a model 
                 <property name="gap" value="0.8062456568763281 mm"/>
             </properties>
             <system-out>info: within: measured 25.995 mm vs reference 25.18898 mm, gap +0.8062 mm; tolerance ±5%
-conventions differ (tangential stiffness: native yade, liggghts ratio): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+conventions differ (spring frame: native pkdgrav, liggghts project; tangential stiffness: native yade, liggghts ratio): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth-series-target / xcode.liggghts.ci-cone90-ps2-matched-yade.penetration_depth_final / ci-cone90-ps2-matched-yade [native]" classname="xcode.depth-series-target">
             <properties>
@@ -1179,7 +1179,7 @@ conventions differ (tangential stiffness: native yade, liggghts ratio): a model 
                 <property name="gap" value="0.8218255550431728 mm"/>
             </properties>
             <system-out>info: outside: measured largest deviation 0.8218 mm at t = 0.0665 s vs reference depth_mm series, 268 points, gap +0.8218 mm; tolerance band ±(0 mm + 3%), outside by 0.0627 mm
-268 of 268 reference points inside the run&apos;s time span; conventions differ (tangential stiffness: native yade, liggghts ratio): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+268 of 268 reference points inside the run&apos;s time span; conventions differ (spring frame: native pkdgrav, liggghts project; tangential stiffness: native yade, liggghts ratio): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth / xcode.liggghts.ci-cone90-ps2-matched-yade.penetration_depth_max / ci-cone90-ps2-matched-yade [native]" classname="xcode.depth">
             <properties>
@@ -1191,7 +1191,7 @@ conventions differ (tangential stiffness: native yade, liggghts ratio): a model 
                 <property name="gap" value="0.6463164258101308 mm"/>
             </properties>
             <system-out>info: within: measured 26.204 mm vs reference 25.55723 mm, gap +0.6463 mm; tolerance ±2.5 mm
-conventions differ (tangential stiffness: native yade, liggghts ratio): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+conventions differ (spring frame: native pkdgrav, liggghts project; tangential stiffness: native yade, liggghts ratio): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.packing / xcode.liggghts.ci-cone90-ps2-matched-yade.packing_fraction / ci-cone90-ps2-matched-yade [native]" classname="xcode.packing">
             <properties>
@@ -1203,7 +1203,7 @@ conventions differ (tangential stiffness: native yade, liggghts ratio): a model 
                 <property name="gap" value="0 1"/>
             </properties>
             <system-out>info: within: measured 0.6185 vs reference 0.6184896, gap +0.0000; tolerance ±0.000000001
-conventions differ (tangential stiffness: native yade, liggghts ratio): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
+conventions differ (spring frame: native pkdgrav, liggghts project; tangential stiffness: native yade, liggghts ratio): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.ejected-mass / xcode.yade.ci-cone90-ps2-matched-yade.ejected_mass / ci-cone90-ps2-matched-yade [native]" classname="xcode.ejected-mass">
             <properties>
@@ -1224,7 +1224,7 @@ conventions differ (tangential stiffness: native yade, liggghts ratio): a model 
                 <property name="measured" value="25.995 mm"/>
                 <property name="reference" value="25.01288 mm"/>
                 <property name="tolerance" value="±2.5 mm"/>
-                <property name="gap" value="0.9823441667270032 mm"/>
+                <property name="gap" value="0.9823441667269996 mm"/>
             </properties>
             <system-out>pass: measured 25.995 mm vs reference 25.01288 mm, gap +0.9823 mm; tolerance ±2.5 mm
 </system-out>
@@ -1248,7 +1248,7 @@ conventions differ (tangential stiffness: native yade, liggghts ratio): a model 
                 <property name="measured" value="25.995 mm"/>
                 <property name="reference" value="25.01288 mm"/>
                 <property name="tolerance" value="±5%"/>
-                <property name="gap" value="0.9823441667270032 mm"/>
+                <property name="gap" value="0.9823441667269996 mm"/>
             </properties>
             <system-out>info: within: measured 25.995 mm vs reference 25.01288 mm, gap +0.9823 mm; tolerance ±5%
 </system-out>
@@ -1272,7 +1272,7 @@ conventions differ (tangential stiffness: native yade, liggghts ratio): a model 
                 <property name="measured" value="26.204 mm"/>
                 <property name="reference" value="25.28163 mm"/>
                 <property name="tolerance" value="±2.5 mm"/>
-                <property name="gap" value="0.9219152816712359 mm"/>
+                <property name="gap" value="0.9219152816712395 mm"/>
             </properties>
             <system-out>pass: measured 26.204 mm vs reference 25.28163 mm, gap +0.9219 mm; tolerance ±2.5 mm
 </system-out>

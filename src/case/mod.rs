@@ -7,7 +7,7 @@ pub mod presets;
 pub mod schema;
 pub mod suite;
 
-use crate::engine::{ContactOptions, PairMaterial, ReducedMass};
+use crate::engine::{ContactOptions, PairMaterial, ReducedMass, SpringFrame};
 use crate::model::{Oscillator, StiffnessInput, stiffness_utility};
 use crate::provenance::sha256_hex;
 use glam::DVec3;
@@ -286,6 +286,11 @@ pub struct Case {
     /// Tangential stiffness per pair (native engine; left out of the hash when `ratio`).
     #[serde(default, skip_serializing_if = "KtConvention::is_ratio")]
     pub kt_convention: KtConvention,
+    /// How the native engine's tangential spring follows the contact frame (left out of the
+    /// hash when `pkdgrav`). Kept here rather than in `options`, whose checkpoint layout is fixed;
+    /// [`Case::contact_options`] combines the two.
+    #[serde(default, skip_serializing_if = "SpringFrame::is_pkdgrav")]
+    pub spring_frame: SpringFrame,
     /// Projectile.
     pub projectile: ProjectileSetup,
     /// Impact speed, downward (m/s).
@@ -317,6 +322,12 @@ impl Case {
     /// Hash of the resolved case (SHA-256 of its canonical JSON).
     pub fn hash(&self) -> String {
         sha256_hex(serde_json::to_vec(self).expect("case serialises"))
+    }
+
+    /// The contact switches the native engine runs this case with: `options` plus the spring
+    /// frame.
+    pub fn contact_options(&self) -> ContactOptions {
+        ContactOptions { spring_frame: self.spring_frame, ..self.options }
     }
 
     /// Resolves presets and defaults and validates every value.
@@ -472,6 +483,7 @@ impl Case {
         positive("contact.skin", skin, "m", false)?;
         let options = ContactOptions {
             slip_rule: c.slip_rule.unwrap_or_default(),
+            spring_frame: Default::default(),
             clip_tensile: c.clip_tensile.unwrap_or(false),
             rolling_lever: c.rolling_lever.unwrap_or_default(),
             roll_delay_steps: if c.roll_delay.unwrap_or(false) { (tau_min / h).ceil() as u32 } else { 0 },
@@ -695,6 +707,7 @@ impl Case {
             options,
             wall_mesh,
             kt_convention: f.contact.kt_convention.unwrap_or_default(),
+            spring_frame: f.contact.spring_frame.unwrap_or_default(),
             projectile,
             impact_speed: speed,
             impact_point: point,

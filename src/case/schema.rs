@@ -2,7 +2,7 @@
 //! stated on every field. [`super::Case::from_file`] resolves it into a [`super::Case`].
 
 use crate::engine::walls::Shape;
-use crate::engine::{ReducedMass, RollingLever, SlipRule};
+use crate::engine::{ReducedMass, RollingLever, SlipRule, SpringFrame};
 use serde::{Deserialize, Serialize};
 
 /// Top level of a case file.
@@ -157,6 +157,10 @@ pub struct ContactSpec {
     pub skin: Option<f64>,
     /// Slip rule: `pkdgrav` (default) or `truncate` (LIGGGHTS).
     pub slip_rule: Option<SlipRule>,
+    /// How the tangential spring follows the contact frame: `pkdgrav` (default: turned with the
+    /// mean spin and the normal, as YADE does) or `project` (LIGGGHTS 3.x: projected onto the
+    /// new tangent plane).
+    pub spring_frame: Option<SpringFrame>,
     /// Clip tensile normal forces (LIGGGHTS `limitForce on`, YADE). Default false.
     pub clip_tensile: Option<bool>,
     /// Rolling lever: `legacy` (S12, default) or `reduced_radius`.

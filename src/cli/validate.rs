@@ -5,6 +5,7 @@
 
 use super::{InputError, Outcome};
 use anyhow::{Context, anyhow, bail};
+use ejecta::bed::Bed;
 use ejecta::case::Case;
 use ejecta::case::suite::Suite;
 use ejecta::compare::reference::ReferenceSet;
@@ -253,6 +254,42 @@ fn reusable(dir: &Path, case: &Case, bed_hash: &str) -> Option<RunData> {
     Some(RunData { case: case.clone(), engine: p.engine.clone(), result, series, dir: dir.to_path_buf(), reused: true })
 }
 
+/// Seeds the deck-fingerprint map of [`run_all`] with the external runs that will be reused (same
+/// case hash and bed, finished): a case whose deck differs from such a run's only in comments
+/// (a native-only option such as `contact.spring_frame` changed, or another name) then reuses it
+/// instead of running the code again, whatever the order of the cases. Beds that are not cached
+/// are skipped here (never prepared).
+fn seed_reusable_external(
+    a: &Args,
+    suite: &Resolved,
+    engines: &[String],
+    ran: &mut std::collections::HashMap<(String, String), (String, PathBuf)>,
+) {
+    let beds = a.beds.clone().unwrap_or_else(ejecta::bed::cache_dir);
+    for case in &suite.cases {
+        for engine in engines.iter().filter(|e| e.as_str() != "native") {
+            let dir = a.runs.join(&case.name).join(engine);
+            let Ok(result) = runner::read_result(&dir) else { continue };
+            if result.status != ejecta::runner::Status::Ok
+                || result.provenance.case_hash != case.hash()
+                || result.stop_reason.starts_with("interrupted")
+            {
+                continue;
+            }
+            let (Some(e), Ok(Some(bed))) = (Engine::from_name(engine), Bed::load_cached(&beds, &case.bed)) else {
+                continue;
+            };
+            if bed.meta.content_hash != result.provenance.bed_content_hash {
+                continue;
+            }
+            let opts = external::DeckOptions { threads: a.threads.max(1), ..Default::default() };
+            if let Ok(deck) = external::deck(e, case, &bed, &opts) {
+                ran.entry((engine.clone(), external::deck_fingerprint(&deck))).or_insert((case.name.clone(), dir));
+            }
+        }
+    }
+}
+
 /// Runs every case with every engine (or reuses a matching run directory).
 fn run_all(
     a: &Args,
@@ -264,6 +301,9 @@ fn run_all(
     // External runs of this invocation by engine and deck fingerprint: a case whose deck differs
     // from an earlier one only in comments (native-only options, names) reuses that run.
     let mut ran: std::collections::HashMap<(String, String), (String, PathBuf)> = Default::default();
+    if !a.rerun {
+        seed_reusable_external(a, suite, engines, &mut ran);
+    }
     let n = suite.cases.len() * engines.len();
     let mut bar = SuiteBar::new(n, a.quiet);
     let mut k = 0;
@@ -300,7 +340,7 @@ fn run_all(
                     };
                     e.locate().and_then(|_| external::deck(e, case, &bed, &ropts.deck)).and_then(|deck| {
                         let key = (engine.clone(), external::deck_fingerprint(&deck));
-                        if let Some((first, from)) = ran.get(&key) {
+                        if let Some((first, from)) = ran.get(&key).filter(|(_, from)| *from != dir) {
                             notes.push(format!(
                                 "{} [{engine}]: its deck differs from {first}'s only in comments, so {engine} ran \
                                  once for both ({} reused)",

@@ -454,31 +454,42 @@ fn gap_outside(x: f64, lo: f64, hi: f64) -> f64 {
 #[derive(Clone, Copy, PartialEq)]
 struct Conventions {
     slip: crate::engine::SlipRule,
+    frame: crate::engine::SpringFrame,
     clip: bool,
     walls: WallMesh,
     kt: KtConvention,
 }
 
 /// The conventions `engine` applies to `case`: native follows the case; LIGGGHTS truncates the
-/// tangential spring, clips when the case does (`limitForce on`), sets k_t as the case does and
-/// runs the decks' triangle meshes; YADE truncates, always clips, ties k_s to t_c and e_t and
-/// runs the same meshes. `None` for an engine ejecta does not know (a user's lab record).
+/// tangential spring and projects it onto the new tangent plane, clips when the case does
+/// (`limitForce on`), sets k_t as the case does and runs the decks' triangle meshes; YADE
+/// truncates, turns the spring with the spin and the normal as pkdgrav does (`ScGeom::rotate`, to
+/// first order), always clips, ties k_s to t_c and e_t and runs the same meshes. `None` for an engine ejecta does not know (a user's lab record).
 fn conventions(engine: &str, case: &Case) -> Option<Conventions> {
-    use crate::engine::SlipRule;
+    use crate::engine::{SlipRule, SpringFrame};
     let o = &case.options;
     match engine {
-        "native" => {
-            Some(Conventions { slip: o.slip_rule, clip: o.clip_tensile, walls: case.wall_mesh, kt: case.kt_convention })
-        }
+        "native" => Some(Conventions {
+            slip: o.slip_rule,
+            frame: case.spring_frame,
+            clip: o.clip_tensile,
+            walls: case.wall_mesh,
+            kt: case.kt_convention,
+        }),
         "liggghts" => Some(Conventions {
             slip: SlipRule::Truncate,
+            frame: SpringFrame::Project,
             clip: o.clip_tensile,
             walls: WallMesh::Facets,
             kt: KtConvention::Ratio,
         }),
-        "yade" => {
-            Some(Conventions { slip: SlipRule::Truncate, clip: true, walls: WallMesh::Facets, kt: KtConvention::Yade })
-        }
+        "yade" => Some(Conventions {
+            slip: SlipRule::Truncate,
+            frame: SpringFrame::Pkdgrav,
+            clip: true,
+            walls: WallMesh::Facets,
+            kt: KtConvention::Yade,
+        }),
         _ => None,
     }
 }
@@ -498,6 +509,9 @@ fn convention_difference(other: &str, engine: &str, case: &Case) -> Option<Strin
     let mut d = Vec::new();
     if a.slip != b.slip {
         d.push(format!("slip rule: {engine} {:?}, {other} {:?}", a.slip, b.slip).to_lowercase());
+    }
+    if a.frame != b.frame {
+        d.push(format!("spring frame: {engine} {:?}, {other} {:?}", a.frame, b.frame).to_lowercase());
     }
     d.extend(clipping_difference(other, engine, case));
     if a.walls != b.walls {
@@ -865,50 +879,66 @@ pub fn record_file(name: &str, title: &str, refs: Vec<Reference>) -> String {
 mod tests {
     use super::convention_difference;
     use crate::case::{Case, KtConvention, WallMesh};
-    use crate::engine::{ContactOptions, SlipRule};
+    use crate::engine::{ContactOptions, SlipRule, SpringFrame};
 
     fn case(options: ContactOptions, wall_mesh: WallMesh, kt_convention: KtConvention) -> Case {
         let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
         let c = Case::from_file(&root.join("cases/ci/cone90-ps2.toml")).unwrap();
-        Case { options, wall_mesh, kt_convention, ..c }
+        Case { options, wall_mesh, kt_convention, spring_frame: options.spring_frame, ..c }
     }
 
     #[test]
     fn conventions_of_native_runs_are_compared_with_the_mesh_codes_fixed_ones() {
         let pkdgrav = ContactOptions::default();
         let truncate = ContactOptions { slip_rule: SlipRule::Truncate, ..ContactOptions::default() };
+        let projected = ContactOptions { spring_frame: SpringFrame::Project, ..truncate };
         let clipped = ContactOptions { clip_tensile: true, ..truncate };
+        let clipped_projected = ContactOptions { clip_tensile: true, ..projected };
         let (facets, exact) = (WallMesh::Facets, WallMesh::Exact);
         let (ratio, yade) = (KtConvention::Ratio, KtConvention::Yade);
         let diff = |other: &str, engine: &str, c: Case| convention_difference(other, engine, &c);
         assert_eq!(
             diff("liggghts", "native", case(pkdgrav, facets, ratio)).unwrap(),
-            "slip rule: native pkdgrav, liggghts truncate"
+            "slip rule: native pkdgrav, liggghts truncate; spring frame: native pkdgrav, liggghts project"
         );
-        assert_eq!(diff("liggghts", "native", case(truncate, facets, ratio)), None, "LIGGGHTS clips as the case says");
+        assert_eq!(
+            diff("liggghts", "native", case(truncate, facets, ratio)).unwrap(),
+            "spring frame: native pkdgrav, liggghts project"
+        );
+        assert_eq!(diff("liggghts", "native", case(projected, facets, ratio)), None, "LIGGGHTS clips as the case says");
+        assert_eq!(diff("liggghts", "native", case(clipped_projected, facets, ratio)), None);
         assert_eq!(
             diff("yade", "native", case(truncate, facets, yade)).unwrap(),
             "tensile clipping: native off, yade on"
         );
-        assert_eq!(diff("yade", "native", case(clipped, facets, yade)), None);
+        assert_eq!(diff("yade", "native", case(clipped, facets, yade)), None, "YADE turns the spring as pkdgrav does");
+        assert_eq!(
+            diff("yade", "native", case(clipped_projected, facets, yade)).unwrap(),
+            "spring frame: native project, yade pkdgrav"
+        );
         assert_eq!(
             diff("yade", "native", case(clipped, facets, ratio)).unwrap(),
             "tangential stiffness: native ratio, yade yade"
         );
         assert_eq!(
-            diff("liggghts", "native", case(clipped, facets, yade)).unwrap(),
+            diff("liggghts", "native", case(clipped_projected, facets, yade)).unwrap(),
             "tangential stiffness: native yade, liggghts ratio"
         );
         let mesh_codes = diff("yade", "liggghts", case(pkdgrav, facets, ratio)).unwrap();
-        assert!(mesh_codes.contains("tensile clipping") && mesh_codes.contains("tangential stiffness"), "{mesh_codes}");
+        assert!(
+            mesh_codes.contains("tensile clipping")
+                && mesh_codes.contains("tangential stiffness")
+                && mesh_codes.contains("spring frame"),
+            "{mesh_codes}"
+        );
         assert_eq!(
             diff("yade", "liggghts", case(clipped, exact, ratio)).unwrap(),
-            "tangential stiffness: liggghts ratio, yade yade",
-            "both mesh codes use facets; their k_t always differ"
+            "spring frame: liggghts project, yade pkdgrav; tangential stiffness: liggghts ratio, yade yade",
+            "both mesh codes use facets; their frames and k_t always differ"
         );
         assert_eq!(diff("my-lab", "native", case(pkdgrav, exact, ratio)), None, "unknown engines are not judged");
         assert_eq!(
-            diff("liggghts", "native", case(clipped, exact, ratio)).unwrap(),
+            diff("liggghts", "native", case(clipped_projected, exact, ratio)).unwrap(),
             "walls: native exact, liggghts facets"
         );
     }

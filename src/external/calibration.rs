@@ -95,8 +95,13 @@ pub fn native(case: &Case, setup: &Setup) -> Vec<CalibrationRow> {
     let m = case.bed.grain_mass;
     let s = case.bed.grain_diameter / 2.0;
     let gap = v * case.h * setup.lead_steps;
-    let cfg =
-        WorldConfig { h: case.h, gravity: DVec3::ZERO, skin: 0.1 * s, options: case.options, ..WorldConfig::default() };
+    let cfg = WorldConfig {
+        h: case.h,
+        gravity: DVec3::ZERO,
+        skin: 0.1 * s,
+        options: case.contact_options(),
+        ..WorldConfig::default()
+    };
     let mats = crate::runner::native::materials(case);
     Pair::ALL
         .iter()

@@ -160,7 +160,7 @@ pub fn build_world(case: &Case, bed: &Bed) -> (World, Packing, f64) {
         h: case.h,
         gravity: DVec3::new(0.0, 0.0, -case.gravity),
         skin: case.skin,
-        options: case.options,
+        options: case.contact_options(),
         sleep: crate::engine::world::Sleep {
             speed: case.run.sleep_speed,
             steps: if case.run.sleep_speed > 0.0 { (case.run.sleep_time / case.h).round() as u32 } else { 0 },
@@ -313,6 +313,8 @@ pub fn resume(dir: &Path, opts: &Options, progress: &mut dyn Progress) -> Result
     let mut st: RunState = crate::checkpoint::decode(RUN_TAG, &bytes)
         .map_err(|e| RunError::Format { path: cp.clone(), message: format!("cannot resume this run: {e}") })?;
     st.world.refresh_shapes();
+    // The spring frame is not in the checkpoint (its layout predates the option): from the case.
+    st.world.cfg.options.spring_frame = case.spring_frame;
     st.resumed = true;
     drive(&case, st, dir, opts, progress)
 }

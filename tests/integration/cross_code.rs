@@ -129,8 +129,8 @@ fn yade_deck_of_the_ci_case_matches_its_golden_file() {
 }
 
 /// One external run serves cases whose decks differ only in comments (`validate` reuses it): the
-/// native-only k_s convention and the name leave both decks' fingerprints unchanged; friction
-/// changes them.
+/// native-only k_s convention and spring frame and the name leave both decks' fingerprints
+/// unchanged; friction changes them.
 #[test]
 fn deck_fingerprint_ignores_native_only_options_but_not_physics() {
     let c = case("cases/ci/cone90-ps2.toml");
@@ -138,6 +138,7 @@ fn deck_fingerprint_ignores_native_only_options_but_not_physics() {
     let mut yk = c.clone();
     yk.name = "other-name".into();
     yk.kt_convention = ejecta::case::KtConvention::Yade;
+    yk.spring_frame = ejecta::engine::SpringFrame::Project;
     let mut mu = c.clone();
     mu.materials.grain.mu_s += 0.05;
     for engine in [Engine::Liggghts, Engine::Yade] {

@@ -56,30 +56,22 @@ fn ci_cone_case_runs_end_to_end() {
     assert!(out.join("snapshots/initial.vtk").exists() && out.join("snapshots/final.csv").exists());
 }
 
-#[test]
-fn a_killed_run_resumes_to_a_bit_identical_end() {
-    let tmp = tempfile::tempdir().unwrap();
-    let case = short_case(tmp.path(), 0.01);
-    let bed = ci_bed();
-    let straight = tmp.path().join("straight");
-    ejecta().arg("run").arg(&case).arg("--quiet").arg("--bed").arg(&bed).arg("--out").arg(&straight).assert().success();
-    let reference = result(&straight)["final_state_hash"].as_str().unwrap().to_string();
-
-    let killed = tmp.path().join("killed");
+/// Runs `case` with a checkpoint every step and kills it (SIGKILL) after five checkpoints.
+fn run_and_kill(case: &Path, bed: &Path, out: &Path) {
     let exe = assert_cmd::cargo::cargo_bin("ejecta");
     let mut child = std::process::Command::new(&exe)
         .current_dir(root())
         .arg("run")
-        .arg(&case)
+        .arg(case)
         .args(["--quiet", "--checkpoint-every", "0", "--bed"])
-        .arg(&bed)
+        .arg(bed)
         .arg("--out")
-        .arg(&killed)
+        .arg(out)
         .spawn()
         .unwrap();
     // Wait for a few checkpoints, then kill without warning.
     let t0 = Instant::now();
-    let cp = killed.join("checkpoint.bin");
+    let cp = out.join("checkpoint.bin");
     let mut seen = 0;
     let mut last = None;
     while seen < 5 && t0.elapsed() < Duration::from_secs(120) {
@@ -95,8 +87,19 @@ fn a_killed_run_resumes_to_a_bit_identical_end() {
     let status = child.wait().unwrap();
     assert!(seen >= 5, "no checkpoints appeared");
     assert!(!status.success(), "the run finished before it could be killed; make the case longer");
-    assert!(!killed.join("result.json").exists(), "a killed run must not leave a result");
+    assert!(!out.join("result.json").exists(), "a killed run must not leave a result");
+}
 
+/// Runs `case` straight and killed-then-resumed; asserts both end alike and returns the final
+/// state hash.
+fn straight_and_resumed(case: &Path, dir: &Path) -> String {
+    let bed = ci_bed();
+    let straight = dir.join("straight");
+    ejecta().arg("run").arg(case).arg("--quiet").arg("--bed").arg(&bed).arg("--out").arg(&straight).assert().success();
+    let reference = result(&straight)["final_state_hash"].as_str().unwrap().to_string();
+
+    let killed = dir.join("killed");
+    run_and_kill(case, &bed, &killed);
     ejecta().args(["run", "--quiet", "--resume"]).arg(&killed).assert().success();
     let r = result(&killed);
     assert_eq!(r["provenance"]["resumed"], true);
@@ -106,4 +109,38 @@ fn a_killed_run_resumes_to_a_bit_identical_end() {
         std::fs::read_to_string(straight.join("series.csv")).unwrap(),
         "series differ"
     );
+    reference
+}
+
+#[test]
+fn a_killed_run_resumes_to_a_bit_identical_end() {
+    let tmp = tempfile::tempdir().unwrap();
+    let case = short_case(tmp.path(), 0.01);
+    straight_and_resumed(&case, tmp.path());
+}
+
+/// The spring frame is not in the checkpoint (its layout predates the option): a resumed run
+/// takes it from case.json, so a `project` run resumes in LIGGGHTS' frame, not pkdgrav's.
+#[test]
+fn a_killed_run_in_liggghts_spring_frame_resumes_in_it() {
+    let tmp = tempfile::tempdir().unwrap();
+    let pk_dir = tmp.path().join("pkdgrav");
+    let pr_dir = tmp.path().join("project");
+    std::fs::create_dir_all(&pk_dir).unwrap();
+    std::fs::create_dir_all(&pr_dir).unwrap();
+    let pk_case = short_case(&pk_dir, 0.004);
+    let text = std::fs::read_to_string(&pk_case).unwrap();
+    let projected = text.replacen("[contact]\n", "[contact]\nspring_frame = \"project\"\n", 1);
+    assert_ne!(projected, text, "the CI case has no [contact] table; update this test");
+    let pr_case = pr_dir.join("short.toml");
+    std::fs::write(&pr_case, projected).unwrap();
+    let bed = ci_bed();
+    let pk = pk_dir.join("run");
+    ejecta().arg("run").arg(&pk_case).arg("--quiet").arg("--bed").arg(&bed).arg("--out").arg(&pk).assert().success();
+    let pk_hash = result(&pk)["final_state_hash"].as_str().unwrap().to_string();
+    let pr_hash = straight_and_resumed(&pr_case, &pr_dir);
+    assert_ne!(pr_hash, pk_hash, "the spring frame changes the run");
+    let case_json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(pr_dir.join("killed/case.json")).unwrap()).unwrap();
+    assert_eq!(case_json["spring_frame"], "project", "case.json records the frame");
 }

@@ -194,9 +194,9 @@ fn cross_code_records_gate_and_stale_ones_do_not() {
     assert_eq!(code, Some(0), "{stdout}");
     let v = std::fs::read_to_string(stale.join("report/verdicts.json")).unwrap();
     assert!(v.contains("stale record"), "{v}");
-    // A YADE record of this case: YADE always clips tensile forces and ties k_s to t_c and e_t,
-    // the case does neither, so the disagreement is a model difference: reported with the
-    // conventions, never gated.
+    // A YADE record of this case: YADE turns the spring as pkdgrav does, always clips tensile
+    // forces and ties k_s to t_c and e_t, the case (LIGGGHTS' conventions) does none of these,
+    // so the disagreement is a model difference: reported with the conventions, never gated.
     let yade = shared().join("xcode-yade");
     cross_code_file_of(&yade, runs, mass * 3.0 + 10.0, None, "yade");
     let (code, stdout) = run(&yade);
@@ -204,7 +204,7 @@ fn cross_code_records_gate_and_stale_ones_do_not() {
     let v = std::fs::read_to_string(yade.join("report/verdicts.json")).unwrap();
     assert!(
         v.contains(
-            "conventions differ (tensile clipping: native off, yade on; tangential stiffness: native ratio, yade yade)"
+            "conventions differ (spring frame: native project, yade pkdgrav; tensile clipping: native off, yade on; tangential stiffness: native ratio, yade yade)"
         ),
         "{v}"
     );

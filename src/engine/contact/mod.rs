@@ -27,6 +27,29 @@ pub enum SlipRule {
     Truncate,
 }
 
+/// How the tangential spring S follows the contact frame from one step to the next.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum SpringFrame {
+    /// pkdgrav (S12 §2.2, spec §4.1): S turns with the pair's mean spin about the mean normal,
+    /// then by the rotation carrying the old normal onto the new one; then u_t h is added.
+    /// YADE's `ScGeom::rotate` does the same to first order (twist by the mean spin, then the
+    /// rotation n̂_old → n̂).
+    #[default]
+    Pkdgrav,
+    /// LIGGGHTS 3.x `tangential_model history`: u_t h is added, then S is projected onto the new
+    /// tangent plane (S − (S·n̂)n̂): no turn with the spin, and the length shrinks by the
+    /// projection.
+    Project,
+}
+
+impl SpringFrame {
+    /// True for the default (pkdgrav) frame, which is left out of the case hash.
+    pub fn is_pkdgrav(&self) -> bool {
+        *self == SpringFrame::Pkdgrav
+    }
+}
+
 /// Which lever arms multiply the rolling-friction torque.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "snake_case")]
@@ -44,6 +67,11 @@ pub enum RollingLever {
 pub struct ContactOptions {
     /// Slip rule at the Coulomb limit.
     pub slip_rule: SlipRule,
+    /// How the tangential spring follows the contact frame. Not serialised (checkpoints keep
+    /// the layout they had before the option existed, so older runs still resume): a run takes it
+    /// from the case (`Case::spring_frame`, via `Case::contact_options`), also on resume.
+    #[serde(skip)]
+    pub spring_frame: SpringFrame,
     /// Clip an attractive (tensile) normal force to zero (LIGGGHTS `limitForce on`, YADE's
     /// ViscElMat). Off in pkdgrav, which keeps ε_n exact for the linear model.
     pub clip_tensile: bool,
@@ -58,6 +86,7 @@ impl Default for ContactOptions {
     fn default() -> Self {
         Self {
             slip_rule: SlipRule::Pkdgrav,
+            spring_frame: SpringFrame::Pkdgrav,
             clip_tensile: false,
             rolling_lever: RollingLever::Legacy,
             roll_delay_steps: 0,
@@ -209,7 +238,10 @@ pub fn evaluate(
     let f_n = along * g.n;
     let fn_mag = along.abs();
 
-    tangential::advance_spring(hist, g.n, k.spin_sum, u_t, h);
+    match opts.spring_frame {
+        SpringFrame::Pkdgrav => tangential::advance_spring(hist, g.n, k.spin_sum, u_t, h),
+        SpringFrame::Project => tangential::advance_spring_projected(hist, g.n, u_t, h),
+    }
     let ct = law.ct_factor * sqrt_mu;
     let f_t = tangential::force(law, opts, hist, u_t, ct, fn_mag);
 

@@ -47,6 +47,19 @@ pub fn advance_spring(hist: &mut History, n: DVec3, spin_sum: DVec3, u_t: DVec3,
     hist.n_old = n;
 }
 
+/// LIGGGHTS 3.x's frame ([`super::SpringFrame::Project`]): adds u_t h, then projects S onto the
+/// tangent plane of `n` (LIGGGHTS `tangential_model_history.h`: `shear += vtr dt`, then
+/// `shear -= (shear·en) en`). Nothing happens to S on a contact's first step but the increment.
+#[inline(always)]
+pub fn advance_spring_projected(hist: &mut History, n: DVec3, u_t: DVec3, h: f64) {
+    if hist.age == 0 {
+        hist.s = DVec3::ZERO;
+    }
+    let s = hist.s + u_t * h;
+    hist.s = s - s.dot(n) * n;
+    hist.n_old = n;
+}
+
 /// sin and cos of `a` (rad); a Taylor series for |a| < 1e-3 (error below 1e-17, which is what
 /// per-step contact rotations almost always are), libm otherwise.
 #[inline]
@@ -151,5 +164,35 @@ mod tests {
         advance_spring(&mut h, n, DVec3::ZERO, DVec3::ZERO, 1e-6);
         assert!((h.s.length() - 1e-6).abs() < 1e-18);
         assert!(h.s.dot(n).abs() < 1e-18, "S stays tangent");
+    }
+
+    /// The two frames on one step of a contact whose normal tilts by 0.01 rad while the pair
+    /// spins about it: pkdgrav keeps |S| and turns S with the spin; LIGGGHTS' projection keeps
+    /// S in the plane of the old S and n̂ and shortens it by cos 0.01.
+    #[test]
+    fn projected_frame_drops_the_spin_turn_and_shortens_the_spring() {
+        let a = 0.01_f64;
+        let n = DVec3::new(a.sin(), 0.0, a.cos());
+        let spin_sum = DVec3::new(0.0, 0.0, 2e4); // rad/s about the normal: turn (h/2)·2e4 = 0.01 rad
+        let (s0, h) = (DVec3::new(1e-6, 0.0, 0.0), 1e-6);
+        let mut pk = History { s: s0, n_old: DVec3::Z, age: 1 };
+        advance_spring(&mut pk, n, spin_sum, DVec3::ZERO, h);
+        let mut pr = pk;
+        pr.s = s0;
+        pr.n_old = DVec3::Z;
+        advance_spring_projected(&mut pr, n, DVec3::ZERO, h);
+        assert!((pk.s.length() - 1e-6).abs() < 1e-18, "pkdgrav keeps |S|");
+        assert!(pk.s.y > 0.9e-8, "pkdgrav turns S with the spin: {}", pk.s);
+        assert!(pr.s.dot(n).abs() < 1e-21, "projection leaves S tangent");
+        assert_eq!(pr.s.y, 0.0, "no turn about the normal");
+        assert!((pr.s.length() - 1e-6 * a.cos()).abs() < 1e-18, "length shrinks by cos θ: {}", pr.s.length());
+        assert_eq!(pr.n_old, n);
+    }
+
+    #[test]
+    fn projected_frame_starts_a_new_contact_from_the_increment() {
+        let mut h = History { s: DVec3::new(5e-6, 0.0, 0.0), n_old: DVec3::X, age: 0 };
+        advance_spring_projected(&mut h, DVec3::Z, DVec3::new(0.0, 0.1, 0.0), 1e-6);
+        assert_eq!(h.s, DVec3::new(0.0, 1e-7, 0.0));
     }
 }

@@ -195,6 +195,7 @@ pub fn generate(case: &Case, bed: &Bed, opts: &DeckOptions) -> Result<Deck, Exte
         ),
         "gammat_abs per pair = the case's C_t = -2 ln(eps_t) sqrt(k_t mu/(pi^2 + ln^2 eps_t)); LIGGGHTS damps tangentially only while sticking".into(),
         "slip rule: LIGGGHTS truncates the tangential spring at the Coulomb limit (native option slip_rule = \"truncate\"); pkdgrav resets it".into(),
+        "spring frame: LIGGGHTS adds the tangential displacement and projects the spring onto the new tangent plane, with no turn with the spin (native option spring_frame = \"project\"); pkdgrav turns it".into(),
         if case.options.clip_tensile {
             "limitForce on: tensile normal forces are clipped, as in the case (clip_tensile = true)".into()
         } else {

@@ -173,6 +173,7 @@ pub fn generate(case: &Case, bed: &Bed, opts: &DeckOptions) -> Result<Deck, Exte
         format!("time step {} s = the case's h; series every {} steps; {} steps in all", num(case.h), sched.every, sched.max_steps),
         "tensile normal forces are always clipped in ViscElMat (native option clip_tensile = true)".into(),
         "slip rule: YADE truncates the tangential spring at the Coulomb limit (native option slip_rule = \"truncate\")".into(),
+        "spring frame: YADE turns the spring with the pair's mean spin about the normal and with the normal (ScGeom::rotate, first order), as pkdgrav does (native default spring_frame = \"pkdgrav\")".into(),
         "velocities in the trajectory and frames are YADE's leapfrog mid-step velocities (half a step behind the positions)".into(),
     ];
     for (c, v) in &vp {

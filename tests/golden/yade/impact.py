@@ -4,6 +4,7 @@
 # - time step 5.673049216623408e-7 s = the case's h; series every 176 steps; 141018 steps in all
 # - tensile normal forces are always clipped in ViscElMat (native option clip_tensile = true)
 # - slip rule: YADE truncates the tangential spring at the Coulomb limit (native option slip_rule = "truncate")
+# - spring frame: YADE turns the spring with the pair's mean spin about the normal and with the normal (ScGeom::rotate, first order), as pkdgrav does (native default spring_frame = "pkdgrav")
 # - velocities in the trajectory and frames are YADE's leapfrog mid-step velocities (half a step behind the positions)
 # - grain-grain: YADE M = 8.15e-5 kg (physical mu = 8.15e-5 kg); tc = 2.8365246083117042e-5 s, en = 0.95, et = 0.4499782806531988 give kn = 999999.9999999999 N/m (case 1000000.0), cn = 0.29475531291607887 kg/s (case 0.2947553129160789), ks = 304093.6987830189 N/m (case kt 285714.2857142857, +6.43 %), cs = 1.3111076795678498 kg/s (case 1.31110767956785)
 # - grain-wall: YADE M = 8.15e-5 kg (physical mu = 0.000163 kg); tc = 2.9777407606612948e-5 s, en = 0.36603523320339076, et = 1.0 give kn = 999999.9999999998 N/m (case 1000000.0), cn = 5.501458983906551 kg/s (case 5.501458983906551), ks = 259188.386545481 N/m (case kt 285714.2857142857, -9.28 %), cs = -0.0 kg/s (case -0.0)
