@@ -515,7 +515,22 @@ pub fn prepare_with(recipe: &BedRecipe, opts: &PrepOptions, progress: &mut dyn P
                 Phase::Unshake
             }
             Phase::Unshake => Phase::Settle,
-            Phase::Settle if resettle => Phase::Resettle,
+            Phase::Settle if resettle => {
+                // The grain count is final here, so the global packing is the bed's; the re-settle
+                // at the final k_n only relaxes the overlaps (a long stage for stiff springs).
+                let pk = packing(&st.world.particles, recipe);
+                runner.progress.finish(
+                    "settle",
+                    &format!(
+                        "packing at the soft k_n = {:e} N/m: {:.4} global, {:.4} core ({} grains); re-settling at the final k_n next",
+                        recipe.prep_kn,
+                        pk.global,
+                        pk.core,
+                        st.world.particles.len()
+                    ),
+                );
+                Phase::Resettle
+            }
             _ => Phase::Done,
         };
         if let Some(p) = &opts.checkpoint

@@ -754,13 +754,16 @@ fn bed_preset(name: &str) -> Option<BedPreset> {
             prep_kn: 5e4,
             n_poured: None,
         },
-        // 3 mm beads of 0.0353 g (≈2.1e5 at 63 %).
+        // 3 mm beads of 0.0353 g (≈2.1e5 at 63 %). Prepared with k_n scaled by the grain mass
+        // from the 5-mm bed's 5e4 N/m (5e4 × 0.0353/0.163 ≈ 1.1e4), so that both soft
+        // preparations run at the same time step and the same overlap per unit speed
+        // (v √(m/k_n)); at 5e4 N/m the 237,667-grain preparation would take 2.15× the steps.
         "paper-3mm" => BedPreset {
             grain_diameter: 3e-3,
             grain_mass: 0.0353e-3,
             container_radius: 0.1,
             container_height: 0.15,
-            prep_kn: 5e4,
+            prep_kn: 1.1e4,
             n_poured: None,
         },
         // Small CI bed: 80 mm × 100 mm container, ≈4,700 5-mm beads.

@@ -107,6 +107,11 @@ fn bed_command_stops_at_its_wall_limit_and_continues_when_run_again() {
     let (csv, json) = ejecta::bed::cache_paths(tmp.path(), &tiny().bed);
     let b = Bed::read(&csv, &json, Some(&tiny().bed.hash())).unwrap();
     check_bed(&b);
+    // The soft stages end with the packing printed before the re-settle; the grain count is final
+    // there, so its global packing is the bed's.
+    assert_ne!(meta.recipe.prep_kn, meta.recipe.final_kn, "the tiny recipe re-settles");
+    let line = format!("packing at the soft k_n = 5e4 N/m: {:.4} global", b.meta.packing.global);
+    assert!(err.contains(&line), "{line:?} not in {err}");
     // The cup is too small for a core region away from walls, floor and surface: the core
     // packing is undefined (null in JSON) and the bed file still reads back.
     assert!(b.meta.packing.core.is_nan());
