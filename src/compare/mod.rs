@@ -464,7 +464,8 @@ struct Conventions {
 /// tangential spring and projects it onto the new tangent plane, clips when the case does
 /// (`limitForce on`), sets k_t as the case does and runs the decks' triangle meshes; YADE
 /// truncates, turns the spring with the spin and the normal as pkdgrav does (`ScGeom::rotate`, to
-/// first order), always clips, ties k_s to t_c and e_t and runs the same meshes. `None` for an engine ejecta does not know (a user's lab record).
+/// first order), always clips, ties k_s to t_c and e_t and runs the same meshes. `None` for an
+/// engine ejecta does not know (a user's lab record).
 fn conventions(engine: &str, case: &Case) -> Option<Conventions> {
     use crate::engine::{SlipRule, SpringFrame};
     let o = &case.options;
