@@ -1,0 +1,57 @@
+#!/usr/bin/env python3
+"""Restart diagnostic of the YADE depth gap (README, cross-code results).
+
+Runs at5ms.toml natively to t = 5 ms, writes its final grains as a bed file (the CI bed's
+metadata with the content hash of the new CSV), continues them for 200 steps (step.toml) in the
+native engine, LIGGGHTS and YADE, and prints, for each pair of engines, the RMS difference of the
+change of every grain's velocity and spin as a share of the native change.
+
+Usage (from the repository root, release build present, liggghts and yade on PATH):
+    python3 cases/diagnostics/restart/run.py [OUT_DIR] [--steps-case FILE]
+"""
+import csv, glob, hashlib, json, math, os, subprocess, sys
+
+here = os.path.dirname(os.path.abspath(__file__))
+out = sys.argv[1] if len(sys.argv) > 1 and not sys.argv[1].startswith('--') else '/tmp/ejecta-restart'
+step_case = os.path.join(here, 'step.toml')
+if '--steps-case' in sys.argv:
+    step_case = sys.argv[sys.argv.index('--steps-case') + 1]
+exe = os.path.join('target', 'release', 'ejecta')
+os.makedirs(out, exist_ok=True)
+
+def run(*args):
+    subprocess.run([exe, *args], check=True)
+
+state = os.path.join(out, 'at5ms')
+run('run', os.path.join(here, 'at5ms.toml'), '--out', state, '--threads', '1', '--quiet')
+result = json.load(open(os.path.join(state, 'result.json')))
+recipe = result['provenance']['bed_recipe_hash']
+meta_path = glob.glob(os.path.join('beds', 'ci-5mm-%s.bed.json' % recipe[:16]))[0]
+text = open(os.path.join(state, 'snapshots', 'final.csv')).read()
+meta = json.load(open(meta_path))
+meta['content_hash'] = hashlib.sha256(text.encode()).hexdigest()
+meta['n_grains'] = text.count('\n') - 1
+meta.setdefault('notes', []).append('diagnostic: the native state of diag-state-5ms at t = 5 ms, not a prepared bed')
+bed = os.path.join(out, 'state.bed.csv')
+open(bed, 'w').write(text)
+json.dump(meta, open(os.path.join(out, 'state.bed.json'), 'w'), indent=1)
+
+engines = ('native', 'liggghts', 'yade')
+for e in engines:
+    run('run', step_case, '--engine', e, '--bed', bed, '--out', os.path.join(out, 'step-' + e), '--threads', '1', '--quiet')
+
+def load(p):
+    return {int(r['id']): [float(r[k]) for k in ('vx', 'vy', 'vz', 'wx', 'wy', 'wz')] for r in csv.DictReader(open(p))}
+
+initial = load(bed)
+final = {e: load(os.path.join(out, 'step-' + e, 'snapshots', 'final.csv')) for e in engines}
+ids = sorted(set(initial).intersection(*[set(f) for f in final.values()]))
+print('grains', len(ids))
+for label, sl in (('velocity', slice(0, 3)), ('spin', slice(3, 6))):
+    change = {e: {i: [a - b for a, b in zip(final[e][i][sl], initial[i][sl])] for i in ids} for e in engines}
+    rms = lambda f: math.sqrt(sum(f(i) for i in ids) / len(ids))
+    native = rms(lambda i: sum(x * x for x in change['native'][i]))
+    for a, b in (('liggghts', 'native'), ('yade', 'native'), ('yade', 'liggghts')):
+        d = rms(lambda i: sum((x - y) ** 2 for x, y in zip(change[a][i], change[b][i])))
+        print('%-8s %-8s - %-8s RMS difference of the change %.4g = %.1f %% of the native change (%.4g)'
+              % (label, a, b, d, 100 * d / native, native))
