@@ -1,4 +1,4 @@
-//! The comparison layer: reference values with provenance ([`reference`]), tolerances and
+//! The comparison layer: reference values with provenance ([`mod@reference`]), tolerances and
 //! invariants ([`tolerance`]), statistics ([`stats`]) and verdicts ([`verdict`]). [`evaluate`]
 //! turns a set of finished runs into verdicts.
 //!

@@ -204,7 +204,7 @@ impl Match {
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Setup {
-    /// Bed preset (`paper-5mm`, `paper-3mm`, `ci-5mm`). A scale key (see [`Setup::matches`]).
+    /// Bed preset (`paper-5mm`, `paper-3mm`, `ci-5mm`). A scale key (see [`Setup::fit`]).
     pub bed: Option<Match>,
     /// Parameter set of S14 Table 1 (`PS1`–`PS5`): grain μ_s, ε_t, ε_n as in the table, μ_r = μ_t = 0.
     pub material: Option<Match>,
