@@ -145,6 +145,7 @@ pub fn tiled_world(case: &Case, bed: &Bed, tiles: usize, steps: u64) -> World {
         let p = &w0.particles;
         for i in 0..p.len() {
             particles.push(p.pos[i] + shift, p.vel[i], p.radius[i], p.mass[i], p.material[i]);
+            *particles.omega.last_mut().expect("just pushed") = p.omega[i];
         }
         for b in &w0.bodies {
             if t > 0 && b.is_dynamic() {
@@ -257,7 +258,7 @@ mod tests {
     use std::path::Path;
 
     /// The copies of a tiled bed do not touch each other: each keeps the pair count of the
-    /// original bed, there is one floor and one projectile, and the settled copies stay at rest.
+    /// original bed, there is one floor and one projectile, and the copies move as the original.
     #[test]
     fn tiled_bed_copies_are_independent_and_settled() {
         let root = Path::new(env!("CARGO_MANIFEST_DIR"));
@@ -280,6 +281,8 @@ mod tests {
         assert_eq!(four.nl.n_pairs(), 4 * one.nl.n_pairs(), "no pairs between copies");
         let vmax = |w: &World| w.particles.vel.iter().map(|v| v.length()).fold(0.0, f64::max);
         let (v1, v4) = (vmax(&one), vmax(&four));
-        assert!(v4 < 2.0 * v1 + 1e-3, "the copies stay as settled as the original: {v4:e} vs {v1:e} m/s");
+        // Each copy (spins included) evolves as the original, up to the summation order of its
+        // contacts: the fastest grain agrees to round-off (measured: 3.5e-12 relative).
+        assert!((v4 - v1).abs() <= 1e-9 * v1, "the copies move as the original: {v4:e} vs {v1:e} m/s");
     }
 }
