@@ -299,6 +299,10 @@ pub struct Case {
     pub impact_point: [f64; 2],
     /// Initial gap between tip and bed (m).
     pub start_gap: f64,
+    /// Initial height of the tip above the floor (m), overriding `start_gap` (restarts from a
+    /// saved state). Left out of the hash when unset.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tip_height: Option<f64>,
     /// Gravity magnitude, pointing −z (m/s²).
     pub gravity: f64,
     /// Run control.
@@ -597,6 +601,13 @@ impl Case {
         }
         let start_gap = f.impact.start_gap.unwrap_or(5e-4);
         positive("impact.start_gap", start_gap, "m", true)?;
+        let tip_height = f.impact.tip_height;
+        if let Some(z) = tip_height {
+            if f.impact.start_gap.is_some() {
+                return Err("impact.tip_height and impact.start_gap both set: give one".to_string());
+            }
+            positive("impact.tip_height", z, "m", false)?;
+        }
 
         // ---- run
         let r = &f.run;
@@ -712,6 +723,7 @@ impl Case {
             impact_speed: speed,
             impact_point: point,
             start_gap,
+            tip_height,
             gravity: f.gravity,
             run: RunControl {
                 max_time,

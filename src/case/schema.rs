@@ -222,6 +222,10 @@ pub struct ImpactSpec {
     pub scatter_point: Option<usize>,
     /// Gap between the tip and the highest grain under the projectile at t = 0 (m). Default 0.5 mm.
     pub start_gap: Option<f64>,
+    /// Height of the tip above the container floor at t = 0 (m), instead of `start_gap`: for
+    /// restarting an impact from a saved state (a bed file of grains in motion), where the tip may
+    /// already be among the grains. Default: unset (the tip is placed by `start_gap`).
+    pub tip_height: Option<f64>,
 }
 
 /// Run control.

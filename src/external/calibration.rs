@@ -364,7 +364,7 @@ NewtonIntegrator(damping=0.0)]\n";
                         py.push_str("cid, mids = O.bodies.appendClumped(fs)\npb = O.bodies[cid]\n");
                         let _ = writeln!(
                             py,
-                            "pb.state.mass = {}\npb.state.inertia = Vector3(1, 1, 1)\npb.state.blockedDOFs = 'xyXYZ'\npb.dynamic = True",
+                            "pb.state.mass = {}\npb.state.inertia = Vector3(1, 1, 1)\npb.dynamic = True\npb.state.blockedDOFs = 'xyXYZ'", // after `dynamic`, which clears it
                             num(case.projectile.mass)
                         );
                     }

@@ -140,10 +140,13 @@ pub fn tip_z(b: &Body) -> f64 {
 
 /// The bed's packing (with its initial surface height) and the projectile tip's initial height
 /// (m): `start_gap` above the highest grain top under the footprint (within the projectile radius
-/// plus a grain radius of the impact axis), or above the mean surface if no grain is there. Every
-/// engine places the projectile with this.
+/// plus a grain radius of the impact axis), or above the mean surface if no grain is there; at
+/// `tip_height` above the floor if the case sets it. Every engine places the projectile with this.
 pub fn initial_tip(case: &Case, grains: &crate::engine::Particles) -> (Packing, f64) {
     let pk = packing(grains, &case.bed);
+    if let Some(z) = case.tip_height {
+        return (pk, z);
+    }
     let s = case.bed.grain_diameter / 2.0;
     let top = metrics::local_top(grains, case.impact_point, case.projectile.radius + s);
     let top = if top.is_finite() { top } else { pk.surface_height };
@@ -512,6 +515,34 @@ mod tests {
         .unwrap();
         assert_eq!(projectile_body(&sphere, DVec3::ZERO).n_parts(), 1, "the sphere preset stays one shell");
         assert_eq!(impact_container(&sphere).n_parts(), 257);
+    }
+
+    /// `impact.tip_height` places the tip at that height whatever the grains, leaves the case hash
+    /// of a case without it unchanged, and `start_gap` still measures from the highest grain.
+    #[test]
+    fn tip_height_overrides_the_start_gap() {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+        let text = std::fs::read_to_string(root.join("cases/ci/cone90-ps2.toml")).unwrap();
+        let plain = Case::from_toml(&text, Path::new("plain")).unwrap();
+        let bed = Bed::load_cached(&root.join("beds"), &plain.bed).unwrap().expect("CI bed committed");
+        let (pk, gap_tip) = initial_tip(&plain, &bed.particles);
+        let top = metrics::local_top(
+            &bed.particles,
+            plain.impact_point,
+            plain.projectile.radius + plain.bed.grain_diameter / 2.0,
+        );
+        assert!((gap_tip - (top + plain.start_gap)).abs() < 1e-15);
+        assert!(top > pk.surface_height - plain.bed.grain_diameter, "top {top} surface {}", pk.surface_height);
+        let set =
+            Case::from_toml(&text.replace("[impact]\n", "[impact]\ntip_height = 0.0321\n"), Path::new("set")).unwrap();
+        assert_ne!(set.hash(), plain.hash());
+        let (_, tip) = initial_tip(&set, &bed.particles);
+        assert_eq!(tip, 0.0321);
+        let (w, _, tip0) = build_world(&set, &bed);
+        assert_eq!(tip0, 0.0321);
+        assert!((tip_z(&w.bodies[PROJECTILE]) - 0.0321).abs() < 1e-12);
+        let json = serde_json::to_string(&plain).unwrap();
+        assert!(!json.contains("tip_height"), "unset, it stays out of case.json and the hash");
     }
 
     /// The CI case and bed with everything at rest after `min_time`, one grain against the side

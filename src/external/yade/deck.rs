@@ -293,7 +293,6 @@ pub fn generate(case: &Case, bed: &Bed, opts: &DeckOptions) -> Result<Deck, Exte
             s.push_str("pb.state.mass = M_PROJ\n");
             let i = p.inertia;
             let _ = writeln!(s, "pb.state.inertia = Vector3({}, {}, {})", num(i.x), num(i.y), num(i.z));
-            s.push_str("pb.state.blockedDOFs = 'xyXYZ'\n");
         }
         ProjectileForm::Sphere => {
             let rs = p.sphere_radius.expect("sphere");
@@ -307,12 +306,19 @@ pub fn generate(case: &Case, bed: &Bed, opts: &DeckOptions) -> Result<Deck, Exte
             );
             s.push_str("pb = O.bodies[pid]\nmids = [pid]\npb.state.mass = M_PROJ\n");
             let _ = writeln!(s, "pb.state.inertia = Vector3(1, 1, 1)*{}", num(0.4 * p.mass * rs * rs));
-            if p.model != ProjectileModel::FreeSphere {
-                s.push_str("pb.state.blockedDOFs = 'xyXYZ'\n");
-            }
         }
     }
-    s.push_str("pb.state.vel = Vector3(0, 0, -V0)\npb.dynamic = True\nZC0 = pb.state.pos[2]\n");
+    s.push_str("pb.state.vel = Vector3(0, 0, -V0)\n");
+    // `Body.dynamic = True` resets `state.blockedDOFs` to none (YADE's Body::setDynamic), so the
+    // DOFs are blocked after it; until 2026-12-17 they were blocked before, and YADE's projectile
+    // moved sideways and turned freely (a 6-DOF body, not the paper's 1-DOF one).
+    s.push_str("pb.dynamic = True   # first: setting Body.dynamic clears state.blockedDOFs\n");
+    let blocked = form == ProjectileForm::Mesh || p.model != ProjectileModel::FreeSphere;
+    if blocked {
+        s.push_str("pb.state.blockedDOFs = 'xyXYZ'\n");
+    }
+    let _ = writeln!(s, "BLOCKED = {}", if blocked { "True" } else { "False" });
+    s.push_str("ZC0 = pb.state.pos[2]\nXY0 = (pb.state.pos[0], pb.state.pos[1])\n");
     let verlet = 0.2 * case.bed.grain_diameter / 2.0;
     let _ = writeln!(
         s,
@@ -324,6 +330,8 @@ pub fn generate(case: &Case, bed: &Bed, opts: &DeckOptions) -> Result<Deck, Exte
     let _ = writeln!(s, "traj = open('{TRAJ}', 'w')\ntraj.write('# t_s tip_z_m vz_m_s fz_n\\n')");
     s.push_str(
         "def record():
+    if BLOCKED and (abs(pb.state.pos[0] - XY0[0]) > 1e-12 or abs(pb.state.pos[1] - XY0[1]) > 1e-12 or pb.state.angVel.norm() > 1e-9):
+        raise SystemExit('EJECTA_ERROR the 1-DOF projectile moved sideways or turned: pos %s, angVel %s' % (pb.state.pos, pb.state.angVel))
     fz = sum(O.forces.f(i)[2] for i in mids)
     traj.write('%.17g %.17g %.17g %.17g\\n' % (O.iter*H_STEP, TIP0 + pb.state.pos[2] - ZC0, pb.state.vel[2], fz))
 def frame(step):
@@ -381,6 +389,39 @@ traj.close()
 mod tests {
     use super::*;
     use crate::model::damping_coefficient;
+
+    /// The script of `preset` (with `model`, if given) into the CI bed.
+    fn script(preset: &str, model: Option<&str>) -> String {
+        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+        let text = std::fs::read_to_string(root.join("cases/ci/cone90-ps2.toml"))
+            .unwrap()
+            .replace("\"cone90\"", &format!("\"{preset}\""));
+        let text = match model {
+            Some(m) => text.replace("[projectile]\n", &format!("[projectile]\nmodel = \"{m}\"\n")),
+            None => text,
+        };
+        let case = Case::from_toml(&text, std::path::Path::new("t")).unwrap();
+        let bed = Bed::load_cached(&root.join("beds"), &case.bed).unwrap().expect("CI bed committed");
+        let deck = generate(&case, &bed, &DeckOptions::default()).unwrap();
+        deck.files.iter().find(|(n, _)| n.ends_with(".py")).expect("a script").1.clone()
+    }
+
+    /// YADE's `Body.dynamic = True` clears `state.blockedDOFs` (Body::setDynamic), so the 1-DOF
+    /// projectile's DOFs must be blocked after it, and the script checks every sample that the
+    /// projectile has not moved sideways or turned. Before 2026-12-17 the order was the other way
+    /// round and YADE's cone and sphere moved as free 6-DOF bodies.
+    #[test]
+    fn the_projectile_dofs_are_blocked_after_dynamic_is_set() {
+        for preset in ["cone90", "sphere15"] {
+            let py = script(preset, None);
+            let dynamic = py.find("pb.dynamic = True").expect("dynamic set");
+            let blocked = py.rfind("pb.state.blockedDOFs = 'xyXYZ'").expect("DOFs blocked");
+            assert!(blocked > dynamic, "{preset}: blockedDOFs set before `dynamic`, which clears it");
+            assert!(py.contains("BLOCKED = True") && py.contains("EJECTA_ERROR the 1-DOF projectile moved"));
+        }
+        let free = script("sphere15", Some("free_sphere"));
+        assert!(!free.contains("blockedDOFs = 'xyXYZ'") && free.contains("BLOCKED = False"));
+    }
 
     #[test]
     fn spec_recipe_value_for_the_wall_dashpot() {

@@ -14,6 +14,9 @@ pub fn version(log: &str) -> Option<String> {
 
 /// A failure visible in the log: a Python traceback, an assertion, or no end marker.
 pub fn log_error(log: &str) -> Option<String> {
+    if let Some(l) = log.lines().find(|l| l.starts_with("EJECTA_ERROR")) {
+        return Some(format!("the YADE script stopped: {}", l["EJECTA_ERROR".len()..].trim()));
+    }
     if let Some(l) = log.lines().find(|l| l.starts_with("Traceback") || l.contains("Assertion") || l.contains("Error:"))
     {
         return Some(format!("YADE reported: {}", l.trim()));
@@ -44,6 +47,14 @@ pub fn outputs(deck_dir: &Path, m: &Manifest) -> Result<Outputs, ExternalError> 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_scripts_own_check_is_a_failure() {
+        let log =
+            "Running script impact.py\nEJECTA_ERROR the 1-DOF projectile moved sideways or turned: pos (1, 0, 0)\n";
+        let e = log_error(log).expect("an error");
+        assert!(e.contains("moved sideways"), "{e}");
+    }
 
     #[test]
     fn exit_zero_with_a_traceback_is_a_failure() {
