@@ -53,10 +53,12 @@ cid, mids = O.bodies.appendClumped(fac)
 pb = O.bodies[cid]
 pb.state.mass = M_PROJ
 pb.state.inertia = Vector3(4.9570312499999995e-8, 4.9570312499999995e-8, 7.931249999999999e-8)
-pb.state.blockedDOFs = 'xyXYZ'
 pb.state.vel = Vector3(0, 0, -V0)
-pb.dynamic = True
+pb.dynamic = True   # first: setting Body.dynamic clears state.blockedDOFs
+pb.state.blockedDOFs = 'xyXYZ'
+BLOCKED = True
 ZC0 = pb.state.pos[2]
+XY0 = (pb.state.pos[0], pb.state.pos[1])
 O.engines = [
     ForceResetter(),
     InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Facet_Aabb(), Bo1_Wall_Aabb()], verletDist=0.0005),
@@ -67,6 +69,8 @@ O.dt = H_STEP
 traj = open('out/traj.txt', 'w')
 traj.write('# t_s tip_z_m vz_m_s fz_n\n')
 def record():
+    if BLOCKED and (abs(pb.state.pos[0] - XY0[0]) > 1e-12 or abs(pb.state.pos[1] - XY0[1]) > 1e-12 or pb.state.angVel.norm() > 1e-9):
+        raise SystemExit('EJECTA_ERROR the 1-DOF projectile moved sideways or turned: pos %s, angVel %s' % (pb.state.pos, pb.state.angVel))
     fz = sum(O.forces.f(i)[2] for i in mids)
     traj.write('%.17g %.17g %.17g %.17g\n' % (O.iter*H_STEP, TIP0 + pb.state.pos[2] - ZC0, pb.state.vel[2], fz))
 def frame(step):
