@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<testsuites name="ejecta validate ci" tests="120" skipped="0" failures="0" errors="0" time="0.033">
+<testsuites name="ejecta validate ci" tests="120" skipped="0" failures="0" errors="0" time="0.085">
     <testsuite name="ci.invariant" tests="32" skipped="0" errors="0" failures="0">
         <testcase name="run.status / ci-cone90-ps2 [native]" classname="run.status">
             <properties>
@@ -706,11 +706,11 @@ conventions differ (slip rule: native pkdgrav, liggghts truncate; spring frame: 
                 <property name="outcome" value="info: within"/>
                 <property name="gated" value="false"/>
                 <property name="measured" value="59.169 g"/>
-                <property name="reference" value="56.561 g"/>
+                <property name="reference" value="59.006 g"/>
                 <property name="tolerance" value="±10%"/>
-                <property name="gap" value="2.608000000000054 g"/>
+                <property name="gap" value="0.1630000000000038 g"/>
             </properties>
-            <system-out>info: within: measured 59.169 g vs reference 56.561 g, gap +2.6080 g; tolerance ±10%
+            <system-out>info: within: measured 59.169 g vs reference 59.006 g, gap +0.1630 g; tolerance ±10%
 conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on; walls: native exact, yade facets; tangential stiffness: native ratio, yade yade): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth / xcode.yade.ci-cone90-ps2.penetration_depth_final / ci-cone90-ps2 [native]" classname="xcode.depth">
@@ -718,23 +718,23 @@ conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: 
                 <property name="outcome" value="info: within"/>
                 <property name="gated" value="false"/>
                 <property name="measured" value="25.582 mm"/>
-                <property name="reference" value="25.01288 mm"/>
+                <property name="reference" value="24.53803 mm"/>
                 <property name="tolerance" value="±2.5 mm"/>
-                <property name="gap" value="0.5692243484911224 mm"/>
+                <property name="gap" value="1.0440742552906457 mm"/>
             </properties>
-            <system-out>info: within: measured 25.582 mm vs reference 25.01288 mm, gap +0.5692 mm; tolerance ±2.5 mm
+            <system-out>info: within: measured 25.582 mm vs reference 24.53803 mm, gap +1.0441 mm; tolerance ±2.5 mm
 conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on; walls: native exact, yade facets; tangential stiffness: native ratio, yade yade): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth-series / xcode.yade.ci-cone90-ps2.penetration_depth_final / ci-cone90-ps2 [native]" classname="xcode.depth-series">
             <properties>
-                <property name="outcome" value="info: outside"/>
+                <property name="outcome" value="info: within"/>
                 <property name="gated" value="false"/>
-                <property name="measured" value="largest deviation 2.654 mm at t = 0.0231 s"/>
+                <property name="measured" value="largest deviation 1.749 mm at t = 0.0329 s"/>
                 <property name="reference" value="depth_mm series, 268 points"/>
                 <property name="tolerance" value="band ±2.5 mm"/>
-                <property name="gap" value="2.65387242718322 mm"/>
+                <property name="gap" value="1.7486495572090703 mm"/>
             </properties>
-            <system-out>info: outside: measured largest deviation 2.654 mm at t = 0.0231 s vs reference depth_mm series, 268 points, gap +2.6539 mm; tolerance band ±2.5 mm, outside by 0.1539 mm
+            <system-out>info: within: measured largest deviation 1.749 mm at t = 0.0329 s vs reference depth_mm series, 268 points, gap +1.7486 mm; tolerance band ±2.5 mm
 268 of 268 reference points inside the run&apos;s time span; conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on; walls: native exact, yade facets; tangential stiffness: native ratio, yade yade): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth-target / xcode.yade.ci-cone90-ps2.penetration_depth_final / ci-cone90-ps2 [native]" classname="xcode.depth-target">
@@ -742,23 +742,23 @@ conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: 
                 <property name="outcome" value="info: within"/>
                 <property name="gated" value="false"/>
                 <property name="measured" value="25.582 mm"/>
-                <property name="reference" value="25.01288 mm"/>
+                <property name="reference" value="24.53803 mm"/>
                 <property name="tolerance" value="±5%"/>
-                <property name="gap" value="0.5692243484911224 mm"/>
+                <property name="gap" value="1.0440742552906457 mm"/>
             </properties>
-            <system-out>info: within: measured 25.582 mm vs reference 25.01288 mm, gap +0.5692 mm; tolerance ±5%
+            <system-out>info: within: measured 25.582 mm vs reference 24.53803 mm, gap +1.0441 mm; tolerance ±5%
 conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on; walls: native exact, yade facets; tangential stiffness: native ratio, yade yade): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth-series-target / xcode.yade.ci-cone90-ps2.penetration_depth_final / ci-cone90-ps2 [native]" classname="xcode.depth-series-target">
             <properties>
                 <property name="outcome" value="info: outside"/>
                 <property name="gated" value="false"/>
-                <property name="measured" value="largest deviation 2.654 mm at t = 0.0231 s"/>
+                <property name="measured" value="largest deviation 1.749 mm at t = 0.0329 s"/>
                 <property name="reference" value="depth_mm series, 268 points"/>
                 <property name="tolerance" value="band ±(0 mm + 3%)"/>
-                <property name="gap" value="2.65387242718322 mm"/>
+                <property name="gap" value="1.7486495572090703 mm"/>
             </properties>
-            <system-out>info: outside: measured largest deviation 2.654 mm at t = 0.0231 s vs reference depth_mm series, 268 points, gap +2.6539 mm; tolerance band ±(0 mm + 3%), outside by 2.0539 mm
+            <system-out>info: outside: measured largest deviation 1.749 mm at t = 0.0329 s vs reference depth_mm series, 268 points, gap +1.7486 mm; tolerance band ±(0 mm + 3%), outside by 1.0426 mm
 268 of 268 reference points inside the run&apos;s time span; conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on; walls: native exact, yade facets; tangential stiffness: native ratio, yade yade): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth / xcode.yade.ci-cone90-ps2.penetration_depth_max / ci-cone90-ps2 [native]" classname="xcode.depth">
@@ -766,11 +766,11 @@ conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: 
                 <property name="outcome" value="info: within"/>
                 <property name="gated" value="false"/>
                 <property name="measured" value="26.060 mm"/>
-                <property name="reference" value="25.28163 mm"/>
+                <property name="reference" value="24.63283 mm"/>
                 <property name="tolerance" value="±2.5 mm"/>
-                <property name="gap" value="0.7784456005491727 mm"/>
+                <property name="gap" value="1.4272447779748596 mm"/>
             </properties>
-            <system-out>info: within: measured 26.060 mm vs reference 25.28163 mm, gap +0.7784 mm; tolerance ±2.5 mm
+            <system-out>info: within: measured 26.060 mm vs reference 24.63283 mm, gap +1.4272 mm; tolerance ±2.5 mm
 conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on; walls: native exact, yade facets; tangential stiffness: native ratio, yade yade): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.packing / xcode.yade.ci-cone90-ps2.packing_fraction / ci-cone90-ps2 [native]" classname="xcode.packing">
@@ -874,11 +874,11 @@ conventions differ (slip rule: native pkdgrav, liggghts truncate; spring frame: 
                 <property name="outcome" value="info: within"/>
                 <property name="gated" value="false"/>
                 <property name="measured" value="60.799 g"/>
-                <property name="reference" value="59.821 g"/>
+                <property name="reference" value="57.539 g"/>
                 <property name="tolerance" value="±10%"/>
-                <property name="gap" value="0.9780000000000229 g"/>
+                <property name="gap" value="3.260000000000069 g"/>
             </properties>
-            <system-out>info: within: measured 60.799 g vs reference 59.821 g, gap +0.9780 g; tolerance ±10%
+            <system-out>info: within: measured 60.799 g vs reference 57.539 g, gap +3.2600 g; tolerance ±10%
 conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on; walls: native exact, yade facets; tangential stiffness: native ratio, yade yade): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth / xcode.yade.ci-sphere15-ps2.penetration_depth_final / ci-sphere15-ps2 [native]" classname="xcode.depth">
@@ -886,23 +886,23 @@ conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: 
                 <property name="outcome" value="info: outside"/>
                 <property name="gated" value="false"/>
                 <property name="measured" value="27.003 mm"/>
-                <property name="reference" value="21.38273 mm"/>
+                <property name="reference" value="23.97002 mm"/>
                 <property name="tolerance" value="±2.5 mm"/>
-                <property name="gap" value="5.619836697888985 mm"/>
+                <property name="gap" value="3.032542829655231 mm"/>
             </properties>
-            <system-out>info: outside: measured 27.003 mm vs reference 21.38273 mm, gap +5.6198 mm; tolerance ±2.5 mm, outside by 3.1198 mm
+            <system-out>info: outside: measured 27.003 mm vs reference 23.97002 mm, gap +3.0325 mm; tolerance ±2.5 mm, outside by 0.5325 mm
 conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on; walls: native exact, yade facets; tangential stiffness: native ratio, yade yade): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth-series / xcode.yade.ci-sphere15-ps2.penetration_depth_final / ci-sphere15-ps2 [native]" classname="xcode.depth-series">
             <properties>
                 <property name="outcome" value="info: outside"/>
                 <property name="gated" value="false"/>
-                <property name="measured" value="largest deviation 5.940 mm at t = 0.0653 s"/>
+                <property name="measured" value="largest deviation 3.428 mm at t = 0.0635 s"/>
                 <property name="reference" value="depth_mm series, 268 points"/>
                 <property name="tolerance" value="band ±2.5 mm"/>
-                <property name="gap" value="5.939517742336072 mm"/>
+                <property name="gap" value="3.4283415471215193 mm"/>
             </properties>
-            <system-out>info: outside: measured largest deviation 5.940 mm at t = 0.0653 s vs reference depth_mm series, 268 points, gap +5.9395 mm; tolerance band ±2.5 mm, outside by 3.4395 mm
+            <system-out>info: outside: measured largest deviation 3.428 mm at t = 0.0635 s vs reference depth_mm series, 268 points, gap +3.4283 mm; tolerance band ±2.5 mm, outside by 0.9283 mm
 268 of 268 reference points inside the run&apos;s time span; conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on; walls: native exact, yade facets; tangential stiffness: native ratio, yade yade): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth-target / xcode.yade.ci-sphere15-ps2.penetration_depth_final / ci-sphere15-ps2 [native]" classname="xcode.depth-target">
@@ -910,23 +910,23 @@ conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: 
                 <property name="outcome" value="info: outside"/>
                 <property name="gated" value="false"/>
                 <property name="measured" value="27.003 mm"/>
-                <property name="reference" value="21.38273 mm"/>
+                <property name="reference" value="23.97002 mm"/>
                 <property name="tolerance" value="±5%"/>
-                <property name="gap" value="5.619836697888985 mm"/>
+                <property name="gap" value="3.032542829655231 mm"/>
             </properties>
-            <system-out>info: outside: measured 27.003 mm vs reference 21.38273 mm, gap +5.6198 mm; tolerance ±5%, outside by 4.5507 mm
+            <system-out>info: outside: measured 27.003 mm vs reference 23.97002 mm, gap +3.0325 mm; tolerance ±5%, outside by 1.8340 mm
 conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on; walls: native exact, yade facets; tangential stiffness: native ratio, yade yade): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth-series-target / xcode.yade.ci-sphere15-ps2.penetration_depth_final / ci-sphere15-ps2 [native]" classname="xcode.depth-series-target">
             <properties>
                 <property name="outcome" value="info: outside"/>
                 <property name="gated" value="false"/>
-                <property name="measured" value="largest deviation 5.940 mm at t = 0.0653 s"/>
+                <property name="measured" value="largest deviation 3.428 mm at t = 0.0635 s"/>
                 <property name="reference" value="depth_mm series, 268 points"/>
                 <property name="tolerance" value="band ±(0 mm + 3%)"/>
-                <property name="gap" value="5.939517742336072 mm"/>
+                <property name="gap" value="3.4283415471215193 mm"/>
             </properties>
-            <system-out>info: outside: measured largest deviation 5.940 mm at t = 0.0653 s vs reference depth_mm series, 268 points, gap +5.9395 mm; tolerance band ±(0 mm + 3%), outside by 5.2967 mm
+            <system-out>info: outside: measured largest deviation 3.428 mm at t = 0.0635 s vs reference depth_mm series, 268 points, gap +3.4283 mm; tolerance band ±(0 mm + 3%), outside by 2.7111 mm
 268 of 268 reference points inside the run&apos;s time span; conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on; walls: native exact, yade facets; tangential stiffness: native ratio, yade yade): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth / xcode.yade.ci-sphere15-ps2.penetration_depth_max / ci-sphere15-ps2 [native]" classname="xcode.depth">
@@ -934,11 +934,11 @@ conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: 
                 <property name="outcome" value="info: outside"/>
                 <property name="gated" value="false"/>
                 <property name="measured" value="27.368 mm"/>
-                <property name="reference" value="21.4405 mm"/>
+                <property name="reference" value="23.97027 mm"/>
                 <property name="tolerance" value="±2.5 mm"/>
-                <property name="gap" value="5.927029079106607 mm"/>
+                <property name="gap" value="3.3972553987443277 mm"/>
             </properties>
-            <system-out>info: outside: measured 27.368 mm vs reference 21.4405 mm, gap +5.9270 mm; tolerance ±2.5 mm, outside by 3.4270 mm
+            <system-out>info: outside: measured 27.368 mm vs reference 23.97027 mm, gap +3.3973 mm; tolerance ±2.5 mm, outside by 0.8973 mm
 conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on; walls: native exact, yade facets; tangential stiffness: native ratio, yade yade): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.packing / xcode.yade.ci-sphere15-ps2.packing_fraction / ci-sphere15-ps2 [native]" classname="xcode.packing">
@@ -1042,11 +1042,11 @@ conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: 
                 <property name="outcome" value="info: within"/>
                 <property name="gated" value="false"/>
                 <property name="measured" value="54.931 g"/>
-                <property name="reference" value="56.561 g"/>
+                <property name="reference" value="59.006 g"/>
                 <property name="tolerance" value="±10%"/>
-                <property name="gap" value="-1.630000000000031 g"/>
+                <property name="gap" value="-4.075000000000081 g"/>
             </properties>
-            <system-out>info: within: measured 54.931 g vs reference 56.561 g, gap -1.6300 g; tolerance ±10%
+            <system-out>info: within: measured 54.931 g vs reference 59.006 g, gap -4.0750 g; tolerance ±10%
 conventions differ (spring frame: native project, yade pkdgrav; tangential stiffness: native ratio, yade yade): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth / xcode.yade.ci-cone90-ps2-matched.penetration_depth_final / ci-cone90-ps2-matched [native]" classname="xcode.depth">
@@ -1054,23 +1054,23 @@ conventions differ (spring frame: native project, yade pkdgrav; tangential stiff
                 <property name="outcome" value="info: within"/>
                 <property name="gated" value="false"/>
                 <property name="measured" value="24.605 mm"/>
-                <property name="reference" value="25.01288 mm"/>
+                <property name="reference" value="24.53803 mm"/>
                 <property name="tolerance" value="±2.5 mm"/>
-                <property name="gap" value="-0.40802726930222377 mm"/>
+                <property name="gap" value="0.06682263749729955 mm"/>
             </properties>
-            <system-out>info: within: measured 24.605 mm vs reference 25.01288 mm, gap -0.4080 mm; tolerance ±2.5 mm
+            <system-out>info: within: measured 24.605 mm vs reference 24.53803 mm, gap +0.0668 mm; tolerance ±2.5 mm
 conventions differ (spring frame: native project, yade pkdgrav; tangential stiffness: native ratio, yade yade): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth-series / xcode.yade.ci-cone90-ps2-matched.penetration_depth_final / ci-cone90-ps2-matched [native]" classname="xcode.depth-series">
             <properties>
                 <property name="outcome" value="info: within"/>
                 <property name="gated" value="false"/>
-                <property name="measured" value="largest deviation 2.328 mm at t = 0.0189 s"/>
+                <property name="measured" value="largest deviation 0.7555 mm at t = 0.0207 s"/>
                 <property name="reference" value="depth_mm series, 268 points"/>
                 <property name="tolerance" value="band ±2.5 mm"/>
-                <property name="gap" value="2.327821073042589 mm"/>
+                <property name="gap" value="0.7554636662395353 mm"/>
             </properties>
-            <system-out>info: within: measured largest deviation 2.328 mm at t = 0.0189 s vs reference depth_mm series, 268 points, gap +2.3278 mm; tolerance band ±2.5 mm
+            <system-out>info: within: measured largest deviation 0.7555 mm at t = 0.0207 s vs reference depth_mm series, 268 points, gap +0.7555 mm; tolerance band ±2.5 mm
 268 of 268 reference points inside the run&apos;s time span; conventions differ (spring frame: native project, yade pkdgrav; tangential stiffness: native ratio, yade yade): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth-target / xcode.yade.ci-cone90-ps2-matched.penetration_depth_final / ci-cone90-ps2-matched [native]" classname="xcode.depth-target">
@@ -1078,23 +1078,23 @@ conventions differ (spring frame: native project, yade pkdgrav; tangential stiff
                 <property name="outcome" value="info: within"/>
                 <property name="gated" value="false"/>
                 <property name="measured" value="24.605 mm"/>
-                <property name="reference" value="25.01288 mm"/>
+                <property name="reference" value="24.53803 mm"/>
                 <property name="tolerance" value="±5%"/>
-                <property name="gap" value="-0.40802726930222377 mm"/>
+                <property name="gap" value="0.06682263749729955 mm"/>
             </properties>
-            <system-out>info: within: measured 24.605 mm vs reference 25.01288 mm, gap -0.4080 mm; tolerance ±5%
+            <system-out>info: within: measured 24.605 mm vs reference 24.53803 mm, gap +0.0668 mm; tolerance ±5%
 conventions differ (spring frame: native project, yade pkdgrav; tangential stiffness: native ratio, yade yade): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth-series-target / xcode.yade.ci-cone90-ps2-matched.penetration_depth_final / ci-cone90-ps2-matched [native]" classname="xcode.depth-series-target">
             <properties>
                 <property name="outcome" value="info: outside"/>
                 <property name="gated" value="false"/>
-                <property name="measured" value="largest deviation 2.319 mm at t = 0.0150 s"/>
+                <property name="measured" value="largest deviation 0.7526 mm at t = 0.0204 s"/>
                 <property name="reference" value="depth_mm series, 268 points"/>
                 <property name="tolerance" value="band ±(0 mm + 3%)"/>
-                <property name="gap" value="2.318992918548311 mm"/>
+                <property name="gap" value="0.752620115738722 mm"/>
             </properties>
-            <system-out>info: outside: measured largest deviation 2.319 mm at t = 0.0150 s vs reference depth_mm series, 268 points, gap +2.3190 mm; tolerance band ±(0 mm + 3%), outside by 1.8315 mm
+            <system-out>info: outside: measured largest deviation 0.7526 mm at t = 0.0204 s vs reference depth_mm series, 268 points, gap +0.7526 mm; tolerance band ±(0 mm + 3%), outside by 0.1417 mm
 268 of 268 reference points inside the run&apos;s time span; conventions differ (spring frame: native project, yade pkdgrav; tangential stiffness: native ratio, yade yade): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.depth / xcode.yade.ci-cone90-ps2-matched.penetration_depth_max / ci-cone90-ps2-matched [native]" classname="xcode.depth">
@@ -1102,11 +1102,11 @@ conventions differ (spring frame: native project, yade pkdgrav; tangential stiff
                 <property name="outcome" value="info: within"/>
                 <property name="gated" value="false"/>
                 <property name="measured" value="24.930 mm"/>
-                <property name="reference" value="25.28163 mm"/>
+                <property name="reference" value="24.63283 mm"/>
                 <property name="tolerance" value="±2.5 mm"/>
-                <property name="gap" value="-0.3514179141748528 mm"/>
+                <property name="gap" value="0.2973812632508377 mm"/>
             </properties>
-            <system-out>info: within: measured 24.930 mm vs reference 25.28163 mm, gap -0.3514 mm; tolerance ±2.5 mm
+            <system-out>info: within: measured 24.930 mm vs reference 24.63283 mm, gap +0.2974 mm; tolerance ±2.5 mm
 conventions differ (spring frame: native project, yade pkdgrav; tangential stiffness: native ratio, yade yade): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
         </testcase>
         <testcase name="xcode.packing / xcode.yade.ci-cone90-ps2-matched.packing_fraction / ci-cone90-ps2-matched [native]" classname="xcode.packing">
@@ -1140,7 +1140,7 @@ conventions differ (spring frame: native pkdgrav, liggghts project; tangential s
                 <property name="measured" value="25.995 mm"/>
                 <property name="reference" value="25.18898 mm"/>
                 <property name="tolerance" value="±2.5 mm"/>
-                <property name="gap" value="0.8062456568763281 mm"/>
+                <property name="gap" value="0.8062456568763245 mm"/>
             </properties>
             <system-out>info: within: measured 25.995 mm vs reference 25.18898 mm, gap +0.8062 mm; tolerance ±2.5 mm
 conventions differ (spring frame: native pkdgrav, liggghts project; tangential stiffness: native yade, liggghts ratio): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
@@ -1164,7 +1164,7 @@ conventions differ (spring frame: native pkdgrav, liggghts project; tangential s
                 <property name="measured" value="25.995 mm"/>
                 <property name="reference" value="25.18898 mm"/>
                 <property name="tolerance" value="±5%"/>
-                <property name="gap" value="0.8062456568763281 mm"/>
+                <property name="gap" value="0.8062456568763245 mm"/>
             </properties>
             <system-out>info: within: measured 25.995 mm vs reference 25.18898 mm, gap +0.8062 mm; tolerance ±5%
 conventions differ (spring frame: native pkdgrav, liggghts project; tangential stiffness: native yade, liggghts ratio): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
@@ -1210,11 +1210,11 @@ conventions differ (spring frame: native pkdgrav, liggghts project; tangential s
                 <property name="outcome" value="pass"/>
                 <property name="gated" value="true"/>
                 <property name="measured" value="55.420 g"/>
-                <property name="reference" value="56.561 g"/>
+                <property name="reference" value="59.006 g"/>
                 <property name="tolerance" value="±10%"/>
-                <property name="gap" value="-1.1410000000000196 g"/>
+                <property name="gap" value="-3.5860000000000696 g"/>
             </properties>
-            <system-out>pass: measured 55.420 g vs reference 56.561 g, gap -1.1410 g; tolerance ±10%
+            <system-out>pass: measured 55.420 g vs reference 59.006 g, gap -3.5860 g; tolerance ±10%
 </system-out>
         </testcase>
         <testcase name="xcode.depth / xcode.yade.ci-cone90-ps2-matched-yade.penetration_depth_final / ci-cone90-ps2-matched-yade [native]" classname="xcode.depth">
@@ -1222,47 +1222,47 @@ conventions differ (spring frame: native pkdgrav, liggghts project; tangential s
                 <property name="outcome" value="pass"/>
                 <property name="gated" value="true"/>
                 <property name="measured" value="25.995 mm"/>
-                <property name="reference" value="25.01288 mm"/>
+                <property name="reference" value="24.53803 mm"/>
                 <property name="tolerance" value="±2.5 mm"/>
-                <property name="gap" value="0.9823441667269996 mm"/>
+                <property name="gap" value="1.457194073526523 mm"/>
             </properties>
-            <system-out>pass: measured 25.995 mm vs reference 25.01288 mm, gap +0.9823 mm; tolerance ±2.5 mm
+            <system-out>pass: measured 25.995 mm vs reference 24.53803 mm, gap +1.4572 mm; tolerance ±2.5 mm
 </system-out>
         </testcase>
         <testcase name="xcode.depth-series / xcode.yade.ci-cone90-ps2-matched-yade.penetration_depth_final / ci-cone90-ps2-matched-yade [native]" classname="xcode.depth-series">
             <properties>
                 <property name="outcome" value="pass"/>
                 <property name="gated" value="true"/>
-                <property name="measured" value="largest deviation 2.302 mm at t = 0.0150 s"/>
+                <property name="measured" value="largest deviation 1.600 mm at t = 0.0548 s"/>
                 <property name="reference" value="depth_mm series, 268 points"/>
                 <property name="tolerance" value="band ±2.5 mm"/>
-                <property name="gap" value="2.3019967680040345 mm"/>
+                <property name="gap" value="1.599871229856042 mm"/>
             </properties>
-            <system-out>pass: measured largest deviation 2.302 mm at t = 0.0150 s vs reference depth_mm series, 268 points, gap +2.3020 mm; tolerance band ±2.5 mm
+            <system-out>pass: measured largest deviation 1.600 mm at t = 0.0548 s vs reference depth_mm series, 268 points, gap +1.5999 mm; tolerance band ±2.5 mm
 268 of 268 reference points inside the run&apos;s time span</system-out>
         </testcase>
         <testcase name="xcode.depth-target / xcode.yade.ci-cone90-ps2-matched-yade.penetration_depth_final / ci-cone90-ps2-matched-yade [native]" classname="xcode.depth-target">
             <properties>
-                <property name="outcome" value="info: within"/>
+                <property name="outcome" value="info: outside"/>
                 <property name="gated" value="false"/>
                 <property name="measured" value="25.995 mm"/>
-                <property name="reference" value="25.01288 mm"/>
+                <property name="reference" value="24.53803 mm"/>
                 <property name="tolerance" value="±5%"/>
-                <property name="gap" value="0.9823441667269996 mm"/>
+                <property name="gap" value="1.457194073526523 mm"/>
             </properties>
-            <system-out>info: within: measured 25.995 mm vs reference 25.01288 mm, gap +0.9823 mm; tolerance ±5%
+            <system-out>info: outside: measured 25.995 mm vs reference 24.53803 mm, gap +1.4572 mm; tolerance ±5%, outside by 0.2303 mm
 </system-out>
         </testcase>
         <testcase name="xcode.depth-series-target / xcode.yade.ci-cone90-ps2-matched-yade.penetration_depth_final / ci-cone90-ps2-matched-yade [native]" classname="xcode.depth-series-target">
             <properties>
                 <property name="outcome" value="info: outside"/>
                 <property name="gated" value="false"/>
-                <property name="measured" value="largest deviation 2.295 mm at t = 0.0135 s"/>
+                <property name="measured" value="largest deviation 1.600 mm at t = 0.0548 s"/>
                 <property name="reference" value="depth_mm series, 268 points"/>
                 <property name="tolerance" value="band ±(0 mm + 3%)"/>
-                <property name="gap" value="2.2948893283582574 mm"/>
+                <property name="gap" value="1.599871229856042 mm"/>
             </properties>
-            <system-out>info: outside: measured largest deviation 2.295 mm at t = 0.0135 s vs reference depth_mm series, 268 points, gap +2.2949 mm; tolerance band ±(0 mm + 3%), outside by 1.8292 mm
+            <system-out>info: outside: measured largest deviation 1.600 mm at t = 0.0548 s vs reference depth_mm series, 268 points, gap +1.5999 mm; tolerance band ±(0 mm + 3%), outside by 0.8620 mm
 268 of 268 reference points inside the run&apos;s time span</system-out>
         </testcase>
         <testcase name="xcode.depth / xcode.yade.ci-cone90-ps2-matched-yade.penetration_depth_max / ci-cone90-ps2-matched-yade [native]" classname="xcode.depth">
@@ -1270,11 +1270,11 @@ conventions differ (spring frame: native pkdgrav, liggghts project; tangential s
                 <property name="outcome" value="pass"/>
                 <property name="gated" value="true"/>
                 <property name="measured" value="26.204 mm"/>
-                <property name="reference" value="25.28163 mm"/>
+                <property name="reference" value="24.63283 mm"/>
                 <property name="tolerance" value="±2.5 mm"/>
-                <property name="gap" value="0.9219152816712395 mm"/>
+                <property name="gap" value="1.5707144590969264 mm"/>
             </properties>
-            <system-out>pass: measured 26.204 mm vs reference 25.28163 mm, gap +0.9219 mm; tolerance ±2.5 mm
+            <system-out>pass: measured 26.204 mm vs reference 24.63283 mm, gap +1.5707 mm; tolerance ±2.5 mm
 </system-out>
         </testcase>
         <testcase name="xcode.packing / xcode.yade.ci-cone90-ps2-matched-yade.packing_fraction / ci-cone90-ps2-matched-yade [native]" classname="xcode.packing">
