@@ -17,9 +17,11 @@ Usage (from the repository root, release build present, liggghts and yade on PAT
 --state-engine runs state.toml in that engine instead (its grains and projectile at 1.0 ms become
 the restart state), to tell whether what differs is in the grains' state or in the contacts' springs.
 """
-import csv, glob, hashlib, json, os, subprocess, sys
+import csv, os, subprocess, sys
 
 here = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.dirname(here))
+from statebed import write_state_bed
 args = [a for a in sys.argv[1:]]
 def opt(name, default):
     if name in args:
@@ -40,22 +42,12 @@ def run(*a):
 
 state = os.path.join(out, 'state')
 run('run', os.path.join(here, 'state.toml'), '--engine', state_engine, '--out', state, '--threads', '1', '--quiet')
-result = json.load(open(os.path.join(state, 'result.json')))
 series = list(csv.DictReader(open(os.path.join(state, 'series.csv'))))
 last = series[-1]
 t0, tip, vz = float(last['t_s']), float(last['tip_z_m']), float(last['vz_m_s'])
 print('restart state: ' + state_engine + ' at t = %.6f s, tip at %.6f m, v_z = %.4f m/s, depth %.3f mm'
       % (t0, tip, vz, float(last['depth_mm'])))
-recipe = result['provenance']['bed_recipe_hash']
-meta_path = glob.glob(os.path.join('beds', 'ci-5mm-%s.bed.json' % recipe[:16]))[0]
-text = open(os.path.join(state, 'snapshots', 'final.csv')).read()
-meta = json.load(open(meta_path))
-meta['content_hash'] = hashlib.sha256(text.encode()).hexdigest()
-meta['n_grains'] = text.count('\n') - 1
-meta.setdefault('notes', []).append('diagnostic: the ' + state_engine + ' state of diag-impact-state-1ms at t = 1 ms, not a prepared bed')
-bed = os.path.join(out, 'state.bed.csv')
-open(bed, 'w').write(text)
-json.dump(meta, open(os.path.join(out, 'state.bed.json'), 'w'), indent=1)
+bed = write_state_bed(state, out, 'diagnostic: the ' + state_engine + ' state of diag-impact-state-1ms at t = 1 ms, not a prepared bed')
 
 step = open(os.path.join(here, 'state.toml')).read()
 step = step.replace('name = "diag-impact-state-1ms"', 'name = "diag-impact-step"')

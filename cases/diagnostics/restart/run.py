@@ -9,9 +9,11 @@ change of every grain's velocity and spin as a share of the native change.
 Usage (from the repository root, release build present, liggghts and yade on PATH):
     python3 cases/diagnostics/restart/run.py [OUT_DIR] [--steps-case FILE]
 """
-import csv, glob, hashlib, json, math, os, subprocess, sys
+import csv, math, os, subprocess, sys
 
 here = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.dirname(here))
+from statebed import write_state_bed
 out = sys.argv[1] if len(sys.argv) > 1 and not sys.argv[1].startswith('--') else '/tmp/ejecta-restart'
 step_case = os.path.join(here, 'step.toml')
 if '--steps-case' in sys.argv:
@@ -24,17 +26,7 @@ def run(*args):
 
 state = os.path.join(out, 'at5ms')
 run('run', os.path.join(here, 'at5ms.toml'), '--out', state, '--threads', '1', '--quiet')
-result = json.load(open(os.path.join(state, 'result.json')))
-recipe = result['provenance']['bed_recipe_hash']
-meta_path = glob.glob(os.path.join('beds', 'ci-5mm-%s.bed.json' % recipe[:16]))[0]
-text = open(os.path.join(state, 'snapshots', 'final.csv')).read()
-meta = json.load(open(meta_path))
-meta['content_hash'] = hashlib.sha256(text.encode()).hexdigest()
-meta['n_grains'] = text.count('\n') - 1
-meta.setdefault('notes', []).append('diagnostic: the native state of diag-state-5ms at t = 5 ms, not a prepared bed')
-bed = os.path.join(out, 'state.bed.csv')
-open(bed, 'w').write(text)
-json.dump(meta, open(os.path.join(out, 'state.bed.json'), 'w'), indent=1)
+bed = write_state_bed(state, out, 'diagnostic: the native state of diag-state-5ms at t = 5 ms, not a prepared bed')
 
 engines = ('native', 'liggghts', 'yade')
 for e in engines:
