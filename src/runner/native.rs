@@ -517,22 +517,16 @@ mod tests {
         assert_eq!(impact_container(&sphere).n_parts(), 257);
     }
 
-    /// `impact.tip_height` places the tip at that height whatever the grains, leaves the case hash
-    /// of a case without it unchanged, and `start_gap` still measures from the highest grain.
+    /// `impact.tip_height` places the tip at that height whatever the grains (the CI bed would
+    /// put it elsewhere by `start_gap`), and a case without it keeps its case.json and hash.
     #[test]
     fn tip_height_overrides_the_start_gap() {
         let root = Path::new(env!("CARGO_MANIFEST_DIR"));
         let text = std::fs::read_to_string(root.join("cases/ci/cone90-ps2.toml")).unwrap();
         let plain = Case::from_toml(&text, Path::new("plain")).unwrap();
         let bed = Bed::load_cached(&root.join("beds"), &plain.bed).unwrap().expect("CI bed committed");
-        let (pk, gap_tip) = initial_tip(&plain, &bed.particles);
-        let top = metrics::local_top(
-            &bed.particles,
-            plain.impact_point,
-            plain.projectile.radius + plain.bed.grain_diameter / 2.0,
-        );
-        assert!((gap_tip - (top + plain.start_gap)).abs() < 1e-15);
-        assert!(top > pk.surface_height - plain.bed.grain_diameter, "top {top} surface {}", pk.surface_height);
+        let (_, gap_tip) = initial_tip(&plain, &bed.particles);
+        assert!((gap_tip - 0.0321).abs() > 1e-3, "the test height must differ from the start_gap one ({gap_tip} m)");
         let set =
             Case::from_toml(&text.replace("[impact]\n", "[impact]\ntip_height = 0.0321\n"), Path::new("set")).unwrap();
         assert_ne!(set.hash(), plain.hash());

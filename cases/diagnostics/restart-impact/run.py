@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """Restart-with-impact diagnostic of the YADE depth gap (README, cross-code results).
 
-The gap between YADE and the other two engines opens between 1.0 and 1.5 ms of the CI cone, with
-the apex buried. This runs state.toml natively to t = 1.0 ms, writes its grains (velocities and
+Before the 2026-12-17 YADE deck fix, the gap between YADE and the other two engines opened between
+1.0 and 1.5 ms of the CI cone, with the apex buried. This runs state.toml natively to t = 1.0 ms, writes its grains (velocities and
 spins included) as a bed file, and continues them in the native engine, LIGGGHTS and YADE with the
 projectile where the native run left it (`impact.tip_height`) at its speed then, all contacts
 fresh, for WINDOW seconds. It prints the projectile's speed every 0.1 ms in each engine and the
@@ -61,7 +61,7 @@ rows = {}
 for e in engines:
     d = os.path.join(out, 'step-' + e)
     run('run', step_path, '--engine', e, '--bed', bed, '--out', d, '--threads', '1', '--quiet')
-    rows[e] = [(float(r['t_s']), float(r['vz_m_s']), float(r['fz_n'])) for r in csv.DictReader(open(os.path.join(d, 'series.csv')))]
+    rows[e] = [(float(r['t_s']), float(r['vz_m_s'])) for r in csv.DictReader(open(os.path.join(d, 'series.csv')))]
 
 def at(e, t):
     return min(rows[e], key=lambda r: abs(r[0] - t))

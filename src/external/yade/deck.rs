@@ -313,7 +313,7 @@ pub fn generate(case: &Case, bed: &Bed, opts: &DeckOptions) -> Result<Deck, Exte
     // DOFs are blocked after it; until 2026-12-17 they were blocked before, and YADE's projectile
     // moved sideways and turned freely (a 6-DOF body, not the paper's 1-DOF one).
     s.push_str("pb.dynamic = True   # first: setting Body.dynamic clears state.blockedDOFs\n");
-    let blocked = form == ProjectileForm::Mesh || p.model != ProjectileModel::FreeSphere;
+    let blocked = p.model != ProjectileModel::FreeSphere; // the free sphere is the only unblocked model
     if blocked {
         s.push_str("pb.state.blockedDOFs = 'xyXYZ'\n");
     }
