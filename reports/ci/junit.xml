@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<testsuites name="ejecta validate ci" tests="120" skipped="0" failures="0" errors="0" time="0.085">
+<testsuites name="ejecta validate ci" tests="120" skipped="0" failures="0" errors="0" time="0.117">
     <testsuite name="ci.invariant" tests="32" skipped="0" errors="0" failures="0">
         <testcase name="run.status / ci-cone90-ps2 [native]" classname="run.status">
             <properties>
