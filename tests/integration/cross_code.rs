@@ -243,6 +243,37 @@ fn a_yade_script_that_raises_is_a_failed_run() {
     assert!(r.failure.unwrap().contains("injected failure"));
 }
 
+/// The guard against a free 1-DOF projectile, live: with the old order of the deck
+/// (`blockedDOFs` first, then `dynamic = True`, which clears them in YADE), the projectile turns
+/// at its first contacts and the script must stop the run as failed, naming the cause.
+#[test]
+fn a_yade_projectile_freed_by_the_old_deck_order_fails_the_run() {
+    let test = "a_yade_projectile_freed_by_the_old_deck_order_fails_the_run";
+    if !available(Engine::Yade, test) {
+        return;
+    }
+    let (c, bed) = tiny();
+    let mut deck = external::deck(Engine::Yade, &c, &bed, &DeckOptions::default()).unwrap();
+    let mut swapped = false;
+    for (name, text) in deck.files.iter_mut() {
+        if name == "impact.py" {
+            let block = "pb.state.blockedDOFs = 'xyXYZ'\n";
+            let b = text.find(block).expect("DOFs blocked");
+            let d = text.find("pb.dynamic = True").expect("dynamic set");
+            assert!(d < b, "the deck sets `dynamic` before blocking");
+            let dynamic = text[d..].split_inclusive('\n').next().unwrap().to_string();
+            *text = text.replacen(&dynamic, "", 1).replacen(block, &format!("{block}{dynamic}"), 1);
+            swapped = true;
+        }
+    }
+    assert!(swapped, "impact.py in the deck");
+    let tmp = tempfile::tempdir().unwrap();
+    let r = external::execute(Engine::Yade, &c, &bed, &deck, tmp.path(), &RunOptions::default()).unwrap();
+    assert_eq!(r.status, Status::Failed, "a projectile free in 6 DOF must fail the run");
+    let f = r.failure.unwrap();
+    assert!(f.contains("the 1-DOF projectile moved sideways or turned"), "{f}");
+}
+
 #[test]
 fn the_wall_clock_limit_kills_a_run_and_fails_it() {
     let test = "the_wall_clock_limit_kills_a_run_and_fails_it";
