@@ -12,7 +12,7 @@ Usage (from the repository root, release build present, yade on PATH):
     python3 cases/diagnostics/two-grain/run.py [OUT_DIR] [--spin W] [--offset DX]
 W in rad/s (default 5000), DX the upper grain's horizontal offset in m (default 5e-4).
 """
-import csv, glob, hashlib, json, os, subprocess, sys
+import csv, hashlib, json, os, subprocess, sys
 
 here = os.path.dirname(os.path.abspath(__file__))
 args = sys.argv[1:]
@@ -35,7 +35,9 @@ rows = ['id,x,y,z,vx,vy,vz,wx,wy,wz,radius,mass',
         '0,0.01,0.0,%r,0,0,0,0,0,0,%r,%r' % (R - 1.6e-9, R, m),
         '1,%r,0.0,%r,0,0,0,0,0,%r,%r,%r' % (0.01 + dx, R + (4 * R * R - dx * dx) ** 0.5 - 1.6e-9, spin, R, m)]
 text = '\n'.join(rows) + '\n'
-meta = json.load(open(glob.glob(os.path.join('beds', 'ci-5mm-*.bed.json'))[0]))
+# The metadata of the case's own (cached) bed, with the two grains' content hash and count.
+meta = json.loads(subprocess.run([exe, 'bed', os.path.join(here, 'case.toml'), '--json', '--quiet'],
+                                 check=True, capture_output=True, text=True).stdout)
 meta['content_hash'] = hashlib.sha256(text.encode()).hexdigest()
 meta['n_grains'] = 2
 meta.setdefault('notes', []).append('diagnostic: two grains (cases/diagnostics/two-grain), not a prepared bed')
