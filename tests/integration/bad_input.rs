@@ -4,7 +4,7 @@
 //! exact text printed after `error: <path>: `. Further cases cover a missing file, a bed file of
 //! another recipe and a corrupted bed file.
 
-use super::common::{ejecta, root};
+use super::common::{ci_bed, ejecta, root};
 use std::path::PathBuf;
 
 fn corpus() -> Vec<PathBuf> {
@@ -49,19 +49,6 @@ fn a_missing_case_file_is_reported() {
         .assert()
         .code(2)
         .stderr("error: cannot read case file cases/no-such-case.toml: No such file or directory (os error 2)\n");
-}
-
-fn ci_bed() -> PathBuf {
-    let dir = root().join("beds");
-    let mut beds: Vec<PathBuf> = std::fs::read_dir(&dir)
-        .expect("beds/ directory with the committed CI bed")
-        .map(|e| e.unwrap().path())
-        .filter(|p| {
-            p.file_name().unwrap().to_string_lossy().starts_with("ci-5mm-") && p.to_string_lossy().ends_with(".bed.csv")
-        })
-        .collect();
-    beds.sort();
-    beds.pop().expect("a committed ci-5mm bed")
 }
 
 #[test]

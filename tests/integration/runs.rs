@@ -1,22 +1,9 @@
 //! End-to-end native runs of the CI cases on the committed CI bed, and the resume guarantee: a run
 //! killed with SIGKILL and resumed from its checkpoint ends in a bit-identical final state.
 
-use super::common::{ejecta, root};
+use super::common::{ci_bed, ejecta, root};
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
-
-fn ci_bed() -> PathBuf {
-    let dir = root().join("beds");
-    let mut beds: Vec<PathBuf> = std::fs::read_dir(&dir)
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .filter(|p| {
-            p.file_name().unwrap().to_string_lossy().starts_with("ci-5mm-") && p.to_string_lossy().ends_with(".bed.csv")
-        })
-        .collect();
-    beds.sort();
-    beds.pop().expect("a committed ci-5mm bed in beds/")
-}
 
 fn result(dir: &Path) -> serde_json::Value {
     serde_json::from_str(&std::fs::read_to_string(dir.join("result.json")).expect("result.json")).unwrap()
