@@ -7,7 +7,7 @@ pub mod presets;
 pub mod schema;
 pub mod suite;
 
-use crate::engine::{ContactOptions, PairMaterial, ReducedMass, SpringFrame};
+use crate::engine::{ContactOptions, FacetPoint, PairMaterial, ReducedMass, SpringFrame};
 use crate::model::{Oscillator, StiffnessInput, stiffness_utility};
 use crate::provenance::sha256_hex;
 use glam::DVec3;
@@ -291,6 +291,10 @@ pub struct Case {
     /// [`Case::contact_options`] combines the two.
     #[serde(default, skip_serializing_if = "SpringFrame::is_pkdgrav")]
     pub spring_frame: SpringFrame,
+    /// Where the native engine puts a grain–facet contact's point (left out of the hash when
+    /// `surface`); combined with `options` by [`Case::contact_options`], as `spring_frame`.
+    #[serde(default, skip_serializing_if = "FacetPoint::is_surface")]
+    pub facet_point: FacetPoint,
     /// Projectile.
     pub projectile: ProjectileSetup,
     /// Impact speed, downward (m/s).
@@ -329,9 +333,9 @@ impl Case {
     }
 
     /// The contact switches the native engine runs this case with: `options` plus the spring
-    /// frame.
+    /// frame and the facet contact point.
     pub fn contact_options(&self) -> ContactOptions {
-        ContactOptions { spring_frame: self.spring_frame, ..self.options }
+        ContactOptions { spring_frame: self.spring_frame, facet_point: self.facet_point, ..self.options }
     }
 
     /// Resolves presets and defaults and validates every value.
@@ -488,6 +492,7 @@ impl Case {
         let options = ContactOptions {
             slip_rule: c.slip_rule.unwrap_or_default(),
             spring_frame: Default::default(),
+            facet_point: Default::default(),
             clip_tensile: c.clip_tensile.unwrap_or(false),
             rolling_lever: c.rolling_lever.unwrap_or_default(),
             roll_delay_steps: if c.roll_delay.unwrap_or(false) { (tau_min / h).ceil() as u32 } else { 0 },
@@ -719,6 +724,7 @@ impl Case {
             wall_mesh,
             kt_convention: f.contact.kt_convention.unwrap_or_default(),
             spring_frame: f.contact.spring_frame.unwrap_or_default(),
+            facet_point: f.contact.facet_point.unwrap_or_default(),
             projectile,
             impact_speed: speed,
             impact_point: point,

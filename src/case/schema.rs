@@ -2,7 +2,7 @@
 //! stated on every field. [`super::Case::from_file`] resolves it into a [`super::Case`].
 
 use crate::engine::walls::Shape;
-use crate::engine::{ReducedMass, RollingLever, SlipRule, SpringFrame};
+use crate::engine::{FacetPoint, ReducedMass, RollingLever, SlipRule, SpringFrame};
 use serde::{Deserialize, Serialize};
 
 /// Top level of a case file.
@@ -161,6 +161,10 @@ pub struct ContactSpec {
     /// mean spin and the normal, as YADE does) or `project` (LIGGGHTS 3.x: projected onto the
     /// new tangent plane).
     pub spring_frame: Option<SpringFrame>,
+    /// Contact point of a grain–facet contact (native engine, `wall_mesh = "facets"` walls):
+    /// `surface` (default, pkdgrav: on the facet, lever s − x for overlap x) or `mid_overlap`
+    /// (YADE's `Ig2_Facet_Sphere_ScGeom`: lever s − x/2).
+    pub facet_point: Option<FacetPoint>,
     /// Clip tensile normal forces (LIGGGHTS `limitForce on`, YADE). Default false.
     pub clip_tensile: Option<bool>,
     /// Rolling lever: `legacy` (S12, default) or `reduced_radius`.

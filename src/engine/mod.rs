@@ -13,7 +13,7 @@ pub mod world;
 mod world_tests;
 
 pub use body::{Body, BodyGeometry, BodyPart, Dynamics, Prescribed, ReducedMass};
-pub use contact::{ContactOptions, PairLaw, PairMaterial, RollingLever, SlipRule, SpringFrame};
+pub use contact::{ContactOptions, FacetPoint, PairLaw, PairMaterial, RollingLever, SlipRule, SpringFrame};
 pub use particles::Particles;
 pub use walls::Shape;
 pub use world::{Diverged, Energy, MaterialTable, World, WorldConfig};

@@ -13,7 +13,7 @@
 //! Every reduction uses fixed chunks, so results are bit-identical for any number of threads.
 
 use super::body::{Body, BodyGeometry, Dynamics, ReducedMass};
-use super::contact::{self, ContactOptions, Geometry, History, Kinematics, Output, PairLaw, RollingLever};
+use super::contact::{self, ContactOptions, FacetPoint, Geometry, History, Kinematics, Output, PairLaw, RollingLever};
 use super::neighbors::{CHUNK, NeighborList};
 use super::particles::Particles;
 use super::walls::Shape;
@@ -532,7 +532,12 @@ fn wall_rows(
                         };
                         let wall_w = wb + axis_spin.0;
                         let vq = vb + wb.cross(q - body.pos) + axis_spin.0.cross(q - axis_spin.1);
-                        let lp = dist;
+                        // pkdgrav's lever is the distance to the wall's surface; YADE's facets put
+                        // the contact point in the middle of the overlap (`contact.facet_point`).
+                        let lp = match (opts.facet_point, &shapes[w]) {
+                            (FacetPoint::MidOverlap, Shape::Triangle(_)) => 0.5 * (si + dist),
+                            _ => dist,
+                        };
                         let rl = match opts.rolling_lever {
                             RollingLever::Legacy => lp,
                             RollingLever::ReducedRadius => si,

@@ -152,6 +152,47 @@ fn a_grain_on_a_shared_facet_edge_has_one_contact_per_facet() {
     assert!((edge - 2.0 * exact).abs() < 1e-12, "shared edge: {edge} N, expected 2 × {exact} N");
 }
 
+/// `contact.facet_point`: YADE's grain–facet contact point in the middle of the overlap lengthens
+/// the grain's lever from s − x to s − x/2 on facets only. A grain spinning on the face of a facet
+/// feels, on its first step (spring u_t h, no dashpot at ε_t = 1), a friction torque ∝ lever²;
+/// on the exact plane the option changes nothing.
+#[test]
+fn the_mid_overlap_facet_point_lengthens_the_lever_on_facets_only() {
+    use super::contact::FacetPoint;
+    use super::walls::Triangle;
+    let (r, m, x, spin) = (2.5e-3, 1.63e-4, 2.5e-4, 100.0);
+    let mat = PairMaterial { kn: 1e6, kt: 2.0 / 7.0 * 1e6, eps_n: 0.5, eps_t: 1.0, mu_s: 10.0, mu_r: 0.0, mu_t: 0.0 };
+    let torque_x = |walls: Vec<Shape>, point: FacetPoint| {
+        let mut p = Particles::default();
+        p.push(DVec3::new(0.01, -0.005, r - x), DVec3::ZERO, r, m, 0);
+        p.omega[0] = DVec3::new(spin, 0.0, 0.0);
+        let parts = walls.into_iter().map(|shape| BodyPart { shape, material: 1, spin: 0.0 }).collect();
+        let bodies = vec![Body::walls("floor", parts, Prescribed::default())];
+        let mut cfg = WorldConfig { h: 1e-7, gravity: DVec3::ZERO, skin: 1e-4, ..WorldConfig::default() };
+        cfg.options.facet_point = point;
+        let mut w = World::new(p, bodies, MaterialTable::uniform(2, PairLaw::from(&mat)), cfg);
+        w.prime().unwrap();
+        w.particles.torque[0].x
+    };
+    let plane = || vec![Shape::Plane(Plane { origin: DVec3::ZERO, normal: DVec3::Z })];
+    let l = 0.02;
+    let (a, b, c, d) = (DVec3::new(-l, -l, 0.0), DVec3::new(l, -l, 0.0), DVec3::new(l, l, 0.0), DVec3::new(-l, l, 0.0));
+    let square =
+        || vec![Shape::Triangle(Triangle { vertices: [a, b, c] }), Shape::Triangle(Triangle { vertices: [a, c, d] })];
+    let surface = torque_x(square(), FacetPoint::Surface);
+    assert!(surface < 0.0, "friction opposes the spin: {surface} N m");
+    let expected = -mat.kt * 1e-7 * spin * (r - x).powi(2);
+    assert!((surface / expected - 1.0).abs() < 1e-9, "surface point: {surface} N m against {expected}");
+    let mid = torque_x(square(), FacetPoint::MidOverlap);
+    let ratio = ((r - 0.5 * x) / (r - x)).powi(2);
+    assert!((mid / surface / ratio - 1.0).abs() < 1e-9, "mid-overlap: {mid} N m, {} × the surface one", mid / surface);
+    assert_eq!(
+        torque_x(plane(), FacetPoint::MidOverlap),
+        torque_x(plane(), FacetPoint::Surface),
+        "planes keep the surface point"
+    );
+}
+
 /// 216 grains on a loose 6×6×6 lattice above a floor, falling into columns (many rebuilds).
 fn falling_lattice() -> World {
     let (r, m) = (0.0025, 1.63e-4);

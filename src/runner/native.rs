@@ -318,6 +318,7 @@ pub fn resume(dir: &Path, opts: &Options, progress: &mut dyn Progress) -> Result
     st.world.refresh_shapes();
     // The spring frame is not in the checkpoint (its layout predates the option): from the case.
     st.world.cfg.options.spring_frame = case.spring_frame;
+    st.world.cfg.options.facet_point = case.facet_point;
     st.resumed = true;
     drive(&case, st, dir, opts, progress)
 }
@@ -537,6 +538,25 @@ mod tests {
         assert!((tip_z(&w.bodies[PROJECTILE]) - 0.0321).abs() < 1e-12);
         let json = serde_json::to_string(&plain).unwrap();
         assert!(!json.contains("tip_height"), "unset, it stays out of case.json and the hash");
+    }
+
+    /// `contact.facet_point` reaches the world's contact options (as the spring frame does), and a
+    /// case without it keeps its case.json and hash.
+    #[test]
+    fn the_facet_point_reaches_the_world_and_stays_out_of_default_hashes() {
+        use crate::engine::FacetPoint;
+        let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+        let text = std::fs::read_to_string(root.join("cases/ci/cone90-ps2.toml")).unwrap();
+        let plain = Case::from_toml(&text, Path::new("plain")).unwrap();
+        let mid = text.replacen("[contact]\n", "[contact]\nfacet_point = \"mid_overlap\"\n", 1);
+        let set = Case::from_toml(&mid, Path::new("set")).unwrap();
+        assert_ne!(set.hash(), plain.hash());
+        let bed = Bed::load_cached(&root.join("beds"), &plain.bed).unwrap().expect("CI bed committed");
+        assert_eq!(build_world(&set, &bed).0.cfg.options.facet_point, FacetPoint::MidOverlap);
+        assert_eq!(build_world(&plain, &bed).0.cfg.options.facet_point, FacetPoint::Surface);
+        assert!(!serde_json::to_string(&plain).unwrap().contains("facet_point"));
+        let bad = text.replacen("[contact]\n", "[contact]\nfacet_point = \"middle\"\n", 1);
+        assert!(Case::from_toml(&bad, Path::new("bad")).is_err(), "an unknown facet point is an error");
     }
 
     /// The CI case and bed with everything at rest after `min_time`, one grain against the side

@@ -50,6 +50,26 @@ impl SpringFrame {
     }
 }
 
+/// Where a grain–facet contact's contact point sits, which sets the grain's lever arm (the
+/// tangential velocity ω × l and the torque l n̂ × F_T). Facets only (`Shape::Triangle`, the
+/// decks' meshes); every other wall keeps pkdgrav's point on the wall's surface.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum FacetPoint {
+    /// pkdgrav (spec §8.1): on the wall's surface, lever d = s_p − x (x the overlap).
+    #[default]
+    Surface,
+    /// YADE's `Ig2_Facet_Sphere_ScGeom`: the middle of the overlap, lever s_p − x/2.
+    MidOverlap,
+}
+
+impl FacetPoint {
+    /// True for the default (pkdgrav's surface point), which is left out of the case hash.
+    pub fn is_surface(&self) -> bool {
+        *self == FacetPoint::Surface
+    }
+}
+
 /// Which lever arms multiply the rolling-friction torque.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "snake_case")]
@@ -72,6 +92,10 @@ pub struct ContactOptions {
     /// from the case (`Case::spring_frame`, via `Case::contact_options`), also on resume.
     #[serde(skip)]
     pub spring_frame: SpringFrame,
+    /// Where a grain–facet contact's point sits. Not serialised, for the same reason as
+    /// `spring_frame`: a run takes it from the case (`Case::facet_point`), also on resume.
+    #[serde(skip)]
+    pub facet_point: FacetPoint,
     /// Clip an attractive (tensile) normal force to zero (LIGGGHTS `limitForce on`, YADE's
     /// ViscElMat). Off in pkdgrav, which keeps ε_n exact for the linear model.
     pub clip_tensile: bool,
@@ -87,6 +111,7 @@ impl Default for ContactOptions {
         Self {
             slip_rule: SlipRule::Pkdgrav,
             spring_frame: SpringFrame::Pkdgrav,
+            facet_point: FacetPoint::Surface,
             clip_tensile: false,
             rolling_lever: RollingLever::Legacy,
             roll_delay_steps: 0,

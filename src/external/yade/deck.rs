@@ -175,6 +175,7 @@ pub fn generate(case: &Case, bed: &Bed, opts: &DeckOptions) -> Result<Deck, Exte
         "slip rule: YADE truncates the tangential spring at the Coulomb limit (native option slip_rule = \"truncate\")".into(),
         "spring frame: YADE turns the spring with the pair's mean spin about the normal and with the normal (ScGeom::rotate, first order), as pkdgrav does (native default spring_frame = \"pkdgrav\")".into(),
         "velocities in the trajectory and frames are YADE's leapfrog mid-step velocities (half a step behind the positions)".into(),
+        "facet contact point: Ig2_Facet_Sphere_ScGeom puts it in the middle of the overlap, a grain lever of R - x/2 (native option facet_point = \"mid_overlap\"); pkdgrav and the floor wall use the wall's surface, R - x".into(),
     ];
     for (c, v) in &vp {
         notes.push(format!(
