@@ -200,22 +200,35 @@ fn yade_runs_the_tiny_case() {
     check_tiny_run(Engine::Yade, "yade_runs_the_tiny_case");
 }
 
+/// Runs the tiny case in `engine` with its deck's `file` rewritten by `edit`, which must change
+/// it; returns the result and the run directory.
+fn run_tiny_with_edited_deck(
+    engine: Engine,
+    file: &str,
+    edit: impl FnOnce(&str) -> String,
+) -> (ejecta::runner::RunResult, tempfile::TempDir) {
+    let (c, bed) = tiny();
+    let mut deck = external::deck(engine, &c, &bed, &DeckOptions::default()).unwrap();
+    let (_, text) =
+        deck.files.iter_mut().find(|(name, _)| name == file).unwrap_or_else(|| panic!("{file} in the deck"));
+    let edited = edit(text);
+    assert_ne!(&edited, text, "the edit of {file} changed nothing: the deck changed, update the test");
+    *text = edited;
+    let tmp = tempfile::tempdir().unwrap();
+    let r = external::execute(engine, &c, &bed, &deck, tmp.path(), &RunOptions::default()).unwrap();
+    (r, tmp)
+}
+
 #[test]
 fn a_liggghts_error_is_a_failed_run_with_the_log_tail() {
     let test = "a_liggghts_error_is_a_failed_run_with_the_log_tail";
     if !available(Engine::Liggghts, test) {
         return;
     }
-    let (c, bed) = tiny();
-    let mut deck = external::deck(Engine::Liggghts, &c, &bed, &DeckOptions::default()).unwrap();
-    for (name, text) in deck.files.iter_mut() {
-        if name == "in.liggghts" {
-            // the pitfall of spec §2.2: the GitHub property name k_n does not exist in 3.8.0
-            *text = text.replace("property/global kn ", "property/global k_n ");
-        }
-    }
-    let tmp = tempfile::tempdir().unwrap();
-    let r = external::execute(Engine::Liggghts, &c, &bed, &deck, tmp.path(), &RunOptions::default()).unwrap();
+    // the pitfall of spec §2.2: the GitHub property name k_n does not exist in 3.8.0
+    let (r, tmp) = run_tiny_with_edited_deck(Engine::Liggghts, "in.liggghts", |text| {
+        text.replace("property/global kn ", "property/global k_n ")
+    });
     assert_eq!(r.status, Status::Failed);
     let f = r.failure.unwrap();
     assert!(f.contains("ERROR") || f.contains("exited"), "{f}");
@@ -230,15 +243,9 @@ fn a_yade_script_that_raises_is_a_failed_run() {
     if !available(Engine::Yade, test) {
         return;
     }
-    let (c, bed) = tiny();
-    let mut deck = external::deck(Engine::Yade, &c, &bed, &DeckOptions::default()).unwrap();
-    for (name, text) in deck.files.iter_mut() {
-        if name == "impact.py" {
-            *text = text.replace("O.dt = H_STEP\n", "O.dt = H_STEP\nraise RuntimeError('injected failure')\n");
-        }
-    }
-    let tmp = tempfile::tempdir().unwrap();
-    let r = external::execute(Engine::Yade, &c, &bed, &deck, tmp.path(), &RunOptions::default()).unwrap();
+    let (r, _tmp) = run_tiny_with_edited_deck(Engine::Yade, "impact.py", |text| {
+        text.replace("O.dt = H_STEP\n", "O.dt = H_STEP\nraise RuntimeError('injected failure')\n")
+    });
     assert_eq!(r.status, Status::Failed, "YADE may exit 0 after a Python error; it must still fail");
     assert!(r.failure.unwrap().contains("injected failure"));
 }
@@ -252,23 +259,14 @@ fn a_yade_projectile_freed_by_the_old_deck_order_fails_the_run() {
     if !available(Engine::Yade, test) {
         return;
     }
-    let (c, bed) = tiny();
-    let mut deck = external::deck(Engine::Yade, &c, &bed, &DeckOptions::default()).unwrap();
-    let mut swapped = false;
-    for (name, text) in deck.files.iter_mut() {
-        if name == "impact.py" {
-            let block = "pb.state.blockedDOFs = 'xyXYZ'\n";
-            let b = text.find(block).expect("DOFs blocked");
-            let d = text.find("pb.dynamic = True").expect("dynamic set");
-            assert!(d < b, "the deck sets `dynamic` before blocking");
-            let dynamic = text[d..].split_inclusive('\n').next().unwrap().to_string();
-            *text = text.replacen(&dynamic, "", 1).replacen(block, &format!("{block}{dynamic}"), 1);
-            swapped = true;
-        }
-    }
-    assert!(swapped, "impact.py in the deck");
-    let tmp = tempfile::tempdir().unwrap();
-    let r = external::execute(Engine::Yade, &c, &bed, &deck, tmp.path(), &RunOptions::default()).unwrap();
+    let (r, _tmp) = run_tiny_with_edited_deck(Engine::Yade, "impact.py", |text| {
+        let block = "pb.state.blockedDOFs = 'xyXYZ'\n";
+        let b = text.find(block).expect("DOFs blocked");
+        let d = text.find("pb.dynamic = True").expect("dynamic set");
+        assert!(d < b, "the deck sets `dynamic` before blocking");
+        let dynamic = text[d..].split_inclusive('\n').next().unwrap();
+        text.replacen(dynamic, "", 1).replacen(block, &format!("{block}{dynamic}"), 1)
+    });
     assert_eq!(r.status, Status::Failed, "a projectile free in 6 DOF must fail the run");
     let f = r.failure.unwrap();
     assert!(f.contains("the 1-DOF projectile moved sideways or turned"), "{f}");

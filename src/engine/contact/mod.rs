@@ -50,9 +50,10 @@ impl SpringFrame {
     }
 }
 
-/// Where a grain–facet contact's contact point sits, which sets the grain's lever arm (the
-/// tangential velocity ω × l and the torque l n̂ × F_T). Facets only (`Shape::Triangle`, the
-/// decks' meshes); every other wall keeps pkdgrav's point on the wall's surface.
+/// Where a grain–facet contact's contact point sits, which sets the grain's lever arm l (the
+/// tangential velocity ω × l n̂, the torque l n̂ × F_T, and with it the legacy rolling lever and
+/// the contact radius of the twisting torque). Facets only (`Shape::Triangle`, the decks'
+/// meshes); every other wall keeps pkdgrav's point on the wall's surface.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "snake_case")]
 pub enum FacetPoint {
