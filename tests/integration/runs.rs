@@ -106,28 +106,53 @@ fn a_killed_run_resumes_to_a_bit_identical_end() {
     straight_and_resumed(&case, tmp.path());
 }
 
+/// Runs the short CI cone with `common` added to its `[contact]` table, with and without
+/// `option` (a `key = "value"` line) on top: the run with the option, killed and resumed, ends
+/// as the same run straight, and differs from the run without it; case.json records the option.
+fn an_option_survives_resume(common: &str, key: &str, value: &str) {
+    let tmp = tempfile::tempdir().unwrap();
+    let base_dir = tmp.path().join("base");
+    let opt_dir = tmp.path().join("option");
+    std::fs::create_dir_all(&base_dir).unwrap();
+    std::fs::create_dir_all(&opt_dir).unwrap();
+    let short = short_case(&base_dir, 0.004);
+    let text = std::fs::read_to_string(&short).unwrap();
+    assert!(text.contains("[contact]\n"), "the CI case has no [contact] table; update this test");
+    let base = text.replacen("[contact]\n", &format!("[contact]\n{common}"), 1);
+    let with = base.replacen("[contact]\n", &format!("[contact]\n{key} = \"{value}\"\n"), 1);
+    let (base_case, opt_case) = (base_dir.join("case.toml"), opt_dir.join("case.toml"));
+    std::fs::write(&base_case, base).unwrap();
+    std::fs::write(&opt_case, with).unwrap();
+    let bed = ci_bed();
+    let plain = base_dir.join("run");
+    ejecta()
+        .arg("run")
+        .arg(&base_case)
+        .arg("--quiet")
+        .arg("--bed")
+        .arg(&bed)
+        .arg("--out")
+        .arg(&plain)
+        .assert()
+        .success();
+    let plain_hash = result(&plain)["final_state_hash"].as_str().unwrap().to_string();
+    let opt_hash = straight_and_resumed(&opt_case, &opt_dir);
+    assert_ne!(opt_hash, plain_hash, "{key} = {value:?} changes the run");
+    let case_json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(opt_dir.join("killed/case.json")).unwrap()).unwrap();
+    assert_eq!(case_json[key], value, "case.json records {key}");
+}
+
 /// The spring frame is not in the checkpoint (its layout predates the option): a resumed run
 /// takes it from case.json, so a `project` run resumes in LIGGGHTS' frame, not pkdgrav's.
 #[test]
 fn a_killed_run_in_liggghts_spring_frame_resumes_in_it() {
-    let tmp = tempfile::tempdir().unwrap();
-    let pk_dir = tmp.path().join("pkdgrav");
-    let pr_dir = tmp.path().join("project");
-    std::fs::create_dir_all(&pk_dir).unwrap();
-    std::fs::create_dir_all(&pr_dir).unwrap();
-    let pk_case = short_case(&pk_dir, 0.004);
-    let text = std::fs::read_to_string(&pk_case).unwrap();
-    let projected = text.replacen("[contact]\n", "[contact]\nspring_frame = \"project\"\n", 1);
-    assert_ne!(projected, text, "the CI case has no [contact] table; update this test");
-    let pr_case = pr_dir.join("short.toml");
-    std::fs::write(&pr_case, projected).unwrap();
-    let bed = ci_bed();
-    let pk = pk_dir.join("run");
-    ejecta().arg("run").arg(&pk_case).arg("--quiet").arg("--bed").arg(&bed).arg("--out").arg(&pk).assert().success();
-    let pk_hash = result(&pk)["final_state_hash"].as_str().unwrap().to_string();
-    let pr_hash = straight_and_resumed(&pr_case, &pr_dir);
-    assert_ne!(pr_hash, pk_hash, "the spring frame changes the run");
-    let case_json: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(pr_dir.join("killed/case.json")).unwrap()).unwrap();
-    assert_eq!(case_json["spring_frame"], "project", "case.json records the frame");
+    an_option_survives_resume("", "spring_frame", "project");
+}
+
+/// The facet contact point is not in the checkpoint either: a run on facet walls with YADE's
+/// mid-overlap point resumes with it, not with the wall's surface.
+#[test]
+fn a_killed_run_with_the_mid_overlap_facet_point_resumes_with_it() {
+    an_option_survives_resume("wall_mesh = \"facets\"\n", "facet_point", "mid_overlap");
 }
