@@ -107,8 +107,8 @@ fn a_killed_run_resumes_to_a_bit_identical_end() {
 }
 
 /// Runs the short CI cone with `common` added to its `[contact]` table, with and without
-/// `option` (a `key = "value"` line) on top: the run with the option, killed and resumed, ends
-/// as the same run straight, and differs from the run without it; case.json records the option.
+/// `key = "value"` on top: the run with the option, killed and resumed, ends as the same run
+/// straight, and differs from the run without it; case.json records the option.
 fn an_option_survives_resume(common: &str, key: &str, value: &str) {
     let tmp = tempfile::tempdir().unwrap();
     let base_dir = tmp.path().join("base");
