@@ -180,10 +180,15 @@ pub fn tiled_static_phase(
     measure(&format!("{label}x{tiles}"), "static", tiled_world(case, bed, tiles, steps), threads, warmup, steps)
 }
 
-/// Throughput of LIGGGHTS on the same bed, constants and steps: the deck of `case` (use
+/// Throughput of an external code on the same bed, constants and steps: the deck of `case` (use
 /// [`static_case`] or [`impact_case`]) without intermediate dumps, run in `dir` on `ranks` MPI
-/// ranks; timed by LIGGGHTS' own loop time.
-pub fn liggghts_phase(
+/// ranks (LIGGGHTS) or OpenMP threads (YADE); timed by the code's own loop time — LIGGGHTS' "Loop
+/// time" line, YADE's timed loop of the generated script ([`crate::external::yade::parse::loop_time`]).
+/// The row's phase is `<phase>-<engine>` (`static-yade`); the stage times are NaN (the codes do
+/// not report them in this form); the memory is LIGGGHTS' own report, NaN for YADE, which has
+/// none.
+pub fn external_phase(
+    engine: crate::external::Engine,
     label: &str,
     phase: &str,
     case: &Case,
@@ -191,24 +196,33 @@ pub fn liggghts_phase(
     ranks: usize,
     dir: &std::path::Path,
 ) -> Result<PhaseResult, crate::external::ExternalError> {
-    use crate::external::{DeckOptions, Engine, RunOptions};
+    use crate::external::{DeckOptions, Engine, ExternalError, RunOptions, liggghts, yade};
     let opts = RunOptions {
         deck: DeckOptions { frames: 0, threads: ranks, ..DeckOptions::default() },
         ..RunOptions::default()
     };
-    let r = crate::external::run(Engine::Liggghts, case, bed, dir, &opts)?;
-    let log_path = dir.join("deck").join(crate::external::liggghts::run::LOG);
-    let log = std::fs::read_to_string(&log_path).unwrap_or_default();
-    let (wall, steps) =
-        crate::external::liggghts::parse::loop_time(&log).ok_or_else(|| crate::external::ExternalError::Parse {
-            path: log_path.clone(),
-            message: format!("no loop time (run status {:?}: {})", r.status, r.failure.clone().unwrap_or_default()),
-        })?;
+    let r = crate::external::run(engine, case, bed, dir, &opts)?;
+    let (path, timing, memory) = match engine {
+        Engine::Liggghts => {
+            let path = dir.join("deck").join(liggghts::run::LOG);
+            let log = std::fs::read_to_string(&path).unwrap_or_default();
+            (path, liggghts::parse::loop_time(&log), liggghts::parse::memory_bytes(&log))
+        }
+        Engine::Yade => {
+            let path = dir.join("deck").join(yade::deck::DONE);
+            let done = std::fs::read_to_string(&path).unwrap_or_default();
+            (path, yade::parse::loop_time(&done), None)
+        }
+    };
+    let (wall, steps) = timing.ok_or_else(|| ExternalError::Parse {
+        path,
+        message: format!("no loop time (run status {:?}: {})", r.status, r.failure.clone().unwrap_or_default()),
+    })?;
     let n = r.n_grains;
     let ps = n as f64 * steps as f64;
     Ok(PhaseResult {
         bed: label.to_string(),
-        phase: format!("{phase}-liggghts"),
+        phase: format!("{phase}-{}", engine.name()),
         threads: ranks,
         n_grains: n,
         steps,
@@ -224,8 +238,7 @@ pub fn liggghts_phase(
         rebuilds: 0,
         pairs_per_grain: f64::NAN,
         // LIGGGHTS' own report of its memory per process (all allocations, meshes included).
-        heap_bytes_per_grain: crate::external::liggghts::parse::memory_bytes(&log).unwrap_or(f64::NAN)
-            / n.max(1) as f64,
+        heap_bytes_per_grain: memory.unwrap_or(f64::NAN) / n.max(1) as f64,
         heap: None,
         state_hash: String::new(),
     })

@@ -4,6 +4,7 @@
 mod integration {
     mod bad_input;
     mod beds;
+    mod bench;
     mod cases;
     mod cli;
     pub mod common;

@@ -1,10 +1,12 @@
-//! `ejecta bench [--case CASE ...] [--threads 1,2] [--static-steps N] [--impact-ms T] [--json]`.
+//! `ejecta bench [--case CASE ...] [--threads 1,2] [--static-steps N] [--impact-ms T]
+//! [--vs liggghts|yade] [--json]`.
 
 use super::{InputError, Outcome};
 use anyhow::anyhow;
 use ejecta::bed::{self, Bed};
 use ejecta::bench::{self, PhaseResult};
 use ejecta::case::Case;
+use ejecta::external::Engine;
 use std::path::PathBuf;
 
 /// Arguments.
@@ -32,11 +34,11 @@ pub struct Args {
     /// Print JSON.
     #[arg(long)]
     json: bool,
-    /// Also run LIGGGHTS on the identical bed, constants and step count (one core), alternating
-    /// with the native engine, and print the ratio.
-    #[arg(long, value_parser = ["liggghts"])]
+    /// Also run LIGGGHTS or YADE on the identical bed, constants and step count (one core),
+    /// alternating with the native engine on one thread, and print the ratio of particle-steps/s.
+    #[arg(long, value_parser = ["liggghts", "yade"])]
     vs: Option<String>,
-    /// Rounds of the native/LIGGGHTS alternation.
+    /// Rounds of the native/external alternation.
     #[arg(long, default_value_t = 2)]
     rounds: usize,
     /// Override the case's normal stiffness (N/m); k_t stays 2/7 k_n (e.g. 1e7 for the
@@ -72,6 +74,7 @@ pub fn run(a: Args) -> Result<Outcome, InputError> {
         return Err(anyhow!("--tiles takes a positive number of copies, e.g. 40").into());
     }
     let mut results: Vec<PhaseResult> = Vec::new();
+    let mut ratios: Vec<Ratio> = Vec::new();
     for path in &cases {
         if !path.exists() && !explicit {
             continue;
@@ -110,8 +113,9 @@ pub fn run(a: Args) -> Result<Outcome, InputError> {
             }
         };
         let label = case.bed.preset.clone().unwrap_or_else(|| case.name.clone());
-        if a.vs.is_some() {
-            vs_liggghts(&label, &case, &bed, &a, &mut results)?;
+        if let Some(vs) = &a.vs {
+            let engine = Engine::from_name(vs).expect("clap admits only known engines");
+            vs_external(engine, &label, &case, &bed, &a, &mut results, &mut ratios)?;
             continue;
         }
         for &t in &a.threads {
@@ -155,6 +159,7 @@ pub fn run(a: Args) -> Result<Outcome, InputError> {
             "{}",
             serde_json::to_string_pretty(&serde_json::json!({
                 "results": results,
+                "ratios": ratios,
                 "peak_rss_bytes": bench::peak_rss_bytes(),
                 "ejecta": ejecta::provenance::GIT_REV,
             }))?
@@ -165,16 +170,38 @@ pub fn run(a: Args) -> Result<Outcome, InputError> {
     Ok(if ok { Outcome::Ok } else { Outcome::Failed })
 }
 
-/// Native on one thread and LIGGGHTS on one core, alternating, for both phases.
-fn vs_liggghts(
+/// The native engine's particle-steps/s over an external code's, one core each, for one bed
+/// and phase.
+#[derive(serde::Serialize)]
+struct Ratio {
+    bed: String,
+    phase: String,
+    /// `liggghts` or `yade`.
+    engine: &'static str,
+    /// Mean native particle-steps/s over the rounds.
+    native_particle_steps_per_s: f64,
+    /// Mean particle-steps/s of the external code over the rounds.
+    external_particle_steps_per_s: f64,
+    /// native / external.
+    ratio: f64,
+    rounds: usize,
+}
+
+/// Native on one thread and `engine` on one core, alternating, for both phases.
+fn vs_external(
+    engine: Engine,
     label: &str,
     case: &Case,
     bed: &Bed,
     a: &Args,
     results: &mut Vec<PhaseResult>,
+    ratios: &mut Vec<Ratio>,
 ) -> Result<(), InputError> {
-    use ejecta::external::Engine;
-    Engine::Liggghts.locate()?;
+    engine.locate()?;
+    let who = match engine {
+        Engine::Liggghts => "LIGGGHTS",
+        Engine::Yade => "YADE",
+    };
     let tmp = tempfile::tempdir()?;
     let mut phases = vec![("static", bench::static_case(case, a.static_steps))];
     if !a.no_impact {
@@ -183,7 +210,7 @@ fn vs_liggghts(
     }
     for (phase, c) in &phases {
         let steps = (c.run.max_time / c.h).round() as u64;
-        let (mut nat, mut lig) = (Vec::new(), Vec::new());
+        let (mut nat, mut ext) = (Vec::new(), Vec::new());
         for round in 0..a.rounds.max(1) {
             eprintln!("bench {label}: {phase}, round {}: native, 1 thread, {steps} steps", round + 1);
             let r = if *phase == "static" {
@@ -194,22 +221,35 @@ fn vs_liggghts(
             .map_err(|e| anyhow!("{phase} phase diverged: {e}"))?;
             print_row(&r, a.json);
             nat.push(r);
-            eprintln!("bench {label}: {phase}, round {}: LIGGGHTS, 1 core, {steps} steps", round + 1);
+            eprintln!("bench {label}: {phase}, round {}: {who}, 1 core, {steps} steps", round + 1);
             let dir = tmp.path().join(format!("{phase}-{round}"));
-            let r = bench::liggghts_phase(label, phase, c, bed, 1, &dir)?;
+            let r = bench::external_phase(engine, label, phase, c, bed, 1, &dir)?;
             print_row(&r, a.json);
-            lig.push(r);
+            ext.push(r);
         }
         let mean = |v: &[PhaseResult]| v.iter().map(|r| r.particle_steps_per_s).sum::<f64>() / v.len() as f64;
-        let ratio = mean(&nat) / mean(&lig);
-        println!(
-            "{label:10} {phase:7} native/LIGGGHTS = {ratio:.2} ({:.3e} vs {:.3e} particle-steps/s, mean of {} alternating rounds, one core each)",
-            mean(&nat),
-            mean(&lig),
-            nat.len()
+        let ratio = Ratio {
+            bed: label.to_string(),
+            phase: phase.to_string(),
+            engine: engine.name(),
+            native_particle_steps_per_s: mean(&nat),
+            external_particle_steps_per_s: mean(&ext),
+            ratio: mean(&nat) / mean(&ext),
+            rounds: nat.len(),
+        };
+        let line = format!(
+            "{label:10} {phase:7} native/{who} = {:.2} ({:.3e} vs {:.3e} particle-steps/s, mean of {} alternating rounds, one core each)",
+            ratio.ratio, ratio.native_particle_steps_per_s, ratio.external_particle_steps_per_s, ratio.rounds
         );
+        // With --json, stdout is the JSON document alone; the ratio is in its "ratios".
+        if a.json {
+            eprintln!("{line}");
+        } else {
+            println!("{line}");
+        }
+        ratios.push(ratio);
         results.extend(nat);
-        results.extend(lig);
+        results.extend(ext);
     }
     Ok(())
 }
@@ -231,7 +271,14 @@ fn print_row(r: &PhaseResult, json: bool) {
         r.ns_per_particle_step
     );
     if r.neighbors_s.is_nan() {
-        println!("{head}  (LIGGGHTS loop time)  memory {:.0} B/grain (LIGGGHTS' own report)", r.heap_bytes_per_grain);
+        if r.heap_bytes_per_grain.is_nan() {
+            println!("{head}  (the code's loop time)  memory not reported by the code");
+        } else {
+            println!(
+                "{head}  (the code's loop time)  memory {:.0} B/grain (the code's own report)",
+                r.heap_bytes_per_grain
+            );
+        }
         return;
     }
     println!(

@@ -7,8 +7,8 @@
 //! close-packed lattice inside the container, so no preparation is needed and the golden files
 //! do not depend on the bed procedure.
 
-use super::common::{ejecta, root};
-use ejecta::bed::{Bed, BedMeta, GRAIN_MATERIAL, packing};
+use super::common::{ejecta, lattice_bed, root};
+use ejecta::bed::{Bed, GRAIN_MATERIAL, packing};
 use ejecta::case::Case;
 use ejecta::external::calibration;
 use ejecta::external::{self, DeckOptions, Engine, Pair, RunOptions};
@@ -20,49 +20,6 @@ use std::time::Duration;
 
 fn case(rel: &str) -> Case {
     Case::from_file(&root().join(rel)).unwrap()
-}
-
-/// Hexagonal close-packed layers (spacing d (1 + 1e-4), so no two grains touch) resting on the
-/// floor inside the container, at most `layers` layers and no grain above the rim.
-fn lattice_bed(case: &Case, layers: usize) -> Bed {
-    let r = &case.bed;
-    let d = r.grain_diameter * (1.0 + 1e-4);
-    let s = r.grain_diameter / 2.0;
-    let dz = d * (2.0f64 / 3.0).sqrt();
-    let mut p = ejecta::engine::Particles::default();
-    let n = (r.container_radius / d).ceil() as i64 + 1;
-    for k in 0..layers {
-        let z = s * (1.0 + 1e-4) + k as f64 * dz;
-        if z + s > r.container_height {
-            break;
-        }
-        // ABAB stacking: layer B shifted into the hollows of layer A.
-        let (ox, oy) = if k % 2 == 0 { (0.0, 0.0) } else { (d / 2.0, d / (2.0 * 3f64.sqrt())) };
-        for j in -n..=n {
-            for i in -n..=n {
-                let x = ox + (i as f64 + 0.5 * (j.rem_euclid(2)) as f64) * d;
-                let y = oy + j as f64 * d * 3f64.sqrt() / 2.0;
-                if (x * x + y * y).sqrt() <= r.container_radius - s * (1.0 + 1e-4) {
-                    p.push(DVec3::new(x, y, z), DVec3::ZERO, s, r.grain_mass, GRAIN_MATERIAL);
-                }
-            }
-        }
-    }
-    let meta = BedMeta {
-        format: 1,
-        recipe: r.clone(),
-        recipe_hash: r.hash(),
-        content_hash: String::new(),
-        n_grains: p.len(),
-        packing: packing(&p, r),
-        stages: Vec::new(),
-        ejecta_version: "test lattice".into(),
-        threads: 1,
-        notes: vec!["hexagonal close-packed lattice built by tests/integration/cross_code.rs".into()],
-    };
-    let mut bed = Bed { particles: p, meta };
-    bed.meta.content_hash = ejecta::provenance::sha256_hex(ejecta::bed::grains_csv(&bed.particles));
-    bed
 }
 
 fn available(engine: Engine, test: &str) -> bool {

@@ -31,6 +31,19 @@ fn read(path: &Path) -> Result<String, ExternalError> {
     std::fs::read_to_string(path).map_err(|e| ExternalError::Io { path: path.to_path_buf(), source: e })
 }
 
+/// Wall time (s) and steps of the script's timed loop, from the end-marker file `out/done.txt`
+/// (`"N steps in T s"`, written by the generated script after its last step), or `None` when the
+/// text is not of that form. The loop time covers every `O.run` call and the script's own
+/// recording between them (trajectory rows, the final particle dump); setup and bed loading are
+/// outside it.
+pub fn loop_time(done: &str) -> Option<(f64, u64)> {
+    let w: Vec<&str> = done.split_whitespace().collect();
+    match w.as_slice() {
+        [steps, "steps", "in", t, "s", ..] => Some((t.parse().ok()?, steps.parse().ok()?)),
+        _ => None,
+    }
+}
+
 /// Trajectory and frames of the run in `deck_dir`; the end-marker file must exist.
 pub fn outputs(deck_dir: &Path, m: &Manifest) -> Result<Outputs, ExternalError> {
     read(&deck_dir.join(DONE))?;
@@ -47,6 +60,15 @@ pub fn outputs(deck_dir: &Path, m: &Manifest) -> Result<Outputs, ExternalError> 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn loop_time_reads_the_end_marker() {
+        assert_eq!(loop_time("2000 steps in 3.417 s\n"), Some((3.417, 2000)));
+        assert_eq!(loop_time("2000 steps in 3.417"), None, "no unit");
+        assert_eq!(loop_time("steps in 3.417 s"), None);
+        assert_eq!(loop_time("2000 steps in fast s"), None);
+        assert_eq!(loop_time(""), None);
+    }
 
     #[test]
     fn the_scripts_own_check_is_a_failure() {
