@@ -51,6 +51,10 @@ pub struct PhaseResult {
     pub heap: Option<HeapBreakdown>,
     /// Final-state hash (for checking that thread counts agree).
     pub state_hash: String,
+    /// Peak resident memory of an external code's processes (bytes; interpreter, libraries and
+    /// all), from [`crate::external::ProcessEnd::peak_rss_bytes`]; `None` for native rows (the
+    /// bench's own process peak is `peak_rss_bytes` of the JSON document).
+    pub peak_rss_bytes: Option<u64>,
 }
 
 fn measure(
@@ -90,6 +94,7 @@ fn measure(
         heap_bytes_per_grain: w.heap_bytes() as f64 / n.max(1) as f64,
         heap: Some(w.heap_breakdown()),
         state_hash: w.state_hash(),
+        peak_rss_bytes: None,
     })
 }
 
@@ -185,8 +190,8 @@ pub fn tiled_static_phase(
 /// ranks (LIGGGHTS) or OpenMP threads (YADE); timed by the code's own loop time — LIGGGHTS' "Loop
 /// time" line, YADE's timed loop of the generated script ([`crate::external::yade::parse::loop_time`]).
 /// The row's phase is `<phase>-<engine>` (`static-yade`); the stage times are NaN (the codes do
-/// not report them in this form); the memory is LIGGGHTS' own report, NaN for YADE, which has
-/// none.
+/// not report them in this form); `heap_bytes_per_grain` is LIGGGHTS' own memory report, NaN for
+/// YADE, which has none; `peak_rss_bytes` is the code's peak resident memory, for both.
 pub fn external_phase(
     engine: crate::external::Engine,
     label: &str,
@@ -241,6 +246,7 @@ pub fn external_phase(
         heap_bytes_per_grain: memory.unwrap_or(f64::NAN) / n.max(1) as f64,
         heap: None,
         state_hash: String::new(),
+        peak_rss_bytes: r.peak_rss_bytes,
     })
 }
 

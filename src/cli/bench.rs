@@ -271,14 +271,15 @@ fn print_row(r: &PhaseResult, json: bool) {
         r.ns_per_particle_step
     );
     if r.neighbors_s.is_nan() {
-        if r.heap_bytes_per_grain.is_nan() {
-            println!("{head}  (the code's loop time)  memory not reported by the code");
+        let own = if r.heap_bytes_per_grain.is_nan() {
+            "none".to_string()
         } else {
-            println!(
-                "{head}  (the code's loop time)  memory {:.0} B/grain (the code's own report)",
-                r.heap_bytes_per_grain
-            );
-        }
+            format!("{:.0} B/grain", r.heap_bytes_per_grain)
+        };
+        let rss = r.peak_rss_bytes.map_or("not read".to_string(), |b| {
+            format!("{:.1} MB = {:.0} B/grain", b as f64 / 1e6, b as f64 / r.n_grains.max(1) as f64)
+        });
+        println!("{head}  (the code's loop time)  memory: its own report {own}, peak resident {rss}");
         return;
     }
     println!(

@@ -478,6 +478,36 @@ pub struct ProcessEnd {
     pub timed_out: bool,
     /// Wall-clock time (s).
     pub wall_s: f64,
+    /// Peak resident memory of the run's processes (bytes): the largest sum, over the processes
+    /// of the child's process group, of their high-water marks (`VmHWM` in `/proc/PID/status`),
+    /// sampled every 50 ms while it runs; growth in the last 50 ms is missed. `None` when no
+    /// sample could be read (no `/proc`, or a process shorter than one sample).
+    pub peak_rss_bytes: Option<u64>,
+}
+
+/// Sum of `VmHWM` (bytes) over the processes whose process group is `pgid`, or `None` when none
+/// is found in `/proc`.
+pub fn group_peak_rss(pgid: u32) -> Option<u64> {
+    let mut total = None;
+    for entry in std::fs::read_dir("/proc").ok()?.flatten() {
+        let Some(pid) = entry.file_name().to_str().and_then(|s| s.parse::<u32>().ok()) else { continue };
+        // /proc/PID/stat: "pid (comm) state ppid pgrp ..."; comm may hold spaces and parentheses.
+        let Ok(stat) = std::fs::read_to_string(format!("/proc/{pid}/stat")) else { continue };
+        let Some(after) = stat.rfind(')').map(|k| &stat[k + 1..]) else { continue };
+        if after.split_whitespace().nth(2).and_then(|g| g.parse::<u32>().ok()) != Some(pgid) {
+            continue;
+        }
+        let Ok(status) = std::fs::read_to_string(format!("/proc/{pid}/status")) else { continue };
+        let kb = status
+            .lines()
+            .find_map(|l| l.strip_prefix("VmHWM:"))
+            .and_then(|v| v.split_whitespace().next())
+            .and_then(|v| v.parse::<u64>().ok());
+        if let Some(kb) = kb {
+            total = Some(total.unwrap_or(0) + kb * 1024);
+        }
+    }
+    total
 }
 
 /// Runs `cmd` in its own process group with stdout and stderr appended to `log`, killing the
@@ -489,16 +519,23 @@ pub fn run_process(cmd: &mut Command, log: &Path, limit: Duration) -> Result<Pro
     cmd.stdout(f).stderr(f2).stdin(std::process::Stdio::null()).process_group(0);
     let t0 = Instant::now();
     let mut child = cmd.spawn().map_err(io_err(log))?;
+    let mut peak: Option<u64> = None;
     loop {
+        // The group's id is the child's pid (process_group(0)).
+        if let Some(b) = group_peak_rss(child.id()) {
+            peak = Some(peak.map_or(b, |p| p.max(b)));
+        }
         if let Some(st) = child.try_wait().map_err(io_err(log))? {
-            return Ok(ProcessEnd { code: st.code(), timed_out: false, wall_s: t0.elapsed().as_secs_f64() });
+            let wall_s = t0.elapsed().as_secs_f64();
+            return Ok(ProcessEnd { code: st.code(), timed_out: false, wall_s, peak_rss_bytes: peak });
         }
         if t0.elapsed() >= limit {
             let pgid = child.id();
             let _ = Command::new("kill").args(["-KILL", "--", &format!("-{pgid}")]).status();
             let _ = child.kill();
             let _ = child.wait();
-            return Ok(ProcessEnd { code: None, timed_out: true, wall_s: t0.elapsed().as_secs_f64() });
+            let wall_s = t0.elapsed().as_secs_f64();
+            return Ok(ProcessEnd { code: None, timed_out: true, wall_s, peak_rss_bytes: peak });
         }
         std::thread::sleep(Duration::from_millis(50));
     }
@@ -673,7 +710,7 @@ pub fn finish_run(
     out: Outputs,
     dir: &Path,
     provenance: Provenance,
-    wall_s: f64,
+    end: &ProcessEnd,
 ) -> Result<RunResult, ExternalError> {
     let c = runner::container(case);
     let h = manifest.h;
@@ -747,7 +784,7 @@ pub fn finish_run(
         n_grains: initial.len(),
         steps: manifest.schedule.max_steps,
         sim_time: last_t,
-        wall_time: wall_s,
+        wall_time: end.wall_s,
         max_overlap_ratio: max_ov,
         overlaps_above_warn: n_ov,
         lost: lost(initial, final_p, &c),
@@ -757,6 +794,7 @@ pub fn finish_run(
         stop_reason: "max_time".into(),
         provenance,
     });
+    let result = RunResult { peak_rss_bytes: end.peak_rss_bytes, ..result };
     runner::write_series(&dir.join("series.csv"), &series).map_err(run_err)?;
     runner::write_result(dir, &result).map_err(run_err)?;
     Ok(result)
@@ -822,7 +860,7 @@ pub fn execute(
 /// The result of `deck` built from the outputs of an earlier, successful run of a deck with the
 /// same [`deck_fingerprint`] in run directory `from`: its log and `deck/out/` are copied into
 /// `dir` (next to this case's own deck) and parsed for this case, without running the code again.
-/// The wall time and start time are the earlier run's.
+/// The wall time, peak memory and start time are the earlier run's.
 pub fn execute_from(
     engine: Engine,
     case: &Case,
@@ -848,7 +886,12 @@ pub fn execute_from(
         std::fs::copy(entry.path(), &to).map_err(io_err(&to))?;
     }
     std::fs::copy(from.join("log"), dir.join("log")).map_err(io_err(&dir.join("log")))?;
-    let end = ProcessEnd { code: Some(0), timed_out: false, wall_s: earlier.wall_time_s };
+    let end = ProcessEnd {
+        code: Some(0),
+        timed_out: false,
+        wall_s: earlier.wall_time_s,
+        peak_rss_bytes: earlier.peak_rss_bytes,
+    };
     collect(engine, case, bed, deck, dir, opts, &end, earlier.provenance.started_utc.clone())
 }
 
@@ -926,11 +969,14 @@ fn collect(
             Outputs { version: provenance.engine_version.clone(), ..out },
             dir,
             provenance,
-            end.wall_s,
+            end,
         ),
         Err(reason) => {
             let msg = format!("{reason}\n--- last lines of {} ---\n{}", log.display(), log_tail(&log, 30));
-            let r = runner::failed_result(case, &msg, provenance, end.wall_s);
+            let r = RunResult {
+                peak_rss_bytes: end.peak_rss_bytes,
+                ..runner::failed_result(case, &msg, provenance, end.wall_s)
+            };
             runner::write_result(dir, &r)
                 .map_err(|e| ExternalError::Parse { path: dir.to_path_buf(), message: e.to_string() })?;
             Ok(r)
@@ -990,5 +1036,24 @@ ITEM: ATOMS id type x y z vx vy vz omegax omegay omegaz radius mass \n\
         p.push(glam::DVec3::new(1.9, 0.0, 0.0), glam::DVec3::ZERO, 1.0, 1.0, 0);
         let (m, n) = grain_overlaps(&p, 0.03);
         assert!((m - 0.1).abs() < 1e-12 && n == 1);
+    }
+}
+
+#[cfg(test)]
+mod process_tests {
+    use super::*;
+
+    /// The sampled peak covers the child's process group, and a finished child still reports the
+    /// peak sampled while it ran.
+    #[test]
+    fn a_child_process_reports_its_peak_memory() {
+        let tmp = tempfile::tempdir().unwrap();
+        let mut cmd = Command::new("sleep");
+        cmd.arg("0.3");
+        let end = run_process(&mut cmd, &tmp.path().join("log"), Duration::from_secs(10)).unwrap();
+        assert_eq!(end.code, Some(0));
+        let b = end.peak_rss_bytes.expect("sampled while sleeping");
+        assert!(b > 100 << 10 && b < 1 << 30, "sleep's resident memory: {b} B");
+        assert_eq!(group_peak_rss(u32::MAX), None, "no such process group");
     }
 }

@@ -173,6 +173,11 @@ pub struct RunResult {
     /// SHA-256 of the complete final state (positions, velocities, spins, forces, bodies), for
     /// determinism and resume checks; empty for external engines.
     pub final_state_hash: String,
+    /// Peak resident memory (bytes) of an external code's processes during the run
+    /// ([`crate::external::ProcessEnd::peak_rss_bytes`]); `None` for native runs, whose memory
+    /// `ejecta bench` reports by component, and for results written before the field existed.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub peak_rss_bytes: Option<u64>,
     /// Provenance.
     pub provenance: Provenance,
 }
@@ -333,6 +338,7 @@ pub fn build_result(r: &RunRecord) -> RunResult {
         lost_grains: r.lost.0,
         crater_profile_mm: crater,
         final_state_hash: r.final_state_hash.clone(),
+        peak_rss_bytes: None,
         ejecta: EjectaStats {
             n_crossings: cr.len(),
             median_speed_m_s: median(cr.iter().map(|k| k.speed).collect()),
@@ -369,6 +375,7 @@ pub fn failed_result(case: &Case, reason: &str, provenance: Provenance, wall_tim
         crater_profile_mm: Vec::new(),
         ejecta: EjectaStats::default(),
         final_state_hash: String::new(),
+        peak_rss_bytes: None,
         provenance,
     }
 }

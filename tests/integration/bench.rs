@@ -121,6 +121,9 @@ fn check_vs(engine: Engine, test: &str) {
         assert_eq!(er["steps"], nr["steps"], "{phase}: {name} ran the same steps (from its own loop time)");
         assert_eq!(er["n_grains"].as_u64(), Some(n), "{phase}: {name} had every grain");
         assert!(f(er, "wall_s") > 0.0 && f(er, "particle_steps_per_s") > 0.0, "{phase}: {er}");
+        // Both codes take more than a megabyte: the sampled peak of their process group.
+        assert!(er["peak_rss_bytes"].as_u64().is_some_and(|b| b > 1 << 20), "{phase}: {name}'s peak memory: {er}");
+        assert!(nr["peak_rss_bytes"].is_null(), "native rows carry the heap breakdown instead");
         assert_eq!(ratio["engine"], name);
         assert_eq!(ratio["phase"], phase);
         let expect = f(nr, "particle_steps_per_s") / f(er, "particle_steps_per_s");

@@ -145,6 +145,11 @@ fn check_tiny_run(engine: Engine, test: &str) {
     assert!(series.iter().skip(1).any(|row| row.fz_n > 0.0), "grains push the cone up");
     assert!(tmp.path().join("snapshots/final.csv").exists() && tmp.path().join("log").exists());
     assert_eq!(r.n_grains, tiny().1.particles.len());
+    assert!(
+        r.peak_rss_bytes.is_some_and(|b| b > 1 << 20),
+        "the code's peak memory is recorded: {:?}",
+        r.peak_rss_bytes
+    );
 }
 
 #[test]
