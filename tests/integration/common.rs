@@ -64,7 +64,7 @@ pub fn lattice_bed(case: &Case, layers: usize) -> Bed {
         stages: Vec::new(),
         ejecta_version: "test lattice".into(),
         threads: 1,
-        notes: vec!["hexagonal close-packed lattice built by tests/integration/cross_code.rs".into()],
+        notes: vec!["hexagonal close-packed lattice built by tests/integration/common.rs (lattice_bed)".into()],
     };
     let mut bed = Bed { particles: p, meta };
     bed.meta.content_hash = ejecta::provenance::sha256_hex(ejecta::bed::grains_csv(&bed.particles));
