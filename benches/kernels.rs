@@ -1,4 +1,4 @@
-//! Kernel-level benchmarks of the native engine (issue #6), run with `cargo bench`:
+//! Kernel-level benchmarks of the native engine, run with `cargo bench`:
 //!
 //! * `contact/evaluate`: one particle–particle contact of the SSDEM law (normal spring–dashpot,
 //!   tangential spring re-oriented in two stages, Coulomb cap), PS2 constants, k_n = 1.37e7 N/m;

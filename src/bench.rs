@@ -1,4 +1,4 @@
-//! Throughput measurement for `ejecta bench` (issue #6): particle-steps per second of the native
+//! Throughput measurement for `ejecta bench`: particle-steps per second of the native
 //! engine on the standard beds, in two phases — the settled bed at rest, and the first milliseconds
 //! of the 90° cone's impact — with the time per stage and the memory per particle.
 
@@ -134,7 +134,7 @@ pub fn static_phase(
 /// The settled bed of `case` copied `tiles` times side by side on one floor, each copy in its own
 /// container side wall, the projectile parked above the first ([`static_case`]): a bed of
 /// `tiles` × N grains with the local structure of the original, for measuring how the cost per
-/// particle-step scales with N (issue #6: flat to ≈210k grains) before a bed that large is
+/// particle-step scales with N before a bed that large is
 /// prepared. Copies sit on a square-ish grid with 5 mm between containers.
 ///
 /// Panics if `tiles` is 0.

@@ -21,7 +21,7 @@ pub fn frame(tag: &[u8; 8], body: &[u8]) -> Vec<u8> {
 pub fn decode<T: serde::de::DeserializeOwned>(tag: &[u8; 8], bytes: &[u8]) -> Result<T, String> {
     if bytes.len() < 12 || &bytes[..8] != tag {
         return Err(format!(
-            "not a framed {} checkpoint: written by ejecta before checkpoint format 2 (up to commit 5359133), or not a checkpoint at all; continue it with the build that wrote it",
+            "not a framed {} checkpoint: an unframed checkpoint of an older ejecta (format 1), or not a checkpoint at all; continue it with the version that wrote it",
             String::from_utf8_lossy(tag).trim()
         ));
     }

@@ -1,11 +1,11 @@
-//! Bed preparation (S14 §2.2; spec §10.2): grains suspended in arrays above a funnel fall under
+//! Bed preparation (S14 §2.2; docs/model.md §10.2): grains suspended in arrays above a funnel fall under
 //! gravity through the funnel (a tapered finite cylinder) into the container; the container is
 //! shaken by a vertical oscillation; grains above the rim or outside the container are deleted;
 //! the bed settles until its mean kinetic energy per grain is below the recipe's threshold; then it
 //! re-settles at the impact case's stiffness and time step.
 //!
-//! Preparation uses softer springs than the impact (`prep_kn`), which the issue allows and the
-//! bed's provenance records. Shaking amplitude and frequency, funnel geometry and the preparation
+//! Preparation uses softer springs than the impact (`prep_kn`); the
+//! bed's provenance records it. Shaking amplitude and frequency, funnel geometry and the preparation
 //! friction are not given in the paper; they are recipe parameters.
 
 use super::rng::SplitMix64;

@@ -1,4 +1,4 @@
-//! Named presets of Schwartz et al. (2014) (spec §10): the seven projectiles, the parameter sets
+//! Named presets of Schwartz et al. (2014) (docs/model.md §10): the seven projectiles, the parameter sets
 //! PS1–PS5 (Table 1), the two paper beds and the small CI bed.
 
 use crate::engine::walls::{Cylinder, Disk, Shape, Shell};
@@ -57,7 +57,7 @@ pub const STEEL_DENSITY: f64 = 8000.0;
 /// Names of the projectile presets.
 pub const PROJECTILES: [&str; 7] = ["sphere15", "disk10", "disk15", "disk20", "cone60", "cone90", "cone150"];
 
-/// The preset called `name` (S14 §2.1 and §2.3; spec §10.3).
+/// The preset called `name` (S14 §2.1 and §2.3; docs/model.md §10.3).
 ///
 /// * sphere15: closed shell, diameter 15 mm, 4.7 g; inertia of a solid sphere.
 /// * diskD: flat disk of diameter D mm (10, 15, 20; 4.5, 4.7, 4.7 g), infinitesimal thickness, normal
@@ -157,7 +157,7 @@ mod tests {
 
     #[test]
     fn cone_heights_match_the_spec() {
-        // spec §10.3: 8.66, 7.50, 2.68 mm
+        // docs/model.md §10.3: 8.66, 7.50, 2.68 mm
         for (n, h) in [("cone60", 8.66e-3), ("cone90", 7.50e-3), ("cone150", 2.68e-3)] {
             let p = projectile(n).unwrap();
             let top = p.parts.iter().map(|s| s.support(DVec3::Z)).fold(f64::MIN, f64::max);

@@ -145,7 +145,7 @@ pub struct ContactSpec {
     /// Largest expected speed for the stiffness utility (m/s). Default: the impact speed.
     pub v_max: Option<f64>,
     /// Largest tolerated overlap for the stiffness utility, fraction of the grain radius
-    /// (dimensionless). Default 0.0152, which reproduces the paper's 1.37e7 N/m (spec §7.1).
+    /// (dimensionless). Default 0.0152, which reproduces the paper's 1.37e7 N/m (docs/model.md §7.1).
     pub max_overlap: Option<f64>,
     /// k_t / k_n (dimensionless). Default 2/7.
     pub kt_over_kn: Option<f64>,
@@ -249,7 +249,7 @@ pub struct RunSpec {
     pub ballistic_height: Option<f64>,
     /// Shortest simulated time before the rest test may end the run (s). Default 0.02.
     pub min_time: Option<f64>,
-    /// Sleeping of resting grains, a speed-up that changes results (issue #6): a grain slower
+    /// Sleeping of resting grains, a speed-up that changes results: a grain slower
     /// than this speed (m/s, also s|ω|) for `sleep_time` is frozen until a contact with a moving
     /// grain or body wakes it. Default 0 (off).
     pub sleep_speed: Option<f64>,

@@ -22,7 +22,7 @@ pub struct Args {
     /// Timed steps of the static phase.
     #[arg(long, default_value_t = 2000)]
     static_steps: u64,
-    /// Simulated milliseconds of the impact phase (the issue asks for the first 20 ms).
+    /// Simulated milliseconds of the impact phase (default: the first 20 ms).
     #[arg(long, default_value_t = 20.0)]
     impact_ms: f64,
     /// Skip the impact phase.
@@ -41,8 +41,8 @@ pub struct Args {
     /// Rounds of the native/external alternation.
     #[arg(long, default_value_t = 2)]
     rounds: usize,
-    /// Override the case's normal stiffness (N/m); k_t stays 2/7 k_n (e.g. 1e7 for the
-    /// speed floor of issue #2).
+    /// Override the case's normal stiffness (N/m); k_t stays 2/7 k_n (e.g. 1e7, the paper's
+    /// impact stiffness).
     #[arg(long)]
     kn: Option<f64>,
     /// Override the case's time step (s) (e.g. 3e-7 with --kn 1e7).

@@ -1,4 +1,4 @@
-//! Realised restitution across engines (issue #4): the binary-collision calibration of each
+//! Realised restitution across engines: the binary-collision calibration of each
 //! engine ([`crate::external::calibration`]) compared with the native engine's, per case and
 //! material pair.
 //!

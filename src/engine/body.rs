@@ -1,5 +1,5 @@
 //! Rigid bodies made of wall primitives: the container and funnel (prescribed motion) and the
-//! projectile (spec §8–9). Three projectile models:
+//! projectile (docs/model.md §8–9). Three projectile models:
 //!
 //! * [`Dynamics::Reactive1D`] — the paper's quasi-reactive wall (S14 §2.3): only the motion along
 //!   the initial track is integrated, from the summed reaction of all grain contacts plus gravity;

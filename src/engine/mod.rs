@@ -1,4 +1,4 @@
-//! The native SSDEM engine (spec §1–9): particles, neighbour search, the contact law, wall
+//! The native SSDEM engine (docs/model.md §1–9): particles, neighbour search, the contact law, wall
 //! primitives, rigid bodies (container and projectile), and the step pipeline.
 
 pub mod body;

@@ -4,7 +4,7 @@
 //! * Cells have edge 2 s_max + skin; particles are keyed by cell and (optionally) re-ordered into
 //!   cell order at every rebuild, which keeps neighbours close in memory.
 //! * The list is rebuilt only when some grain moved more than half the skin since the last build,
-//!   or a grain and a wall together moved more than the skin (spec §6; design.md).
+//!   or a grain and a wall together moved more than the skin (`docs/model.md` §6).
 //! * Each pair (i, j > i) appears once. Rows are sorted by j, so the contact history of the old list
 //!   is carried to the new one by a binary search, and a transposed index (pairs by their second
 //!   particle, in pair order) lets forces be gathered per particle in a fixed order: the result is

@@ -1,10 +1,10 @@
-//! The step pipeline (spec §6.1) as explicit stages, and the `World` facade that owns them.
+//! The step pipeline (docs/model.md §6.1) as explicit stages, and the `World` facade that owns them.
 //!
 //! One step of length h, KDK leapfrog (S12 Eq. 1):
 //! 1. opening kick v ← v + (h/2) a, ω ← ω + (h/2) ω̇ (bodies likewise);
 //! 2. drift r ← r + h v; prescribed bodies placed at X(t + h), dynamic bodies drifted;
 //! 3. neighbour check: rebuild if a grain moved > skin/2, or a grain plus a wall > skin;
-//! 4. predicted velocities v_pred = v + (h/2) a_n used by every dashpot (spec §2);
+//! 4. predicted velocities v_pred = v + (h/2) a_n used by every dashpot (docs/model.md §2);
 //! 5. contacts: pairs in parallel (each once, history in place), and in the same work items each
 //!    grain's wall candidates after its rows, added in candidate order; the partner side gathered
 //!    per particle in a fixed order; the bodies' sums serial in candidate order;
@@ -57,7 +57,7 @@ impl MaterialTable {
     }
 }
 
-/// Sleeping of resting grains (issue #6 lever; off by default, and it changes results: measure
+/// Sleeping of resting grains (a speed-up, off by default; it changes results: measure
 /// its effect before relying on it).
 ///
 /// A grain whose speed |v| and surface speed s|ω| stay below `speed` for `steps` consecutive
@@ -109,9 +109,9 @@ pub struct WorldConfig {
     pub options: ContactOptions,
     /// Re-order particles into cell order at each rebuild (faster; results stay deterministic).
     pub sort_particles: bool,
-    /// Overlaps above this fraction of the smaller radius are counted (spec §1: 3 %).
+    /// Overlaps above this fraction of the smaller radius are counted (docs/model.md §1: 3 %).
     pub overlap_warn: f64,
-    /// Overlap fraction at which the run stops as diverged (spec §1: 50 %).
+    /// Overlap fraction at which the run stops as diverged (docs/model.md §1: 50 %).
     pub overlap_fatal: f64,
     /// Sleeping of resting grains (off by default).
     pub sleep: Sleep,

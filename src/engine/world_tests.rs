@@ -68,7 +68,7 @@ fn checkpoint_with_walls_and_a_dynamic_body_continues_identically() {
     assert_eq!(w.state_hash(), restored.state_hash());
 }
 
-/// Sleeping (issue #6 lever): a grain at rest on a plane falls asleep after the quiet steps and
+/// Sleeping: a grain at rest on a plane falls asleep after the quiet steps and
 /// stays frozen bit for bit; a grain falling onto it wakes it, and both then move.
 #[test]
 fn a_resting_grain_sleeps_and_a_falling_grain_wakes_it() {

@@ -1,7 +1,7 @@
 //! The one metrics layer, used for every engine: it works on particle states only ([`Particles`]
 //! snapshots, whichever code produced them) and the projectile's tip height.
 //!
-//! * Ejected mass by the paper's criterion (S14 §2.4; spec §10.5): grains below the rim outside the
+//! * Ejected mass by the paper's criterion (S14 §2.4; docs/model.md §10.5): grains below the rim outside the
 //!   container radius, plus grains above the rim whose collisionless parabola lands outside.
 //! * Surface height, penetration depth, crater profile.
 //! * Speeds and angles of ejecta as they cross the rim plane upward.

@@ -1,4 +1,4 @@
-//! Linear spring–dashpot closed forms (S12 §2.6; spec §3).
+//! Linear spring–dashpot closed forms (S12 §2.6; docs/model.md §3).
 //!
 //! With overlap x, spring k and dashpot C acting on reduced mass μ the contact is the damped
 //! oscillator x(t) = x_max e^{−α t} cos(ω₁ t + φ), α = C/(2μ), ω₀² = k/μ, ω₁² = ω₀² − α².
@@ -90,7 +90,7 @@ mod tests {
 
     #[test]
     fn spec_table_values_for_paper_grains() {
-        // spec §7.1 table: 5 mm grain–grain, ε = 0.95: C_n = 1.09 kg/s, τ = 7.66 µs.
+        // docs/model.md §7.1 table: 5 mm grain–grain, ε = 0.95: C_n = 1.09 kg/s, τ = 7.66 µs.
         let o = Oscillator::from_restitution(1.37e7, 0.163e-3 / 2.0, 0.95);
         assert!((o.c - 1.09).abs() < 0.01, "C_n = {}", o.c);
         assert!((o.duration() * 1e6 - 7.66).abs() < 0.01, "tau = {}", o.duration());

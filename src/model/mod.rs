@@ -1,7 +1,7 @@
 //! Contact-law constants, computed once in Rust for every engine: the damping coefficients from
 //! restitution (S12 Eq. 15), the closed forms of the linear damped oscillator (contact duration,
 //! peak overlap), pkdgrav's stiffness utility (`demparams`, S12 Eqs. 4–5) and the time step rule
-//! (S12 Eqs. 36–39). See `spec/ssdem-model.md` §3, §6 and §7.
+//! (S12 Eqs. 36–39). See `docs/model.md` §3, §6 and §7.
 
 mod damping;
 mod stiffness;

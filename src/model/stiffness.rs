@@ -1,4 +1,4 @@
-//! pkdgrav's stiffness utility (`demparams.c`, "DCR 6/27/12"; S12 Eqs. 4–5; spec §7).
+//! pkdgrav's stiffness utility (`demparams.c`, "DCR 6/27/12"; S12 Eqs. 4–5; docs/model.md §7).
 //!
 //! Given the most energetic particle's mass and radius, the largest expected speed and the
 //! largest tolerated fractional overlap, it picks the normal stiffness
@@ -72,7 +72,7 @@ pub fn stiffness_utility(inp: &StiffnessInput) -> StiffnessReport {
 mod tests {
     use super::*;
 
-    /// spec §7.1: m = 0.163 g, R = 2.5 mm, v = 11 m/s, f = 1.52 % gives the paper's 1.37e7 N/m.
+    /// docs/model.md §7.1: m = 0.163 g, R = 2.5 mm, v = 11 m/s, f = 1.52 % gives the paper's 1.37e7 N/m.
     #[test]
     fn paper_stiffness_from_utility() {
         let r = stiffness_utility(&StiffnessInput {

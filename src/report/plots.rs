@@ -580,7 +580,7 @@ pub fn parity(dir: &Path, inp: &ReportInput) -> Result<Figure, String> {
             let why = if n_files == 0 {
                 vec![
                     "No cross-code values recorded: reference/cross-code/ has no *.toml files.".to_string(),
-                    "The LIGGGHTS/YADE layer (issue #4) records them; the cross-code gates then apply.".to_string(),
+                    "`ejecta validate --engines native,liggghts,yade --record-cross-code FILE` records them; the cross-code gates then apply.".to_string(),
                 ]
             } else {
                 vec![format!("{n_files} cross-code files loaded, but none records a case of this suite.")]

@@ -1,4 +1,4 @@
-//! Running a case and leaving the run directory of design.md behind, for every engine:
+//! Running a case and leaving the run directory behind, for every engine:
 //!
 //! ```text
 //! runs/<case>/<engine>/

@@ -1,4 +1,4 @@
-//! Chung & Ooi (2011) DEM benchmark tests 1–4 and 6–8 (Granular Matter 13:643; spec §12), with
+//! Chung & Ooi (2011) DEM benchmark tests 1–4 and 6–8 (Granular Matter 13:643; docs/model.md §12), with
 //! expectations for the linear spring–dashpot of S12 instead of the Hertz–Mindlin curves of the
 //! paper.
 //!
@@ -46,7 +46,7 @@
 //!   derived and included: (i) the contact point moves as the overlap grows, u_c = v − (R − x)ω,
 //!   so u̇_c gains ẋω; first-order perturbation of the tangential oscillator S̈ + ω²S = ẋΩ +
 //!   (10/7)(x/R)ω²S over the half period gives v'_c = −v_c (1 + (5π/14) x_max/R); (ii) the engine
-//!   increments S with the predicted velocity v_n + h a_n (S12 §2, spec §2), which makes the
+//!   increments S with the predicted velocity v_n + h a_n (S12 §2, docs/model.md §2), which makes the
 //!   tangential spring's update non-symplectic: the one-step matrix has determinant
 //!   1 − (ωh)²/2 + (ωh)⁴/4, i.e. the amplitude decays by exp(−π ω h/4) over the contact (3.4 % at
 //!   the utility's h). Expected v'_c/v_c = −(1 + (5π/14) x_max/R) exp(−π ω h/4), tolerance 0.25 %.

@@ -1,4 +1,4 @@
-//! Energy conservation of an elastic, frictionless granular gas in a closed box (spec §11 item 8).
+//! Energy conservation of an elastic, frictionless granular gas in a closed box (docs/model.md §11 item 8).
 //!
 //! Set-up: 343 paper grains (R = 2.5 mm, 0.163 g) on a jittered 7×7×7 lattice at packing fraction
 //! 0.3 in a cube of six planes, velocities uniform in [−1, 1]³ m/s, no gravity, ε_n = 1 (no
@@ -36,7 +36,7 @@ use crate::model::{StiffnessInput, stiffness_utility};
 use glam::DVec3;
 use std::f64::consts::PI;
 
-const SOURCE: &str = "spec §11 item 8: elastic gas conserves energy to O(h^2) (header)";
+const SOURCE: &str = "docs/model.md §11 item 8: elastic gas conserves energy to O(h^2) (header)";
 const RADIUS: f64 = 2.5e-3;
 const MASS: f64 = 0.163e-3;
 /// Grains per lattice edge (SIDE³ grains).

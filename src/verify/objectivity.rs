@@ -1,4 +1,4 @@
-//! Frame objectivity of the tangential spring S (spec §11 item 7; S12 §2.2, spec §4.1).
+//! Frame objectivity of the tangential spring S (docs/model.md §11 item 7; S12 §2.2, docs/model.md §4.1).
 //!
 //! A stuck pair (μ_s = 10⁶) is carried through a rigid rotation about an axis through its centre:
 //! positions orbit the centre, velocities are Ω × (r − c), both spins equal Ω. Then the relative
@@ -21,7 +21,7 @@
 //! cases each stage is exact, so the angle between S and R(Θ)S₀ and S's tilt out of the tangent
 //! plane, |S·n̂|/|S|, must be at rounding level (gate 1e-6 rad).
 //!
-//! The oblique case is *not* objective to first order, by the construction of the spec's (and
+//! The oblique case is *not* objective to first order, by the construction of the model's (and
 //! pkdgrav's) two stages: turning S (⟂ n̂_old) about n̂_m instead of n̂_old tips it out of the old
 //! tangent plane by ½ ρ_∥ (Ŝ·ρ_⊥) per step (ρ = hΩ, ∥/⊥ relative to n̂, since n̂_m × n̂_old = −ρ_⊥/2),
 //! and stage 2 carries that normal component along. In the co-rotating frame ρ, n̂ and S are fixed,
@@ -35,7 +35,7 @@ use crate::engine::{PairMaterial, World};
 use crate::model::Oscillator;
 use glam::{DQuat, DVec3};
 
-const SOURCE: &str = "spec §11 item 7: S turns with a rigidly rotated stuck pair";
+const SOURCE: &str = "docs/model.md §11 item 7: S turns with a rigidly rotated stuck pair";
 const RADIUS: f64 = 2.5e-3;
 const MASS: f64 = 0.163e-3;
 const KN: f64 = 1.37e7;
@@ -114,7 +114,7 @@ fn run() -> Vec<Row> {
         let base = format!("objectivity/{name}");
         rows.push(Row::new(format!("{base}/length_ratio"), "1", 1.0, len, Tolerance::Relative(1e-9), SOURCE));
         if name == "oblique" {
-            let src = "spec §4.1 stage order: first-order drift 1/2 N h^2 (W.n)(W.S0) (header)";
+            let src = "docs/model.md §4.1 stage order: first-order drift 1/2 N h^2 (W.n)(W.S0) (header)";
             rows.push(Row::new(
                 format!("{base}/angle_to_rotated_s0"),
                 "rad",

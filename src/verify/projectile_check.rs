@@ -1,4 +1,4 @@
-//! The paper's projectile check (S14 §3, Fig. "penetrate"; spec §9, §10.6): the 15 mm, 4.7 g
+//! The paper's projectile check (S14 §3, Fig. "penetrate"; docs/model.md §9, §10.6): the 15 mm, 4.7 g
 //! sphere at 11 m/s into a settled bed, once as a free soft sphere ([`BodyGeometry::Sphere`],
 //! [`Dynamics::SixDof`], I = 0.4 M R²) and once as a closed shell wall (a [`Shell`] part,
 //! [`Dynamics::Reactive1D`] along −z, the paper's quasi-reactive wall). Both use μ = m_grain in

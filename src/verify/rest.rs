@@ -1,18 +1,18 @@
 //! Static load: a sphere resting on a plane, and a column of three spheres on a plane, under
 //! gravity.
 //!
-//! Source: spec §11 item 3 (x_eq = m g / k_n; a column carries the weight of the grains above each
+//! Source: docs/model.md §11 item 3 (x_eq = m g / k_n; a column carries the weight of the grains above each
 //! contact, "Janssen-free linear stacking"), from the force balance of the linear spring of S12
 //! Eq. 16 (the dashpot vanishes at rest).
 //!
-//! Set-up: the paper's 5 mm grain (0.163 g) with the paper's k_n = 1.37e7 N/m (spec §7.1),
+//! Set-up: the paper's 5 mm grain (0.163 g) with the paper's k_n = 1.37e7 N/m (docs/model.md §7.1),
 //! ε_n = 0.5 so the oscillation started by releasing the grains at zero overlap decays, h = τ/50
 //! of the grain–wall contact (S12 Eq. 39). The grains start touching, at rest; the run lasts
 //! 10 000 steps ≈ 2.2 ms, more than 30 e-folding times of the slowest column mode, so the residual
 //! oscillation is far below the tolerance (the residual speed is reported).
 //!
 //! Expected: plane contact x = n m g/k_n (n grains above it), pair contacts x = n m g/k_n, the
-//! plane's reaction −n m g ẑ. Tolerance (issue): overlaps and reaction within 0.1 %.
+//! plane's reaction −n m g ẑ. Tolerance: overlaps and reaction within 0.1 %.
 
 use super::harness::{Scenario, body_reaction, index_of};
 use super::{Check, Row, Tolerance};
@@ -20,7 +20,7 @@ use crate::engine::{PairMaterial, World};
 use crate::model::Oscillator;
 use glam::DVec3;
 
-const SOURCE: &str = "spec §11 item 3: x = m g / k_n";
+const SOURCE: &str = "docs/model.md §11 item 3: x = m g / k_n";
 const RADIUS: f64 = 2.5e-3;
 const MASS: f64 = 0.163e-3;
 const KN: f64 = 1.37e7;

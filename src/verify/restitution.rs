@@ -1,10 +1,10 @@
 //! Head-on restitution, contact duration and peak overlap of the linear spring–dashpot.
 //!
-//! Source: S12 §2.6 Eq. 15 and the closed forms of spec §3 (damped oscillator without tensile
+//! Source: S12 §2.6 Eq. 15 and the closed forms of docs/model.md §3 (damped oscillator without tensile
 //! clipping): ε = exp(−α π/ω₁), τ = sqrt(μ/k_n) sqrt(π² + ln² ε), peak overlap
 //! x_max = (v/ω₁) e^{−α t*} sin(ω₁ t*). Time step h = τ/50 (S12 Eq. 39).
 //!
-//! Tolerances (issue #2): ε_n within 0.5 %, τ within 1 %, x_max within 1 %. The contact begins
+//! Tolerances: ε_n within 0.5 %, τ within 1 %, x_max within 1 %. The contact begins
 //! half a step after a sample, so the measurement is not at a phase where the jump of the dashpot
 //! force at separation lands on a sample (with h = τ/50 and ε = 0.2 such phases give errors of up
 //! to 6 %; see the phase scan row).
@@ -15,8 +15,8 @@ use crate::engine::PairMaterial;
 use crate::model::Oscillator;
 use glam::DVec3;
 
-const SOURCE: &str = "S12 Eq. 15 / spec §3 closed forms";
-/// Paper grain: 5 mm glass bead, 0.163 g, k_n = 1.37e7 N/m (S14; spec §7.1).
+const SOURCE: &str = "S12 Eq. 15 / docs/model.md §3 closed forms";
+/// Paper grain: 5 mm glass bead, 0.163 g, k_n = 1.37e7 N/m (S14; docs/model.md §7.1).
 const RADIUS: f64 = 2.5e-3;
 const MASS: f64 = 0.163e-3;
 const KN: f64 = 1.37e7;

@@ -1,9 +1,9 @@
-//! Rolling and twisting friction of a sphere on a plane under gravity (S12 §2.5 Eqs. 20–21, spec
+//! Rolling and twisting friction of a sphere on a plane under gravity (S12 §2.5 Eqs. 20–21, docs/model.md
 //! §5.1 and §11 item 6).
 //!
 //! Set-up: R = 10 mm glass-like sphere (ρ = 2500 kg/m³, m = 10.5 g) on the plane z = 0, g = 9.81
 //! m/s²; k_n = m g/(f R) with f = 0.1 % (the stiffness utility's guidance for a particle resting on
-//! a wall, spec §7), so the static overlap is x = m g/k_n = 1e-3 R; k_t = (2/7) k_n; ε_n = ε_t = 0.5
+//! a wall, docs/model.md §7), so the static overlap is x = m g/k_n = 1e-3 R; k_t = (2/7) k_n; ε_n = ε_t = 0.5
 //! (the tangential dashpot damps the spring's oscillation when the rolling torque sets in or
 //! stops); h = τ/50 of the grain–wall contact. The sphere starts at the equilibrium overlap.
 //!

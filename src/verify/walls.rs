@@ -1,10 +1,10 @@
-//! Restitution of every wall primitive (spec §8): a grain dropped head-on onto a wall's face, and
+//! Restitution of every wall primitive (docs/model.md §8): a grain dropped head-on onto a wall's face, and
 //! onto its rims, edges, corners or apex, rebounds with the input ε_n, and the contact lasts
 //! τ = sqrt(m/k_n) sqrt(π² + ln² ε_n): the contact uses the reduced mass μ = m of the grain
-//! (spec §8.1, walls have infinite mass) and the overlap x = s − |p − Q| from the closest point Q.
+//! (docs/model.md §8.1, walls have infinite mass) and the overlap x = s − |p − Q| from the closest point Q.
 //! The closest-point geometry itself is unit-tested inside `engine::walls`.
 //!
-//! Set-up: the paper's grain (R = 2.5 mm, 0.163 g) with k_n = 1.37e7 N/m (spec §7.1), ε_n = 0.5,
+//! Set-up: the paper's grain (R = 2.5 mm, 0.163 g) with k_n = 1.37e7 N/m (docs/model.md §7.1), ε_n = 0.5,
 //! μ_s = 0, impact speed 1 m/s along the contact normal d̂ (from Q towards the grain centre), so
 //! the centre moves on the line through Q and Q stays the closest point. Every wall is placed
 //! with an arbitrary rotation and translation, so the primitives' frames are exercised too.
@@ -24,7 +24,7 @@ use crate::engine::walls::{Cylinder, Disk, Plane, Rectangle, Shape, Shell};
 use crate::model::Oscillator;
 use glam::{DQuat, DVec3};
 
-const SOURCE: &str = "S12 Eq. 15 with mu = m_grain (spec §8.1)";
+const SOURCE: &str = "S12 Eq. 15 with mu = m_grain (docs/model.md §8.1)";
 const RADIUS: f64 = 2.5e-3;
 const MASS: f64 = 0.163e-3;
 const KN: f64 = 1.37e7;

@@ -1,4 +1,4 @@
-//! Bed preparation (issue #3): every stage of the procedure on a tiny cup, the bed it leaves, and
+//! Bed preparation: every stage of the procedure on a tiny cup, the bed it leaves, and
 //! checkpoints — a preparation stopped by its wall limit and continued, any number of times and on
 //! another thread count, gives the same bed bit for bit as one uninterrupted preparation.
 

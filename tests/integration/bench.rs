@@ -1,4 +1,4 @@
-//! `ejecta bench` (issue #6): both phases at every thread count with agreeing results, and the
+//! `ejecta bench`: both phases at every thread count with agreeing results, and the
 //! side-by-side runs of LIGGGHTS and YADE on the identical bed and step count. The bed is the
 //! tiny cross-code case's lattice in a temporary bed cache, so nothing needs preparing; the
 //! measurements are a few hundred steps, and no test asserts a speed.

@@ -70,7 +70,7 @@ fn friction_split_switches_only_friction() {
 }
 
 /// The accelerated paper baseline differs from the baseline only in the two result-changing
-/// speed-ups of issue #6 (sleeping and the energy stop rule): same bed, constants and impact.
+/// speed-ups (sleeping and the energy stop rule): same bed, constants and impact.
 #[test]
 fn fast_paper_baseline_differs_only_in_the_speed_ups() {
     let dir = root().join("cases/paper");

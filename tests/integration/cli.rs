@@ -3,7 +3,7 @@
 use super::common::ejecta;
 use predicates::prelude::*;
 
-/// The stiffness utility reproduces the paper's k_n = 1.37e7 N/m (spec §7.1) from the grain mass,
+/// The stiffness utility reproduces the paper's k_n = 1.37e7 N/m (docs/model.md §7.1) from the grain mass,
 /// radius, 11 m/s and 1.52 % overlap.
 #[test]
 fn stiffness_utility_gives_the_paper_stiffness() {

@@ -187,7 +187,7 @@ fn a_liggghts_error_is_a_failed_run_with_the_log_tail() {
     if !available(Engine::Liggghts, test) {
         return;
     }
-    // the pitfall of spec §2.2: the GitHub property name k_n does not exist in 3.8.0
+    // a LIGGGHTS 3.8.0 pitfall (docs/cross-code.md): the GitHub property name k_n does not exist in 3.8.0
     let (r, tmp) = run_tiny_with_edited_deck(Engine::Liggghts, "in.liggghts", |text| {
         text.replace("property/global kn ", "property/global k_n ")
     });
@@ -293,7 +293,7 @@ fn deck_subcommand_writes_a_deck() {
 // ---------------------------------------------------------------- calibration
 
 fn calib_case(clip: bool, time_step: Option<f64>) -> Case {
-    // spec §2.2 table: k = 1e7 N/m, dt = 3e-7 s, 5 mm grains of 2490 kg/m³, e = 0.5
+    // LIGGGHTS' binary-collision calibration: k = 1e7 N/m, dt = 3e-7 s, 5 mm grains of 2490 kg/m³, e = 0.5
     let dt = time_step.map(|h| format!("time_step = {h:e}")).unwrap_or_default();
     let text = format!(
         r#"version = 1
@@ -324,7 +324,7 @@ fn realised(rows: &[calibration::CalibrationRow], engine: &str, pair: Pair) -> f
     rows.iter().find(|r| r.engine == engine && r.pair == pair).map(|r| r.realised).unwrap()
 }
 
-/// The collision of spec §2.2's `binary_collision.in`: ±1 m/s, 0.2 mm gap, so first touch after
+/// The calibration collision of LIGGGHTS' `binary_collision.in`: ±1 m/s, 0.2 mm gap, so first touch after
 /// 333.33 steps of 3e-7 s.
 fn spec_setup() -> calibration::Setup {
     calibration::Setup { speed: 2.0, lead_steps: 0.2e-3 / 2.0 / 3e-7 }
@@ -342,7 +342,7 @@ fn native_calibration_realises_the_nominal_restitution() {
     }
 }
 
-/// LIGGGHTS reproduces spec §2.2's table in the spec's own collision: e = 0.5 gives 0.5021 with
+/// LIGGGHTS reproduces its calibration table in its own collision: e = 0.5 gives 0.5021 with
 /// limitForce off and 0.5514 with it on (±0.0005: the table's last digit). At the case's impact
 /// speed, the native engine with clip_tensile and LIGGGHTS with limitForce on agree within 1 %
 /// for every pair.
@@ -372,8 +372,8 @@ fn liggghts_calibration_reproduces_the_limit_force_table() {
     }
 }
 
-/// YADE always clips: it realises spec §2.2's clipped value (0.55141 for e = 0.5, ±0.0005) in the
-/// spec's collision, and at the case's speed it matches LIGGGHTS with limitForce on within 0.1 %
+/// YADE always clips: it realises the calibration's clipped value (0.55141 for e = 0.5, ±0.0005) in the
+/// calibration collision, and at the case's speed it matches LIGGGHTS with limitForce on within 0.1 %
 /// for every pair (the deck's MatchMaker recipe with YADE's zero-mass-facet M = m/2).
 #[test]
 fn yade_calibration_matches_the_clipped_restitution() {

@@ -1,4 +1,4 @@
-//! The one contact law of pkdgrav's SSDEM (S12 §2; spec §1–5), used for particle–particle,
+//! The one contact law of pkdgrav's SSDEM (S12 §2; docs/model.md §1–5), used for particle–particle,
 //! particle–wall and particle–projectile contacts alike.
 //!
 //! The caller supplies the contact geometry (normal n̂ from p toward its partner, overlap x,
@@ -31,7 +31,7 @@ pub enum SlipRule {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "snake_case")]
 pub enum SpringFrame {
-    /// pkdgrav (S12 §2.2, spec §4.1): S turns with the pair's mean spin about the mean normal,
+    /// pkdgrav (S12 §2.2, docs/model.md §4.1): S turns with the pair's mean spin about the mean normal,
     /// then by the rotation carrying the old normal onto the new one; then u_t h is added.
     /// YADE's `ScGeom::rotate` does the same to first order (twist by the mean spin, then the
     /// rotation n̂_old → n̂).
@@ -57,7 +57,7 @@ impl SpringFrame {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "snake_case")]
 pub enum FacetPoint {
-    /// pkdgrav (spec §8.1): on the wall's surface, lever d = s_p − x (x the overlap).
+    /// pkdgrav (docs/model.md §8.1): on the wall's surface, lever d = s_p − x (x the overlap).
     #[default]
     Surface,
     /// YADE's `Ig2_Facet_Sphere_ScGeom`: the middle of the overlap, lever s_p − x/2.
@@ -214,7 +214,7 @@ pub struct Geometry {
     pub sqrt_mu: f64,
 }
 
-/// Kinematics of one contact (predicted velocities, spec §2).
+/// Kinematics of one contact (predicted velocities, docs/model.md §2).
 #[derive(Clone, Copy, Debug)]
 pub struct Kinematics {
     /// Velocity of the partner's surface relative to p's surface at the contact point (m/s).

@@ -1,4 +1,4 @@
-//! Normal force: linear spring–dashpot F_N = −k_n x n̂ + C_n u_n (S12 Eq. 16; spec §3).
+//! Normal force: linear spring–dashpot F_N = −k_n x n̂ + C_n u_n (S12 Eq. 16; docs/model.md §3).
 
 use super::{ContactOptions, Geometry, PairLaw};
 use glam::DVec3;

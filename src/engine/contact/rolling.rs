@@ -1,5 +1,5 @@
 //! Rolling and twisting friction, S12's directional constant-torque model (S12 §2.5, Eqs. 20–21;
-//! spec §5.1), each with a one-step overshoot limiter.
+//! docs/model.md §5.1), each with a one-step overshoot limiter.
 //!
 //! Rolling: M_roll,p = μ_r|F_N| L_p (v̂_rot × n̂), M_roll,n = −μ_r|F_N| L_n (v̂_rot × n̂). If that torque
 //! would reverse v_rot within one step, |v_rot| < μ_r|F_N| h Σ l²/I, its magnitude is reduced to

@@ -1,10 +1,10 @@
 //! Tangential force: spring with history S re-oriented with the contact frame, dashpot, and the
-//! Coulomb cap with a slip rule (S12 §2.2–2.4, Eqs. 7, 17–19; spec §4).
+//! Coulomb cap with a slip rule (S12 §2.2–2.4, Eqs. 7, 17–19; docs/model.md §4).
 
 use super::{ContactOptions, History, PairLaw, SlipRule, rotate};
 use glam::DVec3;
 
-/// Re-orients S with the contact frame (two stages of spec §4.1), then adds u_t h and stores n̂.
+/// Re-orients S with the contact frame (two stages of docs/model.md §4.1), then adds u_t h and stores n̂.
 ///
 /// Stage 1 turns S about the mean normal n̂_m = normalize(n̂_old + n̂) by (h/2)(ω_p + ω_n)·n̂_m;
 /// stage 2 applies the rotation carrying n̂_old onto n̂. Both are skipped on a contact's first step.

@@ -1,9 +1,9 @@
-//! Finite open-ended cylinder, frustum or cone wall (spec §8.2 item 6):
+//! Finite open-ended cylinder, frustum or cone wall (docs/model.md §8.2 item 6):
 //! two-sided, zero thickness, no end caps.
 //!
 //! O is the midpoint of the axis, N̂ points from the wide end to the narrow
 //! end, R is the wide-end radius, L the length and τ the taper; the narrow
-//! radius is R_τ = R(1 − τ) (spec §8.2 and §14 item 3: τ = 0 is a plain
+//! radius is R_τ = R(1 − τ) (docs/model.md §8.2 and §14 item 3: τ = 0 is a plain
 //! cylinder, τ = 1 a cone with its apex at O + (L/2) N̂).
 //!
 //! The surface is the revolution of the meridional segment from
@@ -24,10 +24,10 @@
 //!
 //! Inside a cone the circle is always nearer the apex than p (z_c > z), so an
 //! on-axis particle is pushed towards the wide end, as the real ring of
-//! contacts would push it. The spec says "only tapered cylinders push an
+//! contacts would push it. docs/model.md §8.2 says "only tapered cylinders push an
 //! on-axis particle", but a plain cylinder's end rim, seen from the axis beyond
 //! that end, is the same ring of equidistant points as a disk's hole rim, for
-//! which the spec prescribes the phantom point; the spec's own formula for the
+//! which docs/model.md §8.2 prescribes the phantom point; its own formula for the
 //! narrow end (contact iff R_τ² + (ρ_N − L/2)² ≤ s²) covers τ = 0 too. This
 //! module therefore treats both ends of a plain cylinder like the disk hole,
 //! and returns `None` only where the net pull really vanishes.

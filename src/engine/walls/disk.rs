@@ -1,4 +1,4 @@
-//! Disk wall, optionally with a central hole (spec §8.2 item 2): two-sided,
+//! Disk wall, optionally with a central hole (docs/model.md §8.2 item 2): two-sided,
 //! zero thickness.
 //!
 //! With ρ = p − O, ρ_N = ρ·N̂, ρ_T = ρ − ρ_N N̂, T̂ = ρ_T/|ρ_T|:
@@ -6,7 +6,7 @@
 //! * outer rim, |ρ_T| > R_out: Q = O + R_out T̂;
 //! * inner rim, 0 < |ρ_T| < R_in: Q = O + R_in T̂;
 //! * on the axis inside the hole (ρ_T = 0, R_in > 0): every point of the
-//!   inner rim is at distance √(R_in² + ρ_N²). The spec's phantom point
+//!   inner rim is at distance √(R_in² + ρ_N²). The phantom point of docs/model.md §8.2
 //!   Q = O + (ρ_N − sign(ρ_N)·√(R_in² + ρ_N²)) N̂ is checked here and is
 //!   geometrically right: it equals p − sign(ρ_N)·√(R_in² + ρ_N²) N̂, on the
 //!   axis at the rim distance from p, on the side of the disk plane, so the
@@ -14,7 +14,7 @@
 //!   of the hole, in the disk plane) the rim's pulls cancel and no contact is
 //!   returned (the formula's sign(0) would pick an arbitrary side).
 //!
-//! The spec writes the rim tests with ≤; here every contact test is strict
+//! docs/model.md §8.2 writes the rim tests with ≤; here every contact test is strict
 //! (|p − Q| < reach), as in §8.1.
 
 use glam::{DQuat, DVec3};

@@ -1,4 +1,4 @@
-//! Wall primitives of the soft-sphere DEM engine (spec `ssdem-model.md` §8).
+//! Wall primitives of the soft-sphere DEM engine (`docs/model.md` §8).
 //!
 //! Every wall is a zero-thickness, two-sided surface: a particle of radius `s`
 //! whose centre `p` is closer than `s` to the wall touches it, from either side.
@@ -13,7 +13,7 @@
 //! ## Points equidistant from a whole circle ("phantom" points)
 //! A centre lying exactly on the symmetry axis of a disk hole, a cylinder,
 //! a cone or a shell opening can be equidistant from a whole circle of wall
-//! points. Following the spec (§8.2, disk case), such a query returns an
+//! points. Following docs/model.md (§8.2, disk case), such a query returns an
 //! *axial phantom point*: the point on the axis at the same distance from `p`,
 //! on the side of the circle, so that the force computed from it is axial, as
 //! the sum over the circle would be. When the circle lies in the plane through
@@ -64,7 +64,7 @@ pub const PERPENDICULAR_TOL: f64 = 1e-9;
 /// `engine::serde_repr`.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Shape {
-    /// Infinite plane (spec §8.2 item 1).
+    /// Infinite plane (docs/model.md §8.2 item 1).
     Plane(Plane),
     /// Disk, optionally with a central circular hole (annulus) (§8.2 item 2).
     Disk(Disk),
@@ -82,7 +82,7 @@ impl Shape {
     /// Closest point Q (metres, same frame as `p`) of the wall to the point `p`
     /// (a sphere centre, metres), returned only if |p − Q| < `reach` (metres;
     /// strict). For the on-axis special cases return the axial "phantom"
-    /// point of the spec so the resulting normal is axial; `None` where the
+    /// point of docs/model.md §8.2 so the resulting normal is axial; `None` where the
     /// closest points form a circle whose pulls on `p` cancel (see module docs).
     /// Q equals `p` when `p` lies on the wall; the caller must handle d = 0.
     pub fn closest_point(&self, p: DVec3, reach: f64) -> Option<DVec3> {

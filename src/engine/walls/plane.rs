@@ -1,4 +1,4 @@
-//! Infinite plane wall (spec §8.2 item 1): two-sided, zero thickness.
+//! Infinite plane wall (docs/model.md §8.2 item 1): two-sided, zero thickness.
 //!
 //! With ρ = p − O and ρ_N = ρ·N̂, the closest point is the projection
 //! Q = p − ρ_N N̂, at distance |ρ_N|; contact iff |ρ_N| < reach.

@@ -1,4 +1,4 @@
-//! Rectangle wall (spec §8.2 item 3): two-sided, zero thickness, given by one
+//! Rectangle wall (docs/model.md §8.2 item 3): two-sided, zero thickness, given by one
 //! corner O and two perpendicular edge vectors Υ1, Υ2 (N̂ = Υ1×Υ2/|Υ1×Υ2|).
 //!
 //! The in-plane projection of p is written ρ_T = aΥ1 + bΥ2. Nine regions:

@@ -1,4 +1,4 @@
-//! Spherical shell wall with an optional circular opening (spec §8.2 item 7):
+//! Spherical shell wall with an optional circular opening (docs/model.md §8.2 item 7):
 //! two-sided, zero thickness.
 //!
 //! The shell is the sphere of radius R about the centre C, less the cap of

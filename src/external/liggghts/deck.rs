@@ -2,7 +2,7 @@
 //! `id type diameter density x y z` plus velocities), the STL meshes, and deck.json.
 //!
 //! Atom and mesh types: 1 grain, 2 container side and floor, 3 projectile (mesh or one large
-//! atom), 4 the dummy atom that integrates a mesh projectile's 1-D motion (spec §2.4 option 1:
+//! atom), 4 the dummy atom that integrates a mesh projectile's 1-D motion (docs/cross-code.md, LIGGGHTS mesh projectile:
 //! it carries the projectile mass, receives gravity plus the summed contact reaction
 //! `f_proj[3]`, and drives the mesh with `move/mesh linear/variable`).
 //!

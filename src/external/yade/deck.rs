@@ -3,7 +3,7 @@
 //! columns the script uses to start from the bed's exact state), the STL meshes, and deck.json.
 //!
 //! Contact law: `ViscElMat` + `Law2_ScGeom_ViscElPhys_Basic` with per-pair `MatchMaker`s for
-//! (tc, en, et) solved so that k_n and c_n are exactly the case's (spec §3.3): YADE sets
+//! (tc, en, et) solved so that k_n and c_n are exactly the case's (docs/cross-code.md, YADE): YADE sets
 //! k_n = M/tc² (π² + ln² en), c_n = −2 M ln(en)/tc with its own reduced mass M, which for a
 //! zero-mass facet (and for the clumped projectile facets, given the grain mass) is m/2 and for
 //! two spheres m₁m₂/(m₁ + m₂). The tangential pair (k_s, c_s) is then tied to tc and et:
@@ -159,7 +159,7 @@ pub fn generate(case: &Case, bed: &Bed, opts: &DeckOptions) -> Result<Deck, Exte
         return Err(ExternalError::Unsupported {
             engine: "yade".into(),
             case: case.name.clone(),
-            what: "rolling friction: ViscElMat's mR is a viscous rolling damping, not mu_r (spec §3.3)".into(),
+            what: "rolling friction: ViscElMat's mR is a viscous rolling damping, not mu_r (docs/cross-code.md, YADE)".into(),
         });
     }
     let (pk, tip0) = initial_tip(case, &bed.particles);
@@ -426,7 +426,7 @@ mod tests {
 
     #[test]
     fn spec_recipe_value_for_the_wall_dashpot() {
-        // spec §3.3: K = 1e7, e_gw = 0.5, m = 1.6297e-4 kg (mu = m), YADE M = m/2 -> cn = 17.3955
+        // YADE ViscElMat, docs/cross-code.md: K = 1e7, e_gw = 0.5, m = 1.6297e-4 kg (mu = m), YADE M = m/2 -> cn = 17.3955
         let m = std::f64::consts::PI / 6.0 * 0.005f64.powi(3) * 2490.0;
         let k = 1e7;
         let c = PairConstants {
@@ -447,7 +447,7 @@ mod tests {
         assert!((v.cn - 17.3955).abs() < 1e-3, "{}", v.cn);
         assert_eq!(v.et, 1.0);
         assert!(v.cs == 0.0);
-        // ks is about 9 % low for e = 0.5 (spec §3.3)
+        // ks is about 9 % low for e = 0.5 (docs/cross-code.md, YADE)
         assert!((v.ks / c.kt - 0.92).abs() < 0.02, "{}", v.ks / c.kt);
     }
 }
