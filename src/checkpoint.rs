@@ -3,7 +3,7 @@
 //! consumed exactly. A checkpoint of another engine-state layout is refused before it is
 //! decoded, with a message saying which build wrote it, instead of being misread.
 
-/// Current checkpoint format. Format 1 (no frame) was written up to commit `5359133`; format 2
+/// Current checkpoint format. Format 1 had no frame; format 2
 /// added `Particles::quiet` and `WorldConfig::sleep` (sleeping grains).
 pub const FORMAT: u32 = 2;
 
@@ -48,7 +48,7 @@ mod tests {
         let framed = frame(b"EJ-TEST ", &body);
         assert_eq!(decode::<(u32, String)>(b"EJ-TEST ", &framed).unwrap(), (7, "state".into()));
         // An unframed (format 1) checkpoint and another kind are refused before decoding.
-        assert!(decode::<(u32, String)>(b"EJ-TEST ", &body).unwrap_err().contains("before checkpoint format 2"));
+        assert!(decode::<(u32, String)>(b"EJ-TEST ", &body).unwrap_err().contains("older ejecta (format 1)"));
         assert!(decode::<(u32, String)>(b"EJ-OTHER", &framed).is_err());
         let mut newer = framed.clone();
         newer[8] = 9;
