@@ -7,7 +7,8 @@
 use ejecta::bed::Bed;
 use ejecta::case::Case;
 use ejecta::external::{self, Engine, RunOptions};
-use ejecta::runner::{self, native};
+use ejecta::rundir;
+use ejecta::runner::native;
 use std::path::PathBuf;
 
 fn main() {
@@ -26,11 +27,11 @@ fn main() {
     let mut results = Vec::new();
     let nopts = native::Options { threads: 1, ..Default::default() };
     let r = native::run(&case, &bed, &out.join("native"), &nopts, &mut ejecta::progress::Silent).expect("native");
-    results.push(("native", r, runner::read_series(&out.join("native/series.csv")).unwrap()));
+    results.push(("native", r, rundir::read_series(&out.join("native/series.csv")).unwrap()));
     for e in [Engine::Liggghts, Engine::Yade] {
         let dir = out.join(e.name());
         let r = external::run(e, &case, &bed, &dir, &RunOptions::default()).expect("external");
-        results.push((e.name(), r, runner::read_series(&dir.join("series.csv")).unwrap()));
+        results.push((e.name(), r, rundir::read_series(&dir.join("series.csv")).unwrap()));
     }
     let times: Vec<f64> = (1..=5).map(|k| case.run.max_time * k as f64 / 5.0).collect();
     print!("{:<9} {:>7}", "engine", "status");

@@ -214,10 +214,11 @@ pub fn external_phase(
             (path, liggghts::parse::loop_time(&log), liggghts::parse::memory_bytes(&log))
         }
         Engine::Yade => {
-            let path = dir.join("deck").join(yade::deck::DONE);
+            let path = dir.join("deck").join(yade::DONE);
             let done = std::fs::read_to_string(&path).unwrap_or_default();
             (path, yade::parse::loop_time(&done), None)
         }
+        Engine::Native => unreachable!("external::run refuses the native engine"),
     };
     let (wall, steps) = timing.ok_or_else(|| ExternalError::Parse {
         path,

@@ -26,5 +26,6 @@ pub mod nan_null;
 pub mod progress;
 pub mod provenance;
 pub mod report;
+pub mod rundir;
 pub mod runner;
 pub mod verify;

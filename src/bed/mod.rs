@@ -4,15 +4,16 @@
 //! into it, as the paper did.
 
 pub mod prepare;
+pub mod recipe;
 pub mod rng;
 
-use crate::case::BedRecipe;
 use crate::engine::Particles;
 use crate::engine::body::{Body, BodyPart, Prescribed};
 use crate::engine::walls::{Cylinder, Plane, Shape};
 use crate::metrics;
 use crate::provenance::sha256_hex;
 use glam::DVec3;
+pub use recipe::BedRecipe;
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 

@@ -8,9 +8,9 @@
 //! bed's provenance records it. Shaking amplitude and frequency, funnel geometry and the preparation
 //! friction are not given in the paper; they are recipe parameters.
 
+use super::BedRecipe;
 use super::rng::SplitMix64;
 use super::{Bed, BedError, BedMeta, GRAIN_MATERIAL, StageLog, WALL_MATERIAL, container_body, packing};
-use crate::case::BedRecipe;
 use crate::engine::body::{Body, BodyPart, Prescribed};
 use crate::engine::walls::{Cylinder, Shape};
 use crate::engine::{MaterialTable, PairLaw, PairMaterial, Particles, World, WorldConfig};
@@ -597,32 +597,4 @@ pub fn prepare_with(recipe: &BedRecipe, opts: &PrepOptions, progress: &mut dyn P
         },
         particles: p,
     })))
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::case::Case;
-
-    fn recipe() -> BedRecipe {
-        Case::from_file(Path::new("tests/cases/bed-tiny.toml")).expect("tiny bed case").bed
-    }
-
-    /// Regression (procedure 6): the container jumped by A sin(ω t_start) in one step when the
-    /// shaking started at t_start ≠ 0, and back when it ended, throwing grains out.
-    #[test]
-    fn shaking_starts_and_ends_at_the_containers_placement() {
-        let r = recipe();
-        for t0 in [0.0, 0.21, 0.47, 1.234_567] {
-            let m = shake_motion(&r, t0);
-            assert!(m.displacement(t0).length() < 1e-15, "t0 = {t0}: {:?}", m.displacement(t0));
-            let period = 1.0 / r.shake_frequency;
-            for n in 1..=r.shake_cycles {
-                let d = m.displacement(t0 + n as f64 * period).length();
-                assert!(d < 1e-12 * r.shake_amplitude.max(1e-3) * 1e3, "after {n} cycles: {d} m");
-            }
-            let peak = m.displacement(t0 + period / 4.0).z;
-            assert!((peak - r.shake_amplitude).abs() < 1e-12, "peak {peak} m vs A = {} m", r.shake_amplitude);
-        }
-    }
 }

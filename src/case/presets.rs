@@ -185,4 +185,16 @@ mod tests {
             assert!((d - 2e-3).abs() < 1e-15);
         }
     }
+
+    #[test]
+    fn cone_has_its_apex_at_the_tip() {
+        let p = projectile("cone90").unwrap();
+        let tris: Vec<crate::engine::walls::mesh::Facet> =
+            p.parts.iter().flat_map(|s| crate::engine::walls::mesh::shape_triangles(s, 64).unwrap()).collect();
+        let zmin = tris.iter().flatten().map(|v| v.z).fold(f64::INFINITY, f64::min);
+        let zmax = tris.iter().flatten().map(|v| v.z).fold(f64::NEG_INFINITY, f64::max);
+        assert!(zmin.abs() < 1e-15 && (zmax - 7.5e-3).abs() < 1e-12, "{zmin} {zmax}");
+        let rmax = tris.iter().flatten().map(|v| v.x.hypot(v.y)).fold(0.0, f64::max);
+        assert!((rmax - 7.5e-3).abs() < 1e-12);
+    }
 }

@@ -197,10 +197,11 @@ fn vs_external(
     results: &mut Vec<PhaseResult>,
     ratios: &mut Vec<Ratio>,
 ) -> Result<(), InputError> {
-    engine.locate()?;
+    ejecta::external::locate(engine)?;
     let who = match engine {
         Engine::Liggghts => "LIGGGHTS",
         Engine::Yade => "YADE",
+        Engine::Native => unreachable!("locate refuses the native engine"),
     };
     let tmp = tempfile::tempdir()?;
     let mut phases = vec![("static", bench::static_case(case, a.static_steps))];

@@ -8,7 +8,8 @@ use anyhow::{Context, anyhow};
 use ejecta::bed::{self, Bed};
 use ejecta::case::Case;
 use ejecta::external::{self, Engine};
-use ejecta::runner::{self, RunResult, Status, native};
+use ejecta::rundir::{self, RunResult, Status};
+use ejecta::runner::native;
 use std::path::{Path, PathBuf};
 use std::time::Duration;
 
@@ -107,7 +108,7 @@ pub fn run(a: Args) -> Result<Outcome, InputError> {
             Some(engine) => {
                 // A missing binary or an unsupported case is a usage error (exit 2); a failed run
                 // is a result with status failed (exit 1).
-                engine.locate()?;
+                external::locate(engine)?;
                 let ropts = external::RunOptions {
                     deck: external::DeckOptions { threads: a.threads.max(1), ..Default::default() },
                     wall_limit: opts.wall_limit.unwrap_or(external::RunOptions::default().wall_limit),
@@ -168,5 +169,5 @@ fn print_summary(r: &RunResult) {
 /// Reads a finished run's result (for other subcommands).
 #[allow(dead_code)]
 pub fn read(dir: &Path) -> Result<RunResult, InputError> {
-    Ok(runner::read_result(dir)?)
+    Ok(rundir::read_result(dir)?)
 }

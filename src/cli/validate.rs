@@ -14,7 +14,8 @@ use ejecta::compare::{self, Outcome as VOutcome, RunData};
 use ejecta::external::{self, Engine, calibration};
 use ejecta::progress::Progress;
 use ejecta::report::{self, ReportInput, RestitutionRow};
-use ejecta::runner::{self, native};
+use ejecta::rundir;
+use ejecta::runner::native;
 use indicatif::{MultiProgress, ProgressBar, ProgressStyle};
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
@@ -242,7 +243,7 @@ impl Progress for SuiteBar {
 /// A run recorded by another ejecta revision is reused too (paper-scale runs take days), and the
 /// report says so; `--rerun` runs everything again.
 fn reusable(dir: &Path, case: &Case, bed_hash: &str) -> Option<RunData> {
-    let result = runner::read_result(dir).ok()?;
+    let result = rundir::read_result(dir).ok()?;
     let p = &result.provenance;
     if p.case_hash != case.hash() || p.bed_content_hash != bed_hash {
         return None;
@@ -250,7 +251,7 @@ fn reusable(dir: &Path, case: &Case, bed_hash: &str) -> Option<RunData> {
     if result.stop_reason.starts_with("interrupted") {
         return None;
     }
-    let series = runner::read_series(&dir.join("series.csv")).ok()?;
+    let series = rundir::read_series(&dir.join("series.csv")).ok()?;
     Some(RunData { case: case.clone(), engine: p.engine.clone(), result, series, dir: dir.to_path_buf(), reused: true })
 }
 
@@ -269,8 +270,8 @@ fn seed_reusable_external(
     for case in &suite.cases {
         for engine in engines.iter().filter(|e| e.as_str() != "native") {
             let dir = a.runs.join(&case.name).join(engine);
-            let Ok(result) = runner::read_result(&dir) else { continue };
-            if result.status != ejecta::runner::Status::Ok
+            let Ok(result) = rundir::read_result(&dir) else { continue };
+            if result.status != ejecta::rundir::Status::Ok
                 || result.provenance.case_hash != case.hash()
                 || result.stop_reason.starts_with("interrupted")
             {
@@ -338,7 +339,7 @@ fn run_all(
                         wall_limit: external::RunOptions::default().wall_limit,
                         command,
                     };
-                    e.locate().and_then(|_| external::deck(e, case, &bed, &ropts.deck)).and_then(|deck| {
+                    external::locate(e).and_then(|_| external::deck(e, case, &bed, &ropts.deck)).and_then(|deck| {
                         let key = (engine.clone(), external::deck_fingerprint(&deck));
                         if let Some((first, from)) = ran.get(&key).filter(|(_, from)| *from != dir) {
                             notes.push(format!(
@@ -350,7 +351,7 @@ fn run_all(
                             return external::execute_from(e, case, &bed, &deck, &dir, &ropts, from);
                         }
                         let r = external::execute(e, case, &bed, &deck, &dir, &ropts)?;
-                        if r.status == ejecta::runner::Status::Ok {
+                        if r.status == ejecta::rundir::Status::Ok {
                             ran.insert(key, (case.name.clone(), dir.clone()));
                         }
                         Ok(r)
@@ -358,7 +359,7 @@ fn run_all(
                 };
                 match result {
                     Ok(result) => {
-                        let series = runner::read_series(&dir.join("series.csv")).unwrap_or_default();
+                        let series = rundir::read_series(&dir.join("series.csv")).unwrap_or_default();
                         bar.end_case(
                             k,
                             &format!(

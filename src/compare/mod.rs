@@ -13,8 +13,8 @@ pub mod stats;
 pub mod tolerance;
 pub mod verdict;
 
-use crate::case::{Case, KtConvention, WallMesh};
-use crate::runner::{RunResult, SeriesRow, Status};
+use crate::case::Case;
+use crate::rundir::{RunResult, SeriesRow, Status};
 use reference::{Fit, Kind, Ordering, Quantity, Reference, ReferenceSet};
 use serde::Serialize;
 use std::collections::BTreeMap;
@@ -450,49 +450,10 @@ fn gap_outside(x: f64, lo: f64, hi: f64) -> f64 {
     }
 }
 
-/// The contact conventions an engine applies to a case.
-#[derive(Clone, Copy, PartialEq)]
-struct Conventions {
-    slip: crate::engine::SlipRule,
-    frame: crate::engine::SpringFrame,
-    clip: bool,
-    walls: WallMesh,
-    kt: KtConvention,
-}
-
-/// The conventions `engine` applies to `case`: native follows the case; LIGGGHTS truncates the
-/// tangential spring and projects it onto the new tangent plane, clips when the case does
-/// (`limitForce on`), sets k_t as the case does and runs the decks' triangle meshes; YADE
-/// truncates, turns the spring with the spin and the normal as pkdgrav does (`ScGeom::rotate`, to
-/// first order), always clips, ties k_s to t_c and e_t and runs the same meshes. `None` for an
-/// engine ejecta does not know (a user's lab record).
-fn conventions(engine: &str, case: &Case) -> Option<Conventions> {
-    use crate::engine::{SlipRule, SpringFrame};
-    let o = &case.options;
-    match engine {
-        "native" => Some(Conventions {
-            slip: o.slip_rule,
-            frame: case.spring_frame,
-            clip: o.clip_tensile,
-            walls: case.wall_mesh,
-            kt: case.kt_convention,
-        }),
-        "liggghts" => Some(Conventions {
-            slip: SlipRule::Truncate,
-            frame: SpringFrame::Project,
-            clip: o.clip_tensile,
-            walls: WallMesh::Facets,
-            kt: KtConvention::Ratio,
-        }),
-        "yade" => Some(Conventions {
-            slip: SlipRule::Truncate,
-            frame: SpringFrame::Pkdgrav,
-            clip: true,
-            walls: WallMesh::Facets,
-            kt: KtConvention::Yade,
-        }),
-        _ => None,
-    }
+/// The conventions `engine` applies to `case`, or `None` for an engine ejecta does not know (a
+/// user's lab record).
+fn conventions(engine: &str, case: &Case) -> Option<crate::case::Conventions> {
+    crate::case::Engine::from_name(engine).map(|e| e.conventions(case))
 }
 
 /// How `engine` and `other` differ in tensile clipping on `case`, in words, or `None` if they

@@ -11,7 +11,7 @@ fn rolling_sphere(v0: f64) -> (World, f64) {
     let (r, m, g) = (0.01, 1.047e-2, 9.81);
     let kn = m * g / (1e-3 * r);
     let mat = PairMaterial { kn, kt: 2.0 / 7.0 * kn, eps_n: 0.5, eps_t: 0.5, mu_s: 1.0, mu_r: 0.2, mu_t: 0.0 };
-    let h = crate::model::Oscillator::from_restitution(kn, m, 0.5).duration() / 50.0;
+    let h = contact_duration(kn, m, 0.5) / 50.0;
     let x = m * g / kn;
     let mut p = Particles::default();
     p.push(DVec3::new(0.0, 0.0, r - x), DVec3::new(v0, 0.0, 0.0), r, m, 0);
@@ -198,7 +198,7 @@ fn falling_lattice() -> World {
     let (r, m) = (0.0025, 1.63e-4);
     let kn = 1e5;
     let mat = PairMaterial { kn, kt: 2.0 / 7.0 * kn, eps_n: 0.5, eps_t: 0.5, mu_s: 0.3, mu_r: 0.0, mu_t: 0.0 };
-    let h = crate::model::Oscillator::from_restitution(kn, m, 0.5).duration() / 50.0;
+    let h = contact_duration(kn, m, 0.5) / 50.0;
     let mut p = Particles::default();
     for ix in 0..6 {
         for iy in 0..6 {
@@ -231,4 +231,12 @@ fn pair_buffers_hold_no_growth_slack() {
     }
     assert!(w.nl.rebuilds > first + 10, "the lattice must collapse through many rebuilds");
     assert!(most >= 150, "the settled columns must close up (5 contacts each): {most} pairs");
+}
+
+/// Duration (s) of a linear spring–dashpot contact of stiffness `kn` (N/m) on mass `m` (kg) with
+/// restitution `eps`: π/ω₁, ω₁² = k/m − (C/2m)².
+fn contact_duration(kn: f64, m: f64, eps: f64) -> f64 {
+    let c = crate::engine::contact::damping_prefactor(eps) * (kn * m).sqrt();
+    let a = c / (2.0 * m);
+    std::f64::consts::PI / (kn / m - a * a).sqrt()
 }

@@ -14,9 +14,7 @@
 //! from nominal come from tensile clipping (LIGGGHTS `limitForce on`, YADE always; native
 //! `clip_tensile`) and time discretisation.
 
-use super::{
-    Engine, ExternalError, Pair, PairConstants, ProjectileForm, check_case_form, num, pair_constants, run_process,
-};
+use super::{Engine, ExternalError, Pair, PairConstants, ProjectileForm, check_case_form, num, run_process};
 use crate::bed::{GRAIN_MATERIAL, PROJECTILE_MATERIAL, WALL_MATERIAL};
 use crate::case::Case;
 use crate::engine::body::{Body, BodyGeometry, BodyPart, Dynamics, Prescribed};
@@ -102,11 +100,11 @@ pub fn native(case: &Case, setup: &Setup) -> Vec<CalibrationRow> {
         options: case.contact_options(),
         ..WorldConfig::default()
     };
-    let mats = crate::runner::native::materials(case);
+    let mats = case.material_table();
     Pair::ALL
         .iter()
         .map(|&pair| {
-            let c = pair_constants(case, pair);
+            let c = case.pair_constants(pair);
             let mut p = Particles::default();
             let mut bodies = Vec::new();
             match pair {
@@ -206,7 +204,7 @@ fn run_in(
 /// Realised restitution of every pair in LIGGGHTS (decks and logs under `dir`).
 pub fn liggghts(case: &Case, setup: &Setup, dir: &Path, limit: Duration) -> Result<Vec<CalibrationRow>, ExternalError> {
     let engine = Engine::Liggghts;
-    let bin = engine.locate()?;
+    let bin = super::locate(engine)?;
     let v = setup.speed;
     let m = case.bed.grain_mass;
     let s = case.bed.grain_diameter / 2.0;
@@ -215,7 +213,7 @@ pub fn liggghts(case: &Case, setup: &Setup, dir: &Path, limit: Duration) -> Resu
     let gap = v * case.h * setup.lead_steps;
     let mut rows = Vec::new();
     for pair in Pair::ALL {
-        let c = pair_constants(case, pair);
+        let c = case.pair_constants(pair);
         let sub = dir.join(pair.label());
         std::fs::create_dir_all(&sub).map_err(|e| ExternalError::Io { path: sub.clone(), source: e })?;
         let l = 20.0 * d;
@@ -298,7 +296,7 @@ pub fn liggghts(case: &Case, setup: &Setup, dir: &Path, limit: Duration) -> Resu
 /// (tc, en, et) of the case's impact deck.
 pub fn yade(case: &Case, setup: &Setup, dir: &Path, limit: Duration) -> Result<Vec<CalibrationRow>, ExternalError> {
     let engine = Engine::Yade;
-    let bin = engine.locate()?;
+    let bin = super::locate(engine)?;
     let form = check_case_form(engine, case)?;
     let vp = super::yade::deck::viscel_pairs(case, form)?;
     let v = setup.speed;

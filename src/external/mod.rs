@@ -22,10 +22,9 @@ pub mod yade;
 
 use crate::bed::Bed;
 use crate::case::Case;
-use crate::engine::{Particles, ReducedMass};
+use crate::engine::Particles;
 use crate::metrics::CrossingTracker;
-use crate::model::damping_coefficient;
-use crate::runner::{self, Provenance, RunRecord, RunResult, SeriesRow, Status};
+use crate::rundir::{self, Provenance, RunRecord, RunResult, SeriesRow, Status};
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -77,47 +76,21 @@ fn io_err(path: &Path) -> impl FnOnce(std::io::Error) -> ExternalError + '_ {
     move |e| ExternalError::Io { path: path.to_path_buf(), source: e }
 }
 
-/// An external code.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Engine {
-    /// LIGGGHTS-PUBLIC 3.8.0 (`liggghts`).
-    Liggghts,
-    /// YADE 2023.02a (`yade`).
-    Yade,
+pub use crate::case::Engine;
+
+/// Finds the executable of an external `engine` on PATH, or [`ExternalError::MissingBinary`]
+/// (also for the native engine, which has none).
+pub fn locate(engine: Engine) -> Result<PathBuf, ExternalError> {
+    let binary = engine.binary().unwrap_or("(none: the native engine is built in)");
+    find_binary(binary).ok_or_else(|| ExternalError::MissingBinary {
+        engine: engine.name().into(),
+        binary: binary.into(),
+        package: engine.name().into(),
+    })
 }
 
-impl Engine {
-    /// Engine name as used on the command line and in run directories.
-    pub fn name(self) -> &'static str {
-        match self {
-            Engine::Liggghts => "liggghts",
-            Engine::Yade => "yade",
-        }
-    }
-    /// The executable looked for on PATH.
-    pub fn binary(self) -> &'static str {
-        self.name()
-    }
-    /// Parses "liggghts" or "yade".
-    pub fn from_name(s: &str) -> Option<Engine> {
-        match s {
-            "liggghts" => Some(Engine::Liggghts),
-            "yade" => Some(Engine::Yade),
-            _ => None,
-        }
-    }
-    /// Finds the executable on PATH, or [`ExternalError::MissingBinary`].
-    pub fn locate(self) -> Result<PathBuf, ExternalError> {
-        find_binary(self.binary()).ok_or_else(|| ExternalError::MissingBinary {
-            engine: self.name().into(),
-            binary: self.binary().into(),
-            package: self.name().into(),
-        })
-    }
-    fn unsupported(self, case: &Case, what: impl Into<String>) -> ExternalError {
-        ExternalError::Unsupported { engine: self.name().into(), case: case.name.clone(), what: what.into() }
-    }
+fn unsupported(engine: Engine, case: &Case, what: impl Into<String>) -> ExternalError {
+    ExternalError::Unsupported { engine: engine.name().into(), case: case.name.clone(), what: what.into() }
 }
 
 /// The first executable file called `name` in a directory of `$PATH`.
@@ -129,93 +102,7 @@ pub fn find_binary(name: &str) -> Option<PathBuf> {
         .find(|p| p.metadata().map(|m| m.is_file() && m.permissions().mode() & 0o111 != 0).unwrap_or(false))
 }
 
-/// Which surfaces a contact joins.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Pair {
-    /// Grain–grain.
-    GrainGrain,
-    /// Grain–container (side wall and floor).
-    GrainWall,
-    /// Grain–projectile.
-    GrainProjectile,
-}
-
-impl Pair {
-    /// All three pairs.
-    pub const ALL: [Pair; 3] = [Pair::GrainGrain, Pair::GrainWall, Pair::GrainProjectile];
-    /// Short label ("grain-grain", ...).
-    pub fn label(self) -> &'static str {
-        match self {
-            Pair::GrainGrain => "grain-grain",
-            Pair::GrainWall => "grain-wall",
-            Pair::GrainProjectile => "grain-projectile",
-        }
-    }
-}
-
-/// Contact constants of one pair under the case's (native) convention: the dashpots are the ones
-/// that give ε_n and ε_t for the pair's physical reduced mass as the native engine defines it
-/// (grain–grain m/2, grain–wall m, grain–projectile m or mM/(m + M) per the case's
-/// `reduced_mass`). Each deck maps these onto its code's own parameters.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct PairConstants {
-    /// Which pair.
-    pub pair: Pair,
-    /// Normal stiffness (N/m).
-    pub kn: f64,
-    /// Tangential stiffness (N/m).
-    pub kt: f64,
-    /// Reduced mass used for the dashpots (kg).
-    pub mu: f64,
-    /// Normal dashpot C_n (kg/s): ε_n exact for the unclipped linear oscillator on μ.
-    pub gamma_n: f64,
-    /// Tangential dashpot C_t (kg/s) from ε_t, k_t and μ (S12 Eq. 15 with k_t).
-    pub gamma_t: f64,
-    /// Normal restitution ε_n (dimensionless).
-    pub eps_n: f64,
-    /// Tangential restitution parameter ε_t (dimensionless).
-    pub eps_t: f64,
-    /// Static friction μ_s (dimensionless).
-    pub mu_s: f64,
-    /// Rolling friction μ_r (dimensionless).
-    pub mu_r: f64,
-    /// Twisting friction μ_t (dimensionless).
-    pub mu_t: f64,
-}
-
-/// The grain–projectile reduced mass of a case (kg): the grain mass under the paper's convention,
-/// mM/(m + M) under `reduced_mass = "true"`.
-pub fn projectile_reduced_mass(case: &Case) -> f64 {
-    let m = case.bed.grain_mass;
-    match case.projectile.reduced_mass {
-        ReducedMass::Grain => m,
-        ReducedMass::True => m * case.projectile.mass / (m + case.projectile.mass),
-    }
-}
-
-/// The constants of `pair` in `case` (see [`PairConstants`]).
-pub fn pair_constants(case: &Case, pair: Pair) -> PairConstants {
-    let m = case.bed.grain_mass;
-    let (mat, mu) = match pair {
-        Pair::GrainGrain => (&case.materials.grain, m / 2.0),
-        Pair::GrainWall => (&case.materials.wall, m),
-        Pair::GrainProjectile => (&case.materials.projectile, projectile_reduced_mass(case)),
-    };
-    PairConstants {
-        pair,
-        kn: mat.kn,
-        kt: mat.kt,
-        mu,
-        gamma_n: damping_coefficient(mat.eps_n, mat.kn, mu),
-        gamma_t: damping_coefficient(mat.eps_t, mat.kt, mu),
-        eps_n: mat.eps_n,
-        eps_t: mat.eps_t,
-        mu_s: mat.mu_s,
-        mu_r: mat.mu_r,
-        mu_t: mat.mu_t,
-    }
-}
+pub use crate::model::{Pair, PairConstants};
 
 /// A number as a deck writes it: the shortest decimal that reads back to the same f64.
 pub fn num(x: f64) -> String {
@@ -373,13 +260,14 @@ pub fn deck(engine: Engine, case: &Case, bed: &Bed, opts: &DeckOptions) -> Resul
     match engine {
         Engine::Liggghts => liggghts::deck::generate(case, bed, opts),
         Engine::Yade => yade::deck::generate(case, bed, opts),
+        Engine::Native => Err(unsupported(engine, case, "the native engine runs without a deck")),
     }
 }
 
 /// Checks shared by both deck generators; returns the projectile form.
 fn check_case(engine: Engine, case: &Case, bed: &Bed) -> Result<ProjectileForm, ExternalError> {
     if bed.particles.is_empty() {
-        return Err(engine.unsupported(case, "the bed has no grains"));
+        return Err(unsupported(engine, case, "the bed has no grains"));
     }
     check_case_form(engine, case)
 }
@@ -388,11 +276,11 @@ fn check_case(engine: Engine, case: &Case, bed: &Bed) -> Result<ProjectileForm, 
 fn check_case_form(engine: Engine, case: &Case) -> Result<ProjectileForm, ExternalError> {
     use crate::case::ProjectileModel;
     if case.materials.grain.mu_t > 0.0 || case.materials.wall.mu_t > 0.0 || case.materials.projectile.mu_t > 0.0 {
-        return Err(engine.unsupported(case, "twisting friction (mu_t > 0) has no counterpart in this code"));
+        return Err(unsupported(engine, case, "twisting friction (mu_t > 0) has no counterpart in this code"));
     }
     match case.projectile.model {
         ProjectileModel::SixDof => {
-            Err(engine.unsupported(case, "the 6-DOF projectile model is not generated yet (use reactive1d)"))
+            Err(unsupported(engine, case, "the 6-DOF projectile model is not generated yet (use reactive1d)"))
         }
         ProjectileModel::FreeSphere => Ok(ProjectileForm::Sphere),
         ProjectileModel::Reactive1d if case.projectile.is_sphere() => Ok(ProjectileForm::Sphere),
@@ -446,7 +334,7 @@ fn meshes(
         files.push(("floor.stl".to_string(), stl::ascii("floor", &stl::square(r + opts.box_margin - 1e-3, 0.0))));
     }
     if form == ProjectileForm::Mesh {
-        let tris = case.projectile.facets(opts.projectile_segments).map_err(|e| engine.unsupported(case, e))?;
+        let tris = case.projectile.facets(opts.projectile_segments).map_err(|e| unsupported(engine, case, e))?;
         files.push(("projectile.stl".to_string(), stl::ascii("projectile", &tris)));
     }
     Ok(files)
@@ -697,7 +585,7 @@ pub struct Outputs {
 }
 
 /// Builds and writes result.json, series.csv and snapshots/ from a parsed external run, through
-/// the same metrics functions as the native engine ([`runner::build_result`]).
+/// the same metrics functions as the native engine ([`rundir::build_result`]).
 ///
 /// Series rows come from the trajectory (every `schedule.every` steps); the grain metrics of a row
 /// (ejected mass, kinetic energy) are computed from the frame dumped at that step and are NaN in
@@ -712,11 +600,11 @@ pub fn finish_run(
     provenance: Provenance,
     end: &ProcessEnd,
 ) -> Result<RunResult, ExternalError> {
-    let c = runner::container(case);
+    let c = case.container();
     let h = manifest.h;
     let surface = manifest.surface_height;
     let initial = &bed.particles;
-    let run_err = |e: runner::RunError| ExternalError::Parse { path: dir.to_path_buf(), message: e.to_string() };
+    let run_err = |e: rundir::RunError| ExternalError::Parse { path: dir.to_path_buf(), message: e.to_string() };
     let lookup = |id: u32| {
         initial
             .id
@@ -737,7 +625,7 @@ pub fn finish_run(
         ejected_g: crate::metrics::ejected(initial, &c, &lookup).mass * 1e3,
         kinetic_j: kinetic_energy(initial),
     }];
-    runner::write_snapshot(dir, "initial", initial, &lookup).map_err(run_err)?;
+    rundir::write_snapshot(dir, "initial", initial, &lookup).map_err(run_err)?;
     let mut frame_metrics = std::collections::HashMap::new();
     for (f, p) in &out.frames {
         let t = f.step as f64 * h;
@@ -749,7 +637,7 @@ pub fn finish_run(
         frame_metrics
             .insert(f.step, ((crate::metrics::ejected(p, &c, &lookup).mass + lost_mass) * 1e3, kinetic_energy(p)));
         for label in &f.labels {
-            runner::write_snapshot(dir, label, p, &lookup).map_err(run_err)?;
+            rundir::write_snapshot(dir, label, p, &lookup).map_err(run_err)?;
         }
     }
     for row in &out.trajectory {
@@ -773,7 +661,7 @@ pub fn finish_run(
     let depth_max = series.iter().map(|r| r.depth_mm * 1e-3).fold(f64::NEG_INFINITY, f64::max);
     let last_t = series.last().map_or(0.0, |r| r.t_s);
     let packing = crate::bed::packing(initial, &case.bed);
-    let result = runner::build_result(&RunRecord {
+    let result = rundir::build_result(&RunRecord {
         case,
         initial: &lookup,
         final_state: final_p,
@@ -795,8 +683,8 @@ pub fn finish_run(
         provenance,
     });
     let result = RunResult { peak_rss_bytes: end.peak_rss_bytes, ..result };
-    runner::write_series(&dir.join("series.csv"), &series).map_err(run_err)?;
-    runner::write_result(dir, &result).map_err(run_err)?;
+    rundir::write_series(&dir.join("series.csv"), &series).map_err(run_err)?;
+    rundir::write_result(dir, &result).map_err(run_err)?;
     Ok(result)
 }
 
@@ -813,7 +701,7 @@ fn lost(initial: &Particles, now: &Particles, c: &crate::metrics::Container) -> 
 /// unsupported case is an error; a code that crashes, times out, logs an error or leaves an
 /// output missing or malformed gives a result with status `failed` and the log's tail.
 pub fn run(engine: Engine, case: &Case, bed: &Bed, dir: &Path, opts: &RunOptions) -> Result<RunResult, ExternalError> {
-    engine.locate()?;
+    locate(engine)?;
     let deck = deck(engine, case, bed, &opts.deck)?;
     execute(engine, case, bed, &deck, dir, opts)
 }
@@ -844,13 +732,14 @@ pub fn execute(
     dir: &Path,
     opts: &RunOptions,
 ) -> Result<RunResult, ExternalError> {
-    let binary = engine.locate()?;
+    let binary = locate(engine)?;
     let deck_dir = prepare_dir(case, deck, dir)?;
     let log = dir.join("log");
     let started = crate::provenance::utc_now();
     let mut cmd = match engine {
         Engine::Liggghts => liggghts::run::command(&binary, &deck.manifest, opts.deck.threads),
         Engine::Yade => yade::run::command(&binary, &deck.manifest, opts.deck.threads),
+        Engine::Native => unreachable!("locate refuses the native engine"),
     };
     cmd.current_dir(&deck_dir);
     let end = run_process(&mut cmd, &log, opts.wall_limit)?;
@@ -870,7 +759,7 @@ pub fn execute_from(
     opts: &RunOptions,
     from: &Path,
 ) -> Result<RunResult, ExternalError> {
-    let earlier = runner::read_result(from)
+    let earlier = rundir::read_result(from)
         .map_err(|e| ExternalError::Parse { path: from.to_path_buf(), message: e.to_string() })?;
     if from == dir || earlier.status != Status::Ok {
         return Err(ExternalError::Parse {
@@ -928,6 +817,7 @@ fn collect(
     let version = match engine {
         Engine::Liggghts => liggghts::parse::version(&log_text),
         Engine::Yade => yade::parse::version(&log_text),
+        Engine::Native => unreachable!("external runs only"),
     }
     .unwrap_or_else(|| "unknown".into());
     let provenance = Provenance {
@@ -951,6 +841,7 @@ fn collect(
         match engine {
             Engine::Liggghts => liggghts::parse::log_error(&log_text),
             Engine::Yade => yade::parse::log_error(&log_text),
+            Engine::Native => unreachable!("external runs only"),
         }
     };
     let parsed = match failure {
@@ -958,6 +849,7 @@ fn collect(
         None => match engine {
             Engine::Liggghts => liggghts::parse::outputs(&deck_dir, &deck.manifest),
             Engine::Yade => yade::parse::outputs(&deck_dir, &deck.manifest),
+            Engine::Native => unreachable!("external runs only"),
         }
         .map_err(|e| format!("output unusable: {e}")),
     };
@@ -975,9 +867,9 @@ fn collect(
             let msg = format!("{reason}\n--- last lines of {} ---\n{}", log.display(), log_tail(&log, 30));
             let r = RunResult {
                 peak_rss_bytes: end.peak_rss_bytes,
-                ..runner::failed_result(case, &msg, provenance, end.wall_s)
+                ..rundir::failed_result(case, &msg, provenance, end.wall_s)
             };
-            runner::write_result(dir, &r)
+            rundir::write_result(dir, &r)
                 .map_err(|e| ExternalError::Parse { path: dir.to_path_buf(), message: e.to_string() })?;
             Ok(r)
         }

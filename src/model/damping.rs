@@ -6,13 +6,7 @@
 
 use std::f64::consts::PI;
 
-/// The factor `−2 ln ε / sqrt(π² + ln² ε)` (dimensionless) such that the dashpot is
-/// `C = factor · sqrt(k μ)`. Zero for ε = 1. Panics in debug builds if ε ∉ (0, 1].
-pub fn damping_prefactor(eps: f64) -> f64 {
-    debug_assert!(eps > 0.0 && eps <= 1.0, "restitution {eps} outside (0, 1]");
-    let l = eps.ln();
-    -2.0 * l / (PI * PI + l * l).sqrt()
-}
+pub use crate::engine::contact::damping_prefactor;
 
 /// Dashpot coefficient C (kg/s) that gives restitution `eps` for stiffness `k` (N/m) and reduced
 /// mass `mu` (kg): `C = −2 ln ε sqrt(k μ / (π² + ln² ε))` (S12 Eq. 15).

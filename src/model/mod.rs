@@ -4,7 +4,10 @@
 //! (S12 Eqs. 36–39). See `docs/model.md` §3, §6 and §7.
 
 mod damping;
+pub mod pair;
 mod stiffness;
+pub mod yade;
 
 pub use damping::{Oscillator, damping_coefficient, damping_prefactor, damping_ratio};
+pub use pair::{Pair, PairConstants};
 pub use stiffness::{StiffnessInput, StiffnessReport, stiffness_utility};

@@ -10,18 +10,17 @@
 //! collisionless parabola (their landing decides their fate), grains outside below the rim are
 //! ejected, grains deeper than H − b d cannot leave.
 
-pub use super::container;
-use super::{
+use crate::bed::{Bed, PROJECTILE_MATERIAL, Packing, WALL_MATERIAL, container_body};
+use crate::case::{Case, ProjectileModel, WallMesh};
+use crate::engine::body::{Body, BodyGeometry, BodyPart, Dynamics, Prescribed};
+use crate::engine::walls::{Shape, mesh};
+use crate::engine::{World, WorldConfig};
+use crate::metrics::{self, Container, CrossingTracker};
+use crate::progress::Progress;
+use crate::rundir::{
     Provenance, RunError, RunRecord, RunResult, SeriesRow, Status, build_result, write_file, write_result,
     write_series, write_snapshot,
 };
-use crate::bed::{Bed, GRAIN_MATERIAL, PROJECTILE_MATERIAL, Packing, WALL_MATERIAL, container_body, packing};
-use crate::case::{Case, KtConvention, ProjectileModel, WallMesh};
-use crate::engine::body::{Body, BodyGeometry, BodyPart, Dynamics, Prescribed};
-use crate::engine::walls::{Shape, mesh};
-use crate::engine::{MaterialTable, PairLaw, World, WorldConfig};
-use crate::metrics::{self, Container, CrossingTracker};
-use crate::progress::Progress;
 use glam::{DQuat, DVec3};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
@@ -39,22 +38,6 @@ pub struct Options {
     pub command: String,
     /// Stop (leaving a checkpoint, status unchanged) after this much wall time in this process.
     pub wall_limit: Option<Duration>,
-}
-
-/// The material table of an impact world: 0 grain, 1 container, 2 projectile. With
-/// `contact.kt_convention = "yade"` each pair's k_t is YADE's k_s (the dashpots stay the case's).
-pub fn materials(case: &Case) -> MaterialTable {
-    let mut laws = [&case.materials.grain, &case.materials.wall, &case.materials.projectile].map(PairLaw::from);
-    if case.kt_convention == KtConvention::Yade {
-        let ks = crate::external::yade::deck::yade_kt(case).expect("checked when the case was resolved");
-        for (law, k) in laws.iter_mut().zip(ks) {
-            law.kt = k;
-        }
-    }
-    let mut t = MaterialTable::uniform(3, laws[0]);
-    t.set(GRAIN_MATERIAL, WALL_MATERIAL, laws[1]);
-    t.set(GRAIN_MATERIAL, PROJECTILE_MATERIAL, laws[2]);
-    t
 }
 
 /// The container of an impact run: [`container_body`], or with `contact.wall_mesh = "facets"` its
@@ -138,26 +121,11 @@ pub fn tip_z(b: &Body) -> f64 {
     -b.support(DVec3::NEG_Z)
 }
 
-/// The bed's packing (with its initial surface height) and the projectile tip's initial height
-/// (m): `start_gap` above the highest grain top under the footprint (within the projectile radius
-/// plus a grain radius of the impact axis), or above the mean surface if no grain is there; at
-/// `tip_height` above the floor if the case sets it. Every engine places the projectile with this.
-pub fn initial_tip(case: &Case, grains: &crate::engine::Particles) -> (Packing, f64) {
-    let pk = packing(grains, &case.bed);
-    if let Some(z) = case.tip_height {
-        return (pk, z);
-    }
-    let s = case.bed.grain_diameter / 2.0;
-    let top = metrics::local_top(grains, case.impact_point, case.projectile.radius + s);
-    let top = if top.is_finite() { top } else { pk.surface_height };
-    (pk, top + case.start_gap)
-}
-
 /// The impact world: the bed's grains, the container, and the projectile placed `start_gap` above
 /// the highest grain under its footprint. Returns the world, the bed's packing (with the
 /// initial surface height) and the tip's initial height (m).
 pub fn build_world(case: &Case, bed: &Bed) -> (World, Packing, f64) {
-    let (pk, tip0) = initial_tip(case, &bed.particles);
+    let (pk, tip0) = case.initial_tip(&bed.particles);
     let tip = DVec3::new(case.impact_point[0], case.impact_point[1], tip0);
     let cfg = WorldConfig {
         h: case.h,
@@ -173,7 +141,7 @@ pub fn build_world(case: &Case, bed: &Bed) -> (World, Packing, f64) {
     let world = World::new(
         bed.particles.clone(),
         vec![impact_container(case), projectile_body(case, tip)],
-        materials(case),
+        case.material_table(),
         cfg,
     );
     (world, pk, tip0)
@@ -292,7 +260,7 @@ pub fn run(
         resumed: false,
         initial,
     };
-    let c = container(case);
+    let c = case.container();
     let row = sample(&mut st, case, &c);
     st.series.push(row);
     {
@@ -348,7 +316,7 @@ fn drive(
     progress: &mut dyn Progress,
 ) -> Result<RunResult, RunError> {
     st.world.set_threads(opts.threads);
-    let c = container(case);
+    let c = case.container();
     let start = Instant::now();
     let wall0 = st.wall_time;
     let mut last_cp = Instant::now();
@@ -475,6 +443,7 @@ fn finish(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::bed::GRAIN_MATERIAL;
 
     /// `contact.kt_convention = "yade"` gives each pair YADE's k_s (S = (π² + ln² e_t)/(π² + ln² e_n)
     /// times 2/7 k_n: +6.4 % for PS2 grain–grain, −9.3 % for the ε_n = 0.5 walls, as the YADE
@@ -491,7 +460,7 @@ mod tests {
         };
         let yade = with("kt_convention = \"yade\"");
         assert_ne!(plain.hash(), yade.hash());
-        let (a, b) = (materials(&plain), materials(&yade));
+        let (a, b) = (plain.material_table(), yade.material_table());
         let gg = b.get(GRAIN_MATERIAL, GRAIN_MATERIAL).kt / a.get(GRAIN_MATERIAL, GRAIN_MATERIAL).kt;
         let gw = b.get(GRAIN_MATERIAL, WALL_MATERIAL).kt / a.get(GRAIN_MATERIAL, WALL_MATERIAL).kt;
         assert!((gg - 1.0643).abs() < 5e-4 && (gw - 0.9072).abs() < 5e-4, "k_t ratios {gg} {gw}");
@@ -526,12 +495,12 @@ mod tests {
         let text = std::fs::read_to_string(root.join("cases/ci/cone90-ps2.toml")).unwrap();
         let plain = Case::from_toml(&text, Path::new("plain")).unwrap();
         let bed = Bed::load_cached(&root.join("beds"), &plain.bed).unwrap().expect("CI bed committed");
-        let (_, gap_tip) = initial_tip(&plain, &bed.particles);
+        let (_, gap_tip) = plain.initial_tip(&bed.particles);
         assert!((gap_tip - 0.0321).abs() > 1e-3, "the test height must differ from the start_gap one ({gap_tip} m)");
         let set =
             Case::from_toml(&text.replace("[impact]\n", "[impact]\ntip_height = 0.0321\n"), Path::new("set")).unwrap();
         assert_ne!(set.hash(), plain.hash());
-        let (_, tip) = initial_tip(&set, &bed.particles);
+        let (_, tip) = set.initial_tip(&bed.particles);
         assert_eq!(tip, 0.0321);
         let (w, _, tip0) = build_world(&set, &bed);
         assert_eq!(tip0, 0.0321);

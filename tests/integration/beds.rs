@@ -116,3 +116,21 @@ fn bed_command_stops_at_its_wall_limit_and_continues_when_run_again() {
     // packing is undefined (null in JSON) and the bed file still reads back.
     assert!(b.meta.packing.core.is_nan());
 }
+
+/// Regression (procedure 6): the container jumped by A sin(ω t_start) in one step when the
+/// shaking started at t_start ≠ 0, and back when it ended, throwing grains out.
+#[test]
+fn shaking_starts_and_ends_at_the_containers_placement() {
+    let r = Case::from_file(&root().join("tests/cases/bed-tiny.toml")).expect("tiny bed case").bed;
+    for t0 in [0.0, 0.21, 0.47, 1.234_567] {
+        let m = ejecta::bed::prepare::shake_motion(&r, t0);
+        assert!(m.displacement(t0).length() < 1e-15, "t0 = {t0}: {:?}", m.displacement(t0));
+        let period = 1.0 / r.shake_frequency;
+        for n in 1..=r.shake_cycles {
+            let d = m.displacement(t0 + n as f64 * period).length();
+            assert!(d < 1e-12 * r.shake_amplitude.max(1e-3) * 1e3, "after {n} cycles: {d} m");
+        }
+        let peak = m.displacement(t0 + period / 4.0).z;
+        assert!((peak - r.shake_amplitude).abs() < 1e-12, "peak {peak} m vs A = {} m", r.shake_amplitude);
+    }
+}

@@ -101,7 +101,7 @@ fn bench_refuses_an_unknown_code_and_a_zero_thread_count() {
 /// `--vs ENGINE`: the external code runs the same steps on the same grains, its rows and the
 /// ratio are in the JSON, and the ratio is the rows' mean native over mean external rate.
 fn check_vs(engine: Engine, test: &str) {
-    if let Err(e) = engine.locate() {
+    if let Err(e) = ejecta::external::locate(engine) {
         println!("SKIPPED {test}: {e}");
         return;
     }
@@ -133,6 +133,7 @@ fn check_vs(engine: Engine, test: &str) {
     match engine {
         Engine::Liggghts => assert!(mem.as_f64().is_some_and(|b| b > 0.0), "LIGGGHTS reports its memory: {mem}"),
         Engine::Yade => assert!(mem.is_null(), "YADE reports none (NaN, written as null): {mem}"),
+        Engine::Native => unreachable!("bench --vs takes an external code"),
     }
 }
 

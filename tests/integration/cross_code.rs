@@ -12,7 +12,7 @@ use ejecta::bed::{Bed, GRAIN_MATERIAL, packing};
 use ejecta::case::Case;
 use ejecta::external::calibration;
 use ejecta::external::{self, DeckOptions, Engine, Pair, RunOptions};
-use ejecta::runner::Status;
+use ejecta::rundir::Status;
 use glam::DVec3;
 use predicates::prelude::*;
 use std::path::Path;
@@ -23,7 +23,7 @@ fn case(rel: &str) -> Case {
 }
 
 fn available(engine: Engine, test: &str) -> bool {
-    match engine.locate() {
+    match ejecta::external::locate(engine) {
         Ok(_) => true,
         Err(e) => {
             println!("SKIPPED {test}: {e}");
@@ -117,7 +117,7 @@ fn tiny() -> (Case, Bed) {
     (c, bed)
 }
 
-fn run_tiny(engine: Engine, dir: &Path) -> ejecta::runner::RunResult {
+fn run_tiny(engine: Engine, dir: &Path) -> ejecta::rundir::RunResult {
     let (c, bed) = tiny();
     let opts = RunOptions { wall_limit: Duration::from_secs(300), ..RunOptions::default() };
     external::run(engine, &c, &bed, dir, &opts).unwrap()
@@ -131,7 +131,7 @@ fn check_tiny_run(engine: Engine, test: &str) {
     let r = run_tiny(engine, tmp.path());
     assert_eq!(r.status, Status::Ok, "{}: {:?}", engine.name(), r.failure);
     assert!(r.provenance.engine_version.contains(if engine == Engine::Liggghts { "3.8" } else { "2023" }));
-    let series = ejecta::runner::read_series(&tmp.path().join("series.csv")).unwrap();
+    let series = ejecta::rundir::read_series(&tmp.path().join("series.csv")).unwrap();
     let (c, _) = tiny();
     let sched = external::Schedule::of(&c, DeckOptions::default().frames);
     let expected_rows = sched.max_steps.div_ceil(sched.every) as usize + 1;
@@ -168,7 +168,7 @@ fn run_tiny_with_edited_deck(
     engine: Engine,
     file: &str,
     edit: impl FnOnce(&str) -> String,
-) -> (ejecta::runner::RunResult, tempfile::TempDir) {
+) -> (ejecta::rundir::RunResult, tempfile::TempDir) {
     let (c, bed) = tiny();
     let mut deck = external::deck(engine, &c, &bed, &DeckOptions::default()).unwrap();
     let (_, text) =
@@ -195,7 +195,7 @@ fn a_liggghts_error_is_a_failed_run_with_the_log_tail() {
     let f = r.failure.unwrap();
     assert!(f.contains("ERROR") || f.contains("exited"), "{f}");
     assert!(f.contains("last lines of"), "{f}");
-    let on_disk = ejecta::runner::read_result(tmp.path()).unwrap();
+    let on_disk = ejecta::rundir::read_result(tmp.path()).unwrap();
     assert_eq!(on_disk.status, Status::Failed);
 }
 
@@ -514,8 +514,8 @@ parts = [{ type = "rectangle", corner = [0.0, -0.005, 0.0], edge1 = [0.0075, 0.0
     assert!(vn.dot(normal) > 10.0, "native {vn}");
     assert!((vl - vn).length() < 5e-3 * vn.length(), "native {vn} vs LIGGGHTS {vl}");
     let (sn, sl) = (
-        ejecta::runner::read_series(&tmp.path().join("native/series.csv")).unwrap(),
-        ejecta::runner::read_series(&tmp.path().join("liggghts/series.csv")).unwrap(),
+        ejecta::rundir::read_series(&tmp.path().join("native/series.csv")).unwrap(),
+        ejecta::rundir::read_series(&tmp.path().join("liggghts/series.csv")).unwrap(),
     );
     let (a, b) = (sn.last().unwrap().vz_m_s, sl.last().unwrap().vz_m_s);
     assert!((a - b).abs() < 2e-3, "projectile: native {a} vs LIGGGHTS {b} m/s");
@@ -549,7 +549,7 @@ fn liggghts_mesh_projectile_keeps_its_dummy_when_it_rebounds() {
     let opts = RunOptions { wall_limit: Duration::from_secs(300), ..RunOptions::default() };
     let r = external::execute(Engine::Liggghts, &c, &bed, &deck, tmp.path(), &opts).unwrap();
     assert_eq!(r.status, Status::Ok, "{:?}", r.failure);
-    let s = ejecta::runner::read_series(&tmp.path().join("series.csv")).unwrap();
+    let s = ejecta::rundir::read_series(&tmp.path().join("series.csv")).unwrap();
     let last = s.last().unwrap();
     println!("disk after 4 ms: depth {:.3} mm, v {:.4} m/s", last.depth_mm, last.vz_m_s);
     assert!(last.vz_m_s > 2.0, "the disk is still rising: {}", last.vz_m_s);

@@ -10,7 +10,6 @@ pub mod normal;
 pub mod rolling;
 pub mod tangential;
 
-use crate::model::damping_prefactor;
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
 
@@ -80,6 +79,14 @@ pub enum RollingLever {
     Legacy,
     /// Later pkdgrav default: both levers are the reduced radius s_p s_n/(s_p + s_n) (wall: s_p).
     ReducedRadius,
+}
+
+/// The factor `−2 ln ε / sqrt(π² + ln² ε)` (dimensionless) such that the dashpot is
+/// `C = factor · sqrt(k μ)`. Zero for ε = 1. Panics in debug builds if ε ∉ (0, 1].
+pub fn damping_prefactor(eps: f64) -> f64 {
+    debug_assert!(eps > 0.0 && eps <= 1.0, "restitution {eps} outside (0, 1]");
+    let l = eps.ln();
+    -2.0 * l / (std::f64::consts::PI.powi(2) + l * l).sqrt()
 }
 
 /// Contact-model switches shared by every contact of a run.

@@ -124,15 +124,4 @@ mod tests {
         let m = 0.5 * (t[0][0] + t[0][1]);
         assert!(((m.x * m.x + m.y * m.y).sqrt() - 0.04).abs() < 1e-15);
     }
-
-    #[test]
-    fn cone_has_its_apex_at_the_tip() {
-        let p = crate::case::presets::projectile("cone90").unwrap();
-        let tris: Vec<Facet> = p.parts.iter().flat_map(|s| shape_triangles(s, 64).unwrap()).collect();
-        let zmin = tris.iter().flatten().map(|v| v.z).fold(f64::INFINITY, f64::min);
-        let zmax = tris.iter().flatten().map(|v| v.z).fold(f64::NEG_INFINITY, f64::max);
-        assert!(zmin.abs() < 1e-15 && (zmax - 7.5e-3).abs() < 1e-12, "{zmin} {zmax}");
-        let rmax = tris.iter().flatten().map(|v| v.x.hypot(v.y)).fold(0.0, f64::max);
-        assert!((rmax - 7.5e-3).abs() < 1e-12);
-    }
 }

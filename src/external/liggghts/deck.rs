@@ -16,9 +16,8 @@ use crate::bed::Bed;
 use crate::case::{Case, ProjectileModel};
 use crate::external::{
     DeckOptions, Engine, ExternalError, Manifest, Pair, PairConstants, ProjectileForm, Schedule, check_case, meshes,
-    native_only_notes, num, pair_constants,
+    native_only_notes, num,
 };
-use crate::runner::native::initial_tip;
 use std::f64::consts::PI;
 use std::fmt::Write;
 
@@ -52,7 +51,7 @@ pub fn model_keywords(case: &Case) -> (&'static str, &'static str) {
 /// never in contact): the per-type-pair `property/global` fixes (kn, kt, gamman_abs, gammat_abs,
 /// coefficientFriction[, coefficientRollingFriction]), `pair_style`, `pair_coeff`.
 pub fn contact_section(case: &Case, nt: usize) -> String {
-    let pairs: Vec<PairConstants> = Pair::ALL.iter().map(|&p| pair_constants(case, p)).collect();
+    let pairs: Vec<PairConstants> = Pair::ALL.iter().map(|&p| case.pair_constants(p)).collect();
     let (gg, gw, gp) = (pairs[0], pairs[1], pairs[2]);
     let table = |f: &dyn Fn(&PairConstants) -> f64, idle: f64| -> String {
         let mut v = Vec::new();
@@ -94,9 +93,9 @@ pub fn contact_section(case: &Case, nt: usize) -> String {
 pub fn generate(case: &Case, bed: &Bed, opts: &DeckOptions) -> Result<Deck, ExternalError> {
     let engine = Engine::Liggghts;
     let form = check_case(engine, case, bed)?;
-    let (pk, tip0) = initial_tip(case, &bed.particles);
+    let (pk, tip0) = case.initial_tip(&bed.particles);
     let sched = Schedule::of(case, opts.frames);
-    let pairs: Vec<PairConstants> = Pair::ALL.iter().map(|&p| pair_constants(case, p)).collect();
+    let pairs: Vec<PairConstants> = Pair::ALL.iter().map(|&p| case.pair_constants(p)).collect();
     let (gg, gw, gp) = (pairs[0], pairs[1], pairs[2]);
     let p = &case.projectile;
     let (r, hc) = (case.bed.container_radius, case.bed.container_height);

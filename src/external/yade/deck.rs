@@ -15,10 +15,10 @@ use crate::bed::Bed;
 use crate::case::{Case, ProjectileModel};
 use crate::external::{
     Deck, DeckOptions, Engine, ExternalError, Manifest, Pair, PairConstants, ProjectileForm, Schedule, check_case,
-    meshes, native_only_notes, num, pair_constants,
+    meshes, native_only_notes, num,
 };
-use crate::runner::native::initial_tip;
-use serde::{Deserialize, Serialize};
+pub use crate::model::yade::{ViscElPair, viscel_pair};
+
 use std::f64::consts::PI;
 use std::fmt::Write;
 
@@ -36,66 +36,16 @@ pub fn frame_file(step: u64) -> String {
     format!("out/frame_{step:09}.txt")
 }
 
-/// YADE's (tc, en, et) for one material pair and what they realise.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct ViscElPair {
-    /// YADE's reduced mass for the pair (kg).
-    pub m_yade: f64,
-    /// Contact time parameter tc (s).
-    pub tc: f64,
-    /// Normal restitution parameter en (dimensionless).
-    pub en: f64,
-    /// Tangential restitution parameter et (dimensionless).
-    pub et: f64,
-    /// Realised k_n (N/m): equals the case's.
-    pub kn: f64,
-    /// Realised c_n (kg/s): equals the case's C_n.
-    pub cn: f64,
-    /// Realised k_s (N/m), tied to tc and et.
-    pub ks: f64,
-    /// Realised c_s (kg/s): equals the case's C_t.
-    pub cs: f64,
-}
-
-/// Solves YADE's (tc, en, et) for target k_n = `c.kn`, c_n = `c.gamma_n` and c_s = `c.gamma_t`
-/// with YADE's reduced mass `m_yade` (kg): a = C π / sqrt(4 M K − C²), tc = 2 M a / C,
-/// en = e^(−a) (tc = π sqrt(M/K) for C = 0); et = exp(−7 C_t tc / (4 M)). Err if 4 M K ≤ C²
-/// (YADE's M is too small for that dashpot).
-pub fn viscel_pair(c: &PairConstants, m_yade: f64) -> Result<ViscElPair, String> {
-    let (k, cn, my) = (c.kn, c.gamma_n, m_yade);
-    let disc = 4.0 * my * k - cn * cn;
-    if disc <= 0.0 {
-        return Err(format!(
-            "{}: the dashpot {cn:.6e} kg/s cannot be reached with YADE's reduced mass {my:.6e} kg and k_n = {k:.6e} N/m",
-            c.pair.label()
-        ));
-    }
-    let a = cn * PI / disc.sqrt();
-    let tc = if cn > 0.0 { 2.0 * my * a / cn } else { PI * (my / k).sqrt() };
-    let en = (-a).exp();
-    let et = (-7.0 * c.gamma_t * tc / (4.0 * my)).exp();
-    let l_et = et.ln();
-    Ok(ViscElPair {
-        m_yade: my,
-        tc,
-        en,
-        et,
-        kn: my / (tc * tc) * (PI * PI + a * a),
-        cn: -2.0 * my * en.ln() / tc,
-        ks: 2.0 / 7.0 * my / (tc * tc) * (PI * PI + l_et * l_et),
-        cs: -4.0 / 7.0 * my * l_et / tc,
-    })
-}
-
 /// YADE's reduced mass for `pair` in the deck of `case` with projectile `form` (kg): grains are
 /// equal, facets have zero mass (→ partner's mass) or the grain mass (clumped projectile facets),
 /// both giving m/2; a sphere projectile gives m M/(m + M).
 pub fn yade_reduced_mass(case: &Case, pair: Pair, form: ProjectileForm) -> f64 {
-    let m = case.bed.grain_mass;
-    match (pair, form) {
-        (Pair::GrainProjectile, ProjectileForm::Sphere) => m * case.projectile.mass / (m + case.projectile.mass),
-        _ => m / 2.0,
-    }
+    crate::model::yade::yade_reduced_mass(
+        pair,
+        case.bed.grain_mass,
+        case.projectile.mass,
+        form == ProjectileForm::Sphere,
+    )
 }
 
 /// The (tc, en, et) of the three pairs of `case`.
@@ -103,7 +53,7 @@ pub fn viscel_pairs(case: &Case, form: ProjectileForm) -> Result<Vec<(PairConsta
     Pair::ALL
         .iter()
         .map(|&p| {
-            let c = pair_constants(case, p);
+            let c = case.pair_constants(p);
             viscel_pair(&c, yade_reduced_mass(case, p, form)).map(|v| (c, v)).map_err(|e| ExternalError::Unsupported {
                 engine: "yade".into(),
                 case: case.name.clone(),
@@ -111,14 +61,6 @@ pub fn viscel_pairs(case: &Case, form: ProjectileForm) -> Result<Vec<(PairConsta
             })
         })
         .collect()
-}
-
-/// The tangential stiffness YADE realises for each pair of `case` (grain–grain, grain–wall,
-/// grain–projectile; N/m), the native engine's `contact.kt_convention = "yade"`.
-pub fn yade_kt(case: &Case) -> Result<[f64; 3], ExternalError> {
-    let form = if case.projectile.is_sphere() { ProjectileForm::Sphere } else { ProjectileForm::Mesh };
-    let vp = viscel_pairs(case, form)?;
-    Ok([vp[0].1.ks, vp[1].1.ks, vp[2].1.ks])
 }
 
 /// The materials (ids 0 grain, 1 wall, 2 projectile) and the `ip2` functor with the per-pair
@@ -159,10 +101,11 @@ pub fn generate(case: &Case, bed: &Bed, opts: &DeckOptions) -> Result<Deck, Exte
         return Err(ExternalError::Unsupported {
             engine: "yade".into(),
             case: case.name.clone(),
-            what: "rolling friction: ViscElMat's mR is a viscous rolling damping, not mu_r (docs/cross-code.md, YADE)".into(),
+            what: "rolling friction: ViscElMat's mR is a viscous rolling damping, not mu_r (docs/cross-code.md, YADE)"
+                .into(),
         });
     }
-    let (pk, tip0) = initial_tip(case, &bed.particles);
+    let (pk, tip0) = case.initial_tip(&bed.particles);
     let sched = Schedule::of(case, opts.frames);
     let vp = viscel_pairs(case, form)?;
     let p = &case.projectile;

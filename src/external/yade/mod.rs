@@ -4,3 +4,6 @@
 pub mod deck;
 pub mod parse;
 pub mod run;
+
+/// Marker file the YADE script writes when it has finished (relative to the deck directory).
+pub use deck::DONE;
