@@ -1,4 +1,6 @@
-"""Shared by the restart diagnostics: a finished run's final grains as a bed file."""
+"""Shared by the restart studies (restart/run.py, restart-impact/run.py): a finished run's final
+grains as a bed file.
+"""
 import glob, hashlib, json, os
 
 

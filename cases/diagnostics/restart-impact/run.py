@@ -1,21 +1,23 @@
 #!/usr/bin/env python3
-"""Restart-with-impact diagnostic of the YADE depth gap (README, cross-code results).
+"""Restart-with-impact study: from one state with the projectile buried, do the engines brake it alike?
 
-Before the 2026-12-17 YADE deck fix, the gap between YADE and the other two engines opened between
-1.0 and 1.5 ms of the CI cone, with the apex buried. This runs state.toml natively to t = 1.0 ms, writes its grains (velocities and
-spins included) as a bed file, and continues them in the native engine, LIGGGHTS and YADE with the
-projectile where the native run left it (`impact.tip_height`) at its speed then, all contacts
-fresh, for WINDOW seconds. It prints the projectile's speed every 0.1 ms in each engine and the
-speed each takes off the cone over the window. If YADE still brakes the cone harder from the same
-state, the cause is in what acts at that instant (the grain-facet contacts); if not, it is in the
-history before it (springs, the bed's state).
+Runs state.toml (the YADE-matched cone) in one engine to t = 1.0 ms, writes its grains (velocities
+and spins included) as a bed file (statebed.py), and continues them in the native engine, LIGGGHTS
+and YADE with the projectile where the state run left it (`impact.tip_height`) at its speed then,
+all contacts fresh, for WINDOW seconds. It prints the projectile's speed every 0.1 ms in each engine
+and the speed each takes off the cone over the window. If an engine brakes the cone differently
+from the same state, the cause is in what acts at that instant (the grain–facet contacts); if not,
+it is in the history before it (the springs, the bed's state).
 
-Usage (from the repository root, release build present, liggghts and yade on PATH):
+Usage (from the repository root; liggghts and yade on PATH):
+    cargo build --release
     python3 cases/diagnostics/restart-impact/run.py [OUT_DIR] [--window SECONDS] [--engines a,b,c]
         [--state-engine native|liggghts|yade]
 
---state-engine runs state.toml in that engine instead (its grains and projectile at 1.0 ms become
-the restart state), to tell whether what differs is in the grains' state or in the contacts' springs.
+OUT_DIR defaults to /tmp/ejecta-restart-impact, WINDOW to 1.0e-3 s, the engines to all three.
+--state-engine runs state.toml in that engine instead of the native one (its grains and projectile
+at 1.0 ms become the restart state), to tell whether what differs is in the grains' state or in the
+contacts' springs. See docs/diagnostics.md.
 """
 import csv, os, subprocess, sys
 

@@ -1,13 +1,16 @@
 #!/usr/bin/env python3
-"""Restart diagnostic of the YADE depth gap (README, cross-code results).
+"""Restart study: do the three engines' grain–grain and grain–wall laws agree on the same state?
 
-Runs at5ms.toml natively to t = 5 ms, writes its final grains as a bed file (the CI bed's
-metadata with the content hash of the new CSV), continues them for 200 steps (step.toml) in the
-native engine, LIGGGHTS and YADE, and prints, for each pair of engines, the RMS difference of the
-change of every grain's velocity and spin as a share of the native change.
+Runs at5ms.toml natively to t = 5 ms, writes its final grains as a bed file (statebed.py: the CI
+bed's metadata with the content hash of the new CSV), continues them for 200 steps (step.toml) in
+the native engine, LIGGGHTS and YADE with the projectile parked above the bed, and prints, for each
+pair of engines, the RMS difference of the change of every grain's velocity and spin as a share of
+the native change.
 
-Usage (from the repository root, release build present, liggghts and yade on PATH):
+Usage (from the repository root; liggghts and yade on PATH):
+    cargo build --release
     python3 cases/diagnostics/restart/run.py [OUT_DIR] [--steps-case FILE]
+OUT_DIR defaults to /tmp/ejecta-restart; --steps-case replaces step.toml. See docs/diagnostics.md.
 """
 import csv, math, os, subprocess, sys
 

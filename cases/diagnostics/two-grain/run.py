@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Two-grain spring-frame diagnostic (issue #4, README cross-code results).
+"""Two-grain study of the tangential spring's frame: which native frame does YADE follow?
 
 Runs case.toml (two grains, one rolling off the other, both contacts sticking, the upper grain
 spinning at W rad/s about the vertical) natively with pkdgrav's spring frame (turned with the
@@ -8,9 +8,11 @@ the same two-grain bed. Prints grain 1's position (mm) and velocity (mm/s) at ea
 and the largest difference of each native run from YADE in position (µm) and velocity (mm/s).
 If YADE's ScGeom::rotate is pkdgrav's frame, the pkdgrav run should be the nearer one.
 
-Usage (from the repository root, release build present, yade on PATH):
+Usage (from the repository root; yade on PATH):
+    cargo build --release
     python3 cases/diagnostics/two-grain/run.py [OUT_DIR] [--spin W] [--offset DX]
-W in rad/s (default 5000), DX the upper grain's horizontal offset in m (default 5e-4).
+W in rad/s (default 5000), DX the upper grain's horizontal offset in m (default 5e-4); OUT_DIR
+defaults to /tmp/ejecta-two-grain. See docs/diagnostics.md.
 """
 import csv, hashlib, json, os, subprocess, sys
 
