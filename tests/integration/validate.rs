@@ -56,14 +56,27 @@ fn validate_passes_and_writes_the_report() {
     assert!(html.contains("ALL GATES PASS"));
     assert!(!html.contains("<script"), "the report is static");
     assert!(!html.contains("http://") && !html.contains("https://"), "the report loads nothing from outside");
+    // Each check's reason is given once, under its heading; every measured value is shown.
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(report.join("verdicts.json")).unwrap()).unwrap();
+    let all = v["verdicts"].as_array().unwrap();
+    for x in all {
+        // (once per check: two checks may give the same reason)
+        let mut sharing: Vec<&str> =
+            all.iter().filter(|y| y["reason"] == x["reason"]).map(|y| y["check"].as_str().unwrap()).collect();
+        sharing.sort_unstable();
+        sharing.dedup();
+        let reason = ejecta::report::html::esc(x["reason"].as_str().unwrap());
+        assert_eq!(html.matches(&reason).count(), sharing.len(), "{}: reason once: {reason}", x["check"]);
+        let measured = ejecta::report::html::esc(x["measured_text"].as_str().unwrap());
+        assert!(html.contains(&measured), "{}: measured {measured}", x["name"]);
+    }
     // Every figure referenced exists as PNG and SVG.
     for stem in html.split("src=\"").skip(1).map(|s| s.split('"').next().unwrap()) {
         assert!(report.join(stem).exists(), "{stem} referenced but missing");
         assert!(report.join(stem.replace(".png", ".svg")).exists(), "{stem}: no SVG twin");
     }
     // The CI-scale run is compared with the paper only as an analogue (informational).
-    let v: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(report.join("verdicts.json")).unwrap()).unwrap();
     let paper: Vec<&serde_json::Value> =
         v["verdicts"].as_array().unwrap().iter().filter(|x| x["category"] == "paper").collect();
     assert!(!paper.is_empty(), "the paper scatter is shown against the CI run");
@@ -224,7 +237,13 @@ fn report_figures_load_in_headless_chromium() {
   var imgs = Array.prototype.slice.call(document.images);
   var bad = imgs.filter(function (i) { return !(i.complete && i.naturalWidth > 0); }).map(function (i) { return i.getAttribute('src'); });
   var p = document.createElement('pre'); p.id = 'probe';
-  p.textContent = 'IMAGES ' + imgs.length + ' BROKEN ' + bad.length + ' [' + bad.join(' ') + ']';
+  var m = document.querySelector('table.matrix');
+  var top = function (sel) { var e = document.querySelector(sel); return e ? e.getBoundingClientRect().top : NaN; };
+  var seq = [top('.banner'), top('table.matrix'), top('figure'), top('#verdicts'), top('section.check')];
+  var ordered = seq.every(function (y, i) { return !isNaN(y) && (i === 0 || seq[i - 1] < y); });
+  p.textContent = 'IMAGES ' + imgs.length + ' BROKEN ' + bad.length + ' [' + bad.join(' ') + ']'
+    + ' MATRIX ' + (m ? m.tBodies[0].rows.length : -1) + 'x' + (m ? m.tHead.querySelectorAll('th.fam').length : -1)
+    + ' SECTIONS ' + document.querySelectorAll('section.check').length + (ordered ? ' ORDERED' : ' DISORDERED ' + seq.join(','));
   document.body.appendChild(p);
 });</script></body>"#;
     let check = report.join("chromium-check.html");
@@ -261,6 +280,24 @@ fn report_figures_load_in_headless_chromium() {
     let n_img = html.matches("<img ").count();
     assert!(n_img >= 6, "the report has its figures");
     assert!(line.contains(&format!("IMAGES {n_img} BROKEN 0")), "{line}");
+    // The summary matrix (one row per case, one column per check family) under the banner, then
+    // the figures, then one section per check.
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(report.join("verdicts.json")).unwrap()).unwrap();
+    let distinct = |f: &dyn Fn(&serde_json::Value) -> Vec<String>| {
+        let mut all: Vec<String> = v["verdicts"].as_array().unwrap().iter().flat_map(f).collect();
+        all.sort();
+        all.dedup();
+        all.len()
+    };
+    let check = |x: &serde_json::Value| x["check"].as_str().unwrap().to_string();
+    let cases = distinct(&|x| x["cases"].as_array().unwrap().iter().map(|c| c.as_str().unwrap().to_string()).collect());
+    let families = distinct(&|x| vec![ejecta::report::html::family(&check(x)).to_string()]);
+    let checks = distinct(&|x| vec![check(x)]);
+    assert!(
+        line.contains(&format!("MATRIX {cases}x{families} SECTIONS {checks} ORDERED")),
+        "{cases} cases × {families} families, {checks} checks: {line}"
+    );
     // A screenshot of the report, non-blank (more than a few distinct byte values in the PNG).
     let shot = report.join("screenshot.png");
     let out = std::process::Command::new(chromium)
