@@ -264,10 +264,33 @@ pub fn cache_stem(recipe: &BedRecipe) -> String {
     format!("{}-{}", recipe.preset.as_deref().unwrap_or("bed"), &recipe.hash()[..16])
 }
 
-/// Paths of a bed's CSV and JSON sidecar in `dir`.
+/// Paths of a bed's CSV and JSON sidecar in `dir`. The CSV may also be stored gzip-compressed
+/// as `<stem>.bed.csv.gz` (see [`compressed_path`]); [`Bed::load_cached`] reads either.
 pub fn cache_paths(dir: &Path, recipe: &BedRecipe) -> (PathBuf, PathBuf) {
     let stem = cache_stem(recipe);
     (dir.join(format!("{stem}.bed.csv")), dir.join(format!("{stem}.bed.json")))
+}
+
+/// The gzip-compressed form of a bed CSV path (`….bed.csv` → `….bed.csv.gz`). Its content hash
+/// is that of the decompressed CSV, so compressing a bed keeps its identity.
+pub fn compressed_path(csv_path: &Path) -> PathBuf {
+    let mut s = csv_path.as_os_str().to_owned();
+    s.push(".gz");
+    PathBuf::from(s)
+}
+
+/// Reads a bed CSV as text, decompressing it if its name ends in `.gz`.
+fn read_csv_text(path: &Path) -> Result<String, BedError> {
+    let io = |e| BedError::Io { path: path.to_path_buf(), source: e };
+    if path.extension().is_some_and(|e| e == "gz") {
+        use std::io::Read;
+        let f = std::fs::File::open(path).map_err(io)?;
+        let mut text = String::new();
+        flate2::read::GzDecoder::new(f).read_to_string(&mut text).map_err(io)?;
+        Ok(text)
+    } else {
+        std::fs::read_to_string(path).map_err(io)
+    }
 }
 
 fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), BedError> {
@@ -285,7 +308,8 @@ impl Bed {
         write_atomic(json_path, json.as_bytes())
     }
 
-    /// Reads a bed and checks its content hash and, if given, its recipe hash.
+    /// Reads a bed (plain or `.gz` CSV) and checks its content hash (of the decompressed CSV)
+    /// and, if given, its recipe hash.
     pub fn read(csv_path: &Path, json_path: &Path, expected_recipe: Option<&str>) -> Result<Bed, BedError> {
         let read = |p: &Path| std::fs::read_to_string(p).map_err(|e| BedError::Io { path: p.to_path_buf(), source: e });
         let meta: BedMeta = serde_json::from_str(&read(json_path)?)
@@ -299,7 +323,7 @@ impl Bed {
                 expected: exp.to_string(),
             });
         }
-        let text = read(csv_path)?;
+        let text = read_csv_text(csv_path)?;
         let found = sha256_hex(text.as_bytes());
         if found != meta.content_hash {
             return Err(BedError::ContentMismatch { path: csv_path.to_path_buf(), found, expected: meta.content_hash });
@@ -311,6 +335,8 @@ impl Bed {
     /// Loads the cached bed of `recipe` from `dir`, if present (checking both hashes).
     pub fn load_cached(dir: &Path, recipe: &BedRecipe) -> Result<Option<Bed>, BedError> {
         let (csv, json) = cache_paths(dir, recipe);
+        let gz = compressed_path(&csv);
+        let csv = if csv.exists() { csv } else { gz };
         if !csv.exists() || !json.exists() {
             return Ok(None);
         }

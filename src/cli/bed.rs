@@ -74,7 +74,9 @@ pub fn prepare_into_cache(
 pub fn run(a: Args) -> Result<Outcome, InputError> {
     let case = Case::from_file(&a.case)?;
     let dir = a.beds.unwrap_or_else(bed::cache_dir);
-    let (csv, _) = bed::cache_paths(&dir, &case.bed);
+    let (plain, _) = bed::cache_paths(&dir, &case.bed);
+    let gz = bed::compressed_path(&plain);
+    let csv = if !plain.exists() && gz.exists() { gz } else { plain };
     let cached = if a.force { None } else { Bed::load_cached(&dir, &case.bed)? };
     let b = match cached {
         Some(b) => {

@@ -134,3 +134,29 @@ fn shaking_starts_and_ends_at_the_containers_placement() {
         assert!((peak - r.shake_amplitude).abs() < 1e-12, "peak {peak} m vs A = {} m", r.shake_amplitude);
     }
 }
+
+/// A bed stored gzip-compressed (`<stem>.bed.csv.gz`) loads from the cache with the same content
+/// hash and grains as the plain CSV; a damaged compressed file is refused.
+#[test]
+fn a_compressed_bed_loads_with_its_content_hash_and_a_damaged_one_is_refused() {
+    use std::io::Write;
+    let c = tiny();
+    let tmp = tempfile::tempdir().unwrap();
+    let mut bed = super::common::lattice_bed(&c, 4);
+    let (csv, json) = ejecta::bed::cache_paths(tmp.path(), &c.bed);
+    bed.write(&csv, &json).unwrap();
+    let text = std::fs::read(&csv).unwrap();
+    let gz = ejecta::bed::compressed_path(&csv);
+    let mut enc = flate2::write::GzEncoder::new(std::fs::File::create(&gz).unwrap(), flate2::Compression::best());
+    enc.write_all(&text).unwrap();
+    enc.finish().unwrap();
+    std::fs::remove_file(&csv).unwrap();
+    let loaded = Bed::load_cached(tmp.path(), &c.bed).unwrap().expect("found compressed");
+    assert_eq!(loaded.meta.content_hash, bed.meta.content_hash);
+    assert_eq!(loaded.particles.pos, bed.particles.pos);
+    let mut bytes = std::fs::read(&gz).unwrap();
+    let mid = bytes.len() / 2;
+    bytes[mid] ^= 0xff;
+    std::fs::write(&gz, &bytes).unwrap();
+    assert!(Bed::load_cached(tmp.path(), &c.bed).is_err(), "a damaged compressed bed is refused");
+}
