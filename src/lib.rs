@@ -23,6 +23,7 @@ pub mod external;
 pub mod metrics;
 pub mod model;
 pub mod nan_null;
+pub mod orchestrate;
 pub mod progress;
 pub mod provenance;
 pub mod report;

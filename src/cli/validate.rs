@@ -4,25 +4,18 @@
 //! every gate passes, 1 when one fails, 2 on an input or usage error.
 
 use super::{InputError, Outcome};
-use anyhow::{Context, anyhow, bail};
-use ejecta::bed::Bed;
-use ejecta::case::Case;
-use ejecta::case::suite::Suite;
+use anyhow::{Context, anyhow};
+use ejecta::case::Engine;
 use ejecta::compare::reference::ReferenceSet;
 use ejecta::compare::tolerance::read_tolerances;
-use ejecta::compare::{self, Outcome as VOutcome, RunData};
-use ejecta::external::{self, Engine, calibration};
+use ejecta::compare::{self, Outcome as VOutcome};
+use ejecta::orchestrate::{self, SuiteProgress};
 use ejecta::progress::Progress;
-use ejecta::report::{self, ReportInput, RestitutionRow};
-use ejecta::rundir;
-use ejecta::runner::native;
+use ejecta::report::{self, ReportInput};
 use indicatif::{MultiProgress, ProgressBar, ProgressStyle};
 use std::io::IsTerminal;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::time::{Duration, Instant};
-
-/// Engines ejecta drives (LIGGGHTS and YADE when their binaries are installed).
-const KNOWN_ENGINES: [&str; 3] = ["native", "liggghts", "yade"];
 
 /// Arguments.
 #[derive(clap::Args)]
@@ -75,83 +68,6 @@ pub struct Args {
     quiet: bool,
 }
 
-/// A suite resolved into cases.
-struct Resolved {
-    name: String,
-    description: String,
-    cases: Vec<Case>,
-    notes: Vec<String>,
-}
-
-fn is_suite_file(path: &Path) -> anyhow::Result<bool> {
-    let text = std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
-    let t: toml::Table = toml::from_str(&text).map_err(|e| anyhow!("{}: {}", path.display(), e.message().trim()))?;
-    Ok(t.contains_key("base"))
-}
-
-fn load_one(path: &Path) -> anyhow::Result<(String, String, Vec<Case>)> {
-    if is_suite_file(path)? {
-        let s = Suite::from_file(path)?;
-        Ok((s.name, s.description, s.cases))
-    } else {
-        let c = Case::from_file(path)?;
-        Ok((c.name.clone(), c.description.clone(), vec![c]))
-    }
-}
-
-/// Hash of a case without its name and description: two names for the same physics.
-fn physics_hash(c: &Case) -> String {
-    let mut c = c.clone();
-    c.name.clear();
-    c.description.clear();
-    c.hash()
-}
-
-fn resolve_suite(arg: &str) -> anyhow::Result<Resolved> {
-    let path = match arg {
-        "ci" => PathBuf::from("cases/ci/suite.toml"),
-        "paper" => PathBuf::from("cases/paper"),
-        p => PathBuf::from(p),
-    };
-    if !path.exists() {
-        bail!(
-            "suite {arg:?}: {} does not exist (give ci, paper, a suite or case file, or a directory)",
-            path.display()
-        );
-    }
-    if path.is_dir() {
-        let mut files: Vec<PathBuf> = std::fs::read_dir(&path)?
-            .filter_map(|e| e.ok().map(|e| e.path()))
-            .filter(|p| p.extension().is_some_and(|e| e == "toml"))
-            .collect();
-        files.sort();
-        let mut cases: Vec<Case> = Vec::new();
-        let mut seen: Vec<(String, String)> = Vec::new();
-        let mut notes = Vec::new();
-        for f in &files {
-            let (_, _, cs) = load_one(f)?;
-            for c in cs {
-                let h = physics_hash(&c);
-                if let Some((_, first)) = seen.iter().find(|(x, _)| *x == h) {
-                    notes.push(format!("{} is the same set-up as {first}: run once", c.name));
-                    continue;
-                }
-                seen.push((h, c.name.clone()));
-                cases.push(c);
-            }
-        }
-        let name = path.file_name().map(|n| n.to_string_lossy().to_string()).unwrap_or_else(|| "suite".into());
-        return Ok(Resolved {
-            description: format!("every case and suite file in {} ({} files)", path.display(), files.len()),
-            name,
-            cases,
-            notes,
-        });
-    }
-    let (name, description, cases) = load_one(&path)?;
-    Ok(Resolved { name, description, cases, notes: Vec::new() })
-}
-
 /// Progress across cases (an overall bar) and within the current case.
 struct SuiteBar {
     multi: Option<MultiProgress>,
@@ -186,6 +102,9 @@ impl SuiteBar {
             label: String::new(),
         }
     }
+}
+
+impl SuiteProgress for SuiteBar {
     fn start_case(&mut self, k: usize, n: usize, label: &str) {
         self.label = label.to_string();
         if let Some(o) = &self.overall {
@@ -206,7 +125,7 @@ impl SuiteBar {
             eprintln!("[validate] {}: {summary}", self.label);
         }
     }
-    fn finish(&mut self) {
+    fn finish_suite(&mut self) {
         if let Some(o) = self.overall.take() {
             o.finish_and_clear();
         }
@@ -239,208 +158,21 @@ impl Progress for SuiteBar {
     fn finish(&mut self, _stage: &str, _summary: &str) {}
 }
 
-/// A reusable run: result.json of a finished run with the same case hash and bed content hash.
-/// A run recorded by another ejecta revision is reused too (paper-scale runs take days), and the
-/// report says so; `--rerun` runs everything again.
-fn reusable(dir: &Path, case: &Case, bed_hash: &str) -> Option<RunData> {
-    let result = rundir::read_result(dir).ok()?;
-    let p = &result.provenance;
-    if p.case_hash != case.hash() || p.bed_content_hash != bed_hash {
-        return None;
-    }
-    if result.stop_reason.starts_with("interrupted") {
-        return None;
-    }
-    let series = rundir::read_series(&dir.join("series.csv")).ok()?;
-    Some(RunData { case: case.clone(), engine: p.engine.clone(), result, series, dir: dir.to_path_buf(), reused: true })
-}
-
-/// Seeds the deck-fingerprint map of [`run_all`] with the external runs that will be reused (same
-/// case hash and bed, finished): a case whose deck differs from such a run's only in comments
-/// (a native-only option such as `contact.spring_frame` changed, or another name) then reuses it
-/// instead of running the code again, whatever the order of the cases. Beds that are not cached
-/// are skipped here (never prepared).
-fn seed_reusable_external(
-    a: &Args,
-    suite: &Resolved,
-    engines: &[String],
-    ran: &mut std::collections::HashMap<(String, String), (String, PathBuf)>,
-) {
-    let beds = a.beds.clone().unwrap_or_else(ejecta::bed::cache_dir);
-    for case in &suite.cases {
-        for engine in engines.iter().filter(|e| e.as_str() != "native") {
-            let dir = a.runs.join(&case.name).join(engine);
-            let Ok(result) = rundir::read_result(&dir) else { continue };
-            if result.status != ejecta::rundir::Status::Ok
-                || result.provenance.case_hash != case.hash()
-                || result.stop_reason.starts_with("interrupted")
-            {
-                continue;
-            }
-            let (Some(e), Ok(Some(bed))) = (Engine::from_name(engine), Bed::load_cached(&beds, &case.bed)) else {
-                continue;
-            };
-            if bed.meta.content_hash != result.provenance.bed_content_hash {
-                continue;
-            }
-            let opts = external::DeckOptions { threads: a.threads.max(1), ..Default::default() };
-            if let Ok(deck) = external::deck(e, case, &bed, &opts) {
-                ran.entry((engine.clone(), external::deck_fingerprint(&deck))).or_insert((case.name.clone(), dir));
-            }
-        }
-    }
-}
-
-/// Runs every case with every engine (or reuses a matching run directory).
-fn run_all(
-    a: &Args,
-    suite: &Resolved,
-    engines: &[String],
-    notes: &mut Vec<String>,
-) -> Result<Vec<RunData>, InputError> {
-    let mut runs = Vec::new();
-    // External runs of this invocation by engine and deck fingerprint: a case whose deck differs
-    // from an earlier one only in comments (native-only options, names) reuses that run.
-    let mut ran: std::collections::HashMap<(String, String), (String, PathBuf)> = Default::default();
-    if !a.rerun {
-        seed_reusable_external(a, suite, engines, &mut ran);
-    }
-    let n = suite.cases.len() * engines.len();
-    let mut bar = SuiteBar::new(n, a.quiet);
-    let mut k = 0;
-    for case in &suite.cases {
-        let bed = super::run::load_bed(case, None, a.beds.as_deref(), a.threads, a.quiet)?;
-        for engine in engines {
-            let dir = a.runs.join(&case.name).join(engine);
-            bar.start_case(k, n, &format!("{} [{engine}]", case.name));
-            let reused = if a.rerun { None } else { reusable(&dir, case, &bed.meta.content_hash) };
-            if let Some(r) = reused {
-                bar.end_case(k, &format!("reused {} (same case and bed)", dir.display()));
-                if r.result.provenance.git_rev != ejecta::provenance::GIT_REV {
-                    notes.push(format!(
-                        "{} [{engine}] reused from {} recorded by ejecta {} (this build: {}); pass --rerun to run it again",
-                        case.name,
-                        dir.display(),
-                        r.result.provenance.git_rev,
-                        ejecta::provenance::GIT_REV
-                    ));
-                }
-                runs.push(r);
-            } else {
-                let command = std::env::args().collect::<Vec<_>>().join(" ");
-                let result = if engine == "native" {
-                    let opts =
-                        native::Options { threads: a.threads, checkpoint_every: None, command, wall_limit: None };
-                    Ok(native::run(case, &bed, &dir, &opts, &mut bar)?)
-                } else {
-                    let e = Engine::from_name(engine).expect("validated engine name");
-                    let ropts = external::RunOptions {
-                        deck: external::DeckOptions { threads: a.threads.max(1), ..Default::default() },
-                        wall_limit: external::RunOptions::default().wall_limit,
-                        command,
-                    };
-                    external::locate(e).and_then(|_| external::deck(e, case, &bed, &ropts.deck)).and_then(|deck| {
-                        let key = (engine.clone(), external::deck_fingerprint(&deck));
-                        if let Some((first, from)) = ran.get(&key).filter(|(_, from)| *from != dir) {
-                            notes.push(format!(
-                                "{} [{engine}]: its deck differs from {first}'s only in comments, so {engine} ran \
-                                 once for both ({} reused)",
-                                case.name,
-                                from.display()
-                            ));
-                            return external::execute_from(e, case, &bed, &deck, &dir, &ropts, from);
-                        }
-                        let r = external::execute(e, case, &bed, &deck, &dir, &ropts)?;
-                        if r.status == ejecta::rundir::Status::Ok {
-                            ran.insert(key, (case.name.clone(), dir.clone()));
-                        }
-                        Ok(r)
-                    })
-                };
-                match result {
-                    Ok(result) => {
-                        let series = rundir::read_series(&dir.join("series.csv")).unwrap_or_default();
-                        bar.end_case(
-                            k,
-                            &format!(
-                                "{:?}, {}: ejected {:.3} g, final depth {:.2} mm, {:.0} s",
-                                result.status,
-                                result.stop_reason,
-                                result.ejected_mass_g,
-                                result.penetration_depth_mm_final,
-                                result.wall_time_s
-                            ),
-                        );
-                        runs.push(RunData {
-                            case: case.clone(),
-                            engine: engine.clone(),
-                            result,
-                            series,
-                            dir,
-                            reused: false,
-                        });
-                    }
-                    Err(e) => {
-                        // A missing binary or a case the code cannot express: said, not fatal.
-                        bar.end_case(k, &format!("skipped: {e}"));
-                        notes.push(format!("{} [{engine}] not run: {e}", case.name));
-                    }
-                }
-            }
-            k += 1;
-        }
-    }
-    bar.finish();
-    Ok(runs)
-}
-
-/// Realised head-on restitution per engine and material pair (binary-collision calibration at the
-/// impact speed) for each distinct material table of the suite.
-fn restitution(suite: &Resolved, engines: &[String], runs_dir: &Path, notes: &mut Vec<String>) -> Vec<RestitutionRow> {
-    let mut rows = Vec::new();
-    let mut seen: Vec<String> = Vec::new();
-    for case in &suite.cases {
-        // Tensile clipping changes the realised ε_n of every engine that follows the case's
-        // convention, so cases that differ only in it are calibrated apart.
-        let key = format!("{:?}|{}|{}|{}", case.materials, case.kn, case.h, case.options.clip_tensile);
-        if seen.contains(&key) {
-            continue;
-        }
-        seen.push(key);
-        for e in engines {
-            let dir = runs_dir.join("calibration").join(&case.name);
-            match calibration::calibrate(case, &[e.as_str()], &dir, Duration::from_secs(300)) {
-                Ok(cal) => rows.extend(cal.into_iter().map(|r| RestitutionRow {
-                    engine: r.engine.clone(),
-                    case: case.name.clone(),
-                    pair: r.pair.label().to_string(),
-                    nominal: r.nominal,
-                    realised: r.realised,
-                    source: format!("binary collision at {} m/s with the constants of {}", r.speed, case.name),
-                })),
-                Err(err) => notes.push(format!("realised restitution of {e} not measured: {err}")),
-            }
-        }
-    }
-    rows
-}
-
 pub fn run(a: Args) -> Result<Outcome, InputError> {
     let t0 = Instant::now();
     let suite_arg = a.suite.clone().or(a.suite_flag.clone()).unwrap_or_else(|| "ci".into());
-    for e in &a.engines {
-        if !KNOWN_ENGINES.contains(&e.as_str()) {
-            return Err(anyhow!("--engines: unknown engine {e:?}; known: {}", KNOWN_ENGINES.join(", ")).into());
-        }
-    }
-    let mut engines: Vec<String> = Vec::new();
-    for e in &a.engines {
-        if !engines.contains(e) {
-            engines.push(e.clone());
+    let mut engines: Vec<Engine> = Vec::new();
+    for name in &a.engines {
+        let Some(e) = Engine::from_name(name) else {
+            let known: Vec<&str> = Engine::ALL.iter().map(|e| e.name()).collect();
+            return Err(anyhow!("--engines: unknown engine {name:?}; known: {}", known.join(", ")).into());
+        };
+        if !engines.contains(&e) {
+            engines.push(e);
         }
     }
     // Inputs first, so a bad file fails before anything runs.
-    let suite = resolve_suite(&suite_arg)?;
+    let suite = orchestrate::resolve_suite(&suite_arg)?;
     if suite.cases.is_empty() {
         return Err(anyhow!("suite {suite_arg:?} has no cases").into());
     }
@@ -460,8 +192,18 @@ pub fn run(a: Args) -> Result<Outcome, InputError> {
     notes.extend(refs.notes.iter().cloned());
     let report_dir = a.report.clone().unwrap_or_else(|| PathBuf::from("reports").join(&suite.name));
 
-    let runs = run_all(&a, &suite, &engines, &mut notes)?;
-    let mut restitution = restitution(&suite, &engines, &a.runs, &mut notes);
+    let opts = orchestrate::SuiteOptions {
+        runs: a.runs.clone(),
+        beds: a.beds.clone(),
+        threads: a.threads,
+        rerun: a.rerun,
+        command: std::env::args().collect::<Vec<_>>().join(" "),
+    };
+    let mut bar = SuiteBar::new(suite.cases.len() * engines.len(), a.quiet);
+    let runs = orchestrate::run_all(&opts, &suite, &engines, &mut notes, &mut bar, |case| {
+        super::run::load_bed(case, None, a.beds.as_deref(), a.threads, a.quiet)
+    })?;
+    let mut restitution = orchestrate::restitution(&suite, &engines, &a.runs, &mut notes);
     // Other engines run in this validation are compared with the native runs like recorded values.
     let mut live = compare::records_from_runs(&runs, 400);
     let mut rest_records = compare::restitution::records(
@@ -515,7 +257,7 @@ pub fn run(a: Args) -> Result<Outcome, InputError> {
         suite: suite.name.clone(),
         description: suite.description.clone(),
         command: std::env::args().collect::<Vec<_>>().join(" "),
-        engines: engines.clone(),
+        engines: engines.iter().map(|e| e.name().to_string()).collect(),
         runs: &runs,
         evaluation: &evaluation,
         references: &refs,
