@@ -16,7 +16,9 @@
 //! ```
 
 pub mod calibration;
+pub mod dump;
 pub mod liggghts;
+pub mod process;
 pub mod stl;
 pub mod yade;
 
@@ -25,10 +27,11 @@ use crate::case::Case;
 use crate::engine::Particles;
 use crate::metrics::CrossingTracker;
 use crate::rundir::{self, Provenance, RunRecord, RunResult, SeriesRow, Status};
+pub use dump::{Trajectory, grain_overlaps, kinetic_energy, parse_frame, parse_trajectory};
+pub use process::{ProcessEnd, find_binary, group_peak_rss, log_tail, run_process};
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
-use std::process::Command;
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 /// Errors of deck generation and external runs. A code that runs but fails is not an error: it
 /// gives a result with status `failed` (see [`run`]).
@@ -72,7 +75,7 @@ pub enum ExternalError {
     },
 }
 
-fn io_err(path: &Path) -> impl FnOnce(std::io::Error) -> ExternalError + '_ {
+pub(crate) fn io_err(path: &Path) -> impl FnOnce(std::io::Error) -> ExternalError + '_ {
     move |e| ExternalError::Io { path: path.to_path_buf(), source: e }
 }
 
@@ -91,15 +94,6 @@ pub fn locate(engine: Engine) -> Result<PathBuf, ExternalError> {
 
 fn unsupported(engine: Engine, case: &Case, what: impl Into<String>) -> ExternalError {
     ExternalError::Unsupported { engine: engine.name().into(), case: case.name.clone(), what: what.into() }
-}
-
-/// The first executable file called `name` in a directory of `$PATH`.
-pub fn find_binary(name: &str) -> Option<PathBuf> {
-    use std::os::unix::fs::PermissionsExt;
-    let path = std::env::var_os("PATH")?;
-    std::env::split_paths(&path)
-        .map(|d| d.join(name))
-        .find(|p| p.metadata().map(|m| m.is_file() && m.permissions().mode() & 0o111 != 0).unwrap_or(false))
 }
 
 pub use crate::model::{Pair, PairConstants};
@@ -355,223 +349,6 @@ impl Default for RunOptions {
     fn default() -> Self {
         Self { deck: DeckOptions::default(), wall_limit: Duration::from_secs(6 * 3600), command: String::new() }
     }
-}
-
-/// How a child process ended.
-#[derive(Clone, Debug)]
-pub struct ProcessEnd {
-    /// Exit code (None if killed by a signal).
-    pub code: Option<i32>,
-    /// True if the wall-clock limit killed it.
-    pub timed_out: bool,
-    /// Wall-clock time (s).
-    pub wall_s: f64,
-    /// Peak resident memory of the run's processes (bytes): the largest sum, over the processes
-    /// of the child's process group, of their high-water marks (`VmHWM` in `/proc/PID/status`),
-    /// sampled every 50 ms while it runs; growth in the last 50 ms is missed. `None` when no
-    /// sample could be read (no `/proc`, or a process shorter than one sample).
-    pub peak_rss_bytes: Option<u64>,
-}
-
-/// Sum of `VmHWM` (bytes) over the processes whose process group is `pgid`, or `None` when none
-/// is found in `/proc`.
-pub fn group_peak_rss(pgid: u32) -> Option<u64> {
-    let mut total = None;
-    for entry in std::fs::read_dir("/proc").ok()?.flatten() {
-        let Some(pid) = entry.file_name().to_str().and_then(|s| s.parse::<u32>().ok()) else { continue };
-        // /proc/PID/stat: "pid (comm) state ppid pgrp ..."; comm may hold spaces and parentheses.
-        let Ok(stat) = std::fs::read_to_string(format!("/proc/{pid}/stat")) else { continue };
-        let Some(after) = stat.rfind(')').map(|k| &stat[k + 1..]) else { continue };
-        if after.split_whitespace().nth(2).and_then(|g| g.parse::<u32>().ok()) != Some(pgid) {
-            continue;
-        }
-        let Ok(status) = std::fs::read_to_string(format!("/proc/{pid}/status")) else { continue };
-        let kb = status
-            .lines()
-            .find_map(|l| l.strip_prefix("VmHWM:"))
-            .and_then(|v| v.split_whitespace().next())
-            .and_then(|v| v.parse::<u64>().ok());
-        if let Some(kb) = kb {
-            total = Some(total.unwrap_or(0) + kb * 1024);
-        }
-    }
-    total
-}
-
-/// Runs `cmd` in its own process group with stdout and stderr appended to `log`, killing the
-/// whole group when `limit` passes.
-pub fn run_process(cmd: &mut Command, log: &Path, limit: Duration) -> Result<ProcessEnd, ExternalError> {
-    use std::os::unix::process::CommandExt;
-    let f = std::fs::File::create(log).map_err(io_err(log))?;
-    let f2 = f.try_clone().map_err(io_err(log))?;
-    cmd.stdout(f).stderr(f2).stdin(std::process::Stdio::null()).process_group(0);
-    let t0 = Instant::now();
-    let mut child = cmd.spawn().map_err(io_err(log))?;
-    let mut peak: Option<u64> = None;
-    loop {
-        // The group's id is the child's pid (process_group(0)).
-        if let Some(b) = group_peak_rss(child.id()) {
-            peak = Some(peak.map_or(b, |p| p.max(b)));
-        }
-        if let Some(st) = child.try_wait().map_err(io_err(log))? {
-            let wall_s = t0.elapsed().as_secs_f64();
-            return Ok(ProcessEnd { code: st.code(), timed_out: false, wall_s, peak_rss_bytes: peak });
-        }
-        if t0.elapsed() >= limit {
-            let pgid = child.id();
-            let _ = Command::new("kill").args(["-KILL", "--", &format!("-{pgid}")]).status();
-            let _ = child.kill();
-            let _ = child.wait();
-            let wall_s = t0.elapsed().as_secs_f64();
-            return Ok(ProcessEnd { code: None, timed_out: true, wall_s, peak_rss_bytes: peak });
-        }
-        std::thread::sleep(Duration::from_millis(50));
-    }
-}
-
-/// The last `n` lines of a text file (empty if unreadable).
-pub fn log_tail(path: &Path, n: usize) -> String {
-    let text = std::fs::read(path).map(|b| String::from_utf8_lossy(&b).into_owned()).unwrap_or_default();
-    let lines: Vec<&str> = text.lines().collect();
-    lines[lines.len().saturating_sub(n)..].join("\n")
-}
-
-/// True if the process runs as root (mpirun then needs `--allow-run-as-root`).
-fn running_as_root() -> bool {
-    std::fs::read_to_string("/proc/self/status")
-        .ok()
-        .and_then(|s| s.lines().find(|l| l.starts_with("Uid:")).map(|l| l.split_whitespace().nth(1) == Some("0")))
-        .unwrap_or(false)
-}
-
-/// The projectile trajectory as an external code reports it: rows of (t s, tip z m, v_z m/s,
-/// contact force F_z N).
-pub type Trajectory = Vec<[f64; 4]>;
-
-/// Parses whitespace-separated rows of four numbers; `#` lines are comments.
-pub fn parse_trajectory(text: &str, path: &Path) -> Result<Trajectory, ExternalError> {
-    let mut out = Vec::new();
-    for (k, line) in text.lines().enumerate() {
-        let line = line.trim();
-        if line.is_empty() || line.starts_with('#') {
-            continue;
-        }
-        let v: Result<Vec<f64>, _> = line.split_whitespace().map(str::parse::<f64>).collect();
-        match v {
-            Ok(v) if v.len() == 4 && v.iter().all(|x| x.is_finite()) => out.push([v[0], v[1], v[2], v[3]]),
-            _ => {
-                return Err(ExternalError::Parse {
-                    path: path.to_path_buf(),
-                    message: format!("line {}: expected four finite numbers, got {line:?}", k + 1),
-                });
-            }
-        }
-    }
-    Ok(out)
-}
-
-/// Parses a particle dump with a header naming its columns (LIGGGHTS `ITEM: ATOMS id type x ...`
-/// or the YADE deck's `# columns: id x ...`); rows whose `type` column is present and not 1 are
-/// skipped (walls, projectile, dummy). Ids are converted with `id_offset` subtracted (LIGGGHTS
-/// ids start at 1, bed ids at 0).
-pub fn parse_frame(text: &str, path: &Path, id_offset: u32) -> Result<Particles, ExternalError> {
-    let err = |m: String| ExternalError::Parse { path: path.to_path_buf(), message: m };
-    let mut lines = text.lines().enumerate();
-    let cols: Vec<String> = loop {
-        match lines.next() {
-            Some((_, l)) if l.starts_with("ITEM: ATOMS") => {
-                break l["ITEM: ATOMS".len()..].split_whitespace().map(String::from).collect();
-            }
-            Some((_, l)) if l.starts_with("# columns:") => {
-                break l["# columns:".len()..].split_whitespace().map(String::from).collect();
-            }
-            Some(_) => continue,
-            None => return Err(err("no column header (ITEM: ATOMS or # columns:)".into())),
-        }
-    };
-    let col = |name: &str| cols.iter().position(|c| c == name);
-    let need = |name: &str| col(name).ok_or_else(|| err(format!("column {name} missing")));
-    let (ci, cx, cv, cr, cm) = (need("id")?, need("x")?, need("vx")?, need("radius")?, need("mass")?);
-    let cw = col("omegax").or(col("wx"));
-    let ct = col("type");
-    let mut p = Particles::default();
-    for (k, line) in lines {
-        if line.trim().is_empty() {
-            continue;
-        }
-        let f: Vec<&str> = line.split_whitespace().collect();
-        if f.len() < cols.len() {
-            return Err(err(format!("line {}: {} columns, expected {}", k + 1, f.len(), cols.len())));
-        }
-        if let Some(t) = ct
-            && f[t] != "1"
-        {
-            continue;
-        }
-        let x = |j: usize| -> Result<f64, ExternalError> {
-            let v: f64 = f[j].parse().map_err(|e| err(format!("line {}, column {}: {e}", k + 1, j + 1)))?;
-            if v.is_finite() { Ok(v) } else { Err(err(format!("line {}: non-finite value {v}", k + 1))) }
-        };
-        let v3 = |j: usize| -> Result<glam::DVec3, ExternalError> { Ok(glam::DVec3::new(x(j)?, x(j + 1)?, x(j + 2)?)) };
-        let id: u32 = f[ci].parse().map_err(|e| err(format!("line {}: bad id: {e}", k + 1)))?;
-        let id = id.checked_sub(id_offset).ok_or_else(|| err(format!("line {}: id {id} below {id_offset}", k + 1)))?;
-        p.push(v3(cx)?, v3(cv)?, x(cr)?, x(cm)?, crate::bed::GRAIN_MATERIAL);
-        if let Some(w) = cw {
-            *p.omega.last_mut().expect("pushed") = v3(w)?;
-        }
-        *p.id.last_mut().expect("pushed") = id;
-        p.next_id = p.next_id.max(id + 1);
-    }
-    Ok(p)
-}
-
-/// Kinetic energy of grains, translational plus rotational with I = (2/5) m s² (J), as the
-/// native engine reports it.
-pub fn kinetic_energy(p: &Particles) -> f64 {
-    (0..p.len())
-        .map(|i| {
-            0.5 * p.mass[i] * (p.vel[i].length_squared() + 0.4 * p.radius[i].powi(2) * p.omega[i].length_squared())
-        })
-        .sum()
-}
-
-/// Largest grain–grain overlap as a fraction of the smaller radius, and the number of grain–grain
-/// contacts above `warn` (fraction), in one state.
-pub fn grain_overlaps(p: &Particles, warn: f64) -> (f64, u64) {
-    use std::collections::HashMap;
-    let cell = 2.0 * p.max_radius();
-    if p.is_empty() || cell <= 0.0 {
-        return (0.0, 0);
-    }
-    let key = |x: glam::DVec3| ((x.x / cell).floor() as i64, (x.y / cell).floor() as i64, (x.z / cell).floor() as i64);
-    let mut grid: HashMap<(i64, i64, i64), Vec<usize>> = HashMap::new();
-    for i in 0..p.len() {
-        grid.entry(key(p.pos[i])).or_default().push(i);
-    }
-    let (mut max, mut n) = (0.0f64, 0u64);
-    for i in 0..p.len() {
-        let (a, b, c) = key(p.pos[i]);
-        for dx in -1..=1 {
-            for dy in -1..=1 {
-                for dz in -1..=1 {
-                    for &j in grid.get(&(a + dx, b + dy, c + dz)).map(Vec::as_slice).unwrap_or(&[]) {
-                        if j <= i {
-                            continue;
-                        }
-                        let ov = p.radius[i] + p.radius[j] - p.pos[i].distance(p.pos[j]);
-                        if ov > 0.0 {
-                            let r = ov / p.radius[i].min(p.radius[j]);
-                            max = max.max(r);
-                            if r > warn {
-                                n += 1;
-                            }
-                        }
-                    }
-                }
-            }
-        }
-    }
-    (max, n)
 }
 
 /// A parsed external run: trajectory and the dumped frames (step, labels, grains).
@@ -928,24 +705,5 @@ ITEM: ATOMS id type x y z vx vy vz omegax omegay omegaz radius mass \n\
         p.push(glam::DVec3::new(1.9, 0.0, 0.0), glam::DVec3::ZERO, 1.0, 1.0, 0);
         let (m, n) = grain_overlaps(&p, 0.03);
         assert!((m - 0.1).abs() < 1e-12 && n == 1);
-    }
-}
-
-#[cfg(test)]
-mod process_tests {
-    use super::*;
-
-    /// The sampled peak covers the child's process group, and a finished child still reports the
-    /// peak sampled while it ran.
-    #[test]
-    fn a_child_process_reports_its_peak_memory() {
-        let tmp = tempfile::tempdir().unwrap();
-        let mut cmd = Command::new("sleep");
-        cmd.arg("0.3");
-        let end = run_process(&mut cmd, &tmp.path().join("log"), Duration::from_secs(10)).unwrap();
-        assert_eq!(end.code, Some(0));
-        let b = end.peak_rss_bytes.expect("sampled while sleeping");
-        assert!(b > 100 << 10 && b < 1 << 30, "sleep's resident memory: {b} B");
-        assert_eq!(group_peak_rss(u32::MAX), None, "no such process group");
     }
 }

@@ -14,7 +14,7 @@ pub fn command(binary: &Path, manifest: &Manifest, ranks: usize) -> Command {
     let mut c;
     if ranks > 1 {
         c = Command::new("mpirun");
-        if super::super::running_as_root() {
+        if super::super::process::running_as_root() {
             c.arg("--allow-run-as-root");
         }
         c.args(["-np", &ranks.to_string(), "stdbuf", "-o0", "-e0"]);
