@@ -19,7 +19,7 @@ use serde::{Deserialize, Serialize};
 
 /// Chunk size of every parallel loop over particles. Fixed, so results never depend on threads.
 /// It also sets the load balance of the step's loops: 128 instead of 512 made two threads 2.8×
-/// slower on a settled 5,233-grain bed (README, Speed).
+/// slower on a settled 5,233-grain bed (docs/performance.md).
 pub const CHUNK: usize = 512;
 
 /// The pair list, the wall-candidate list and their histories.

@@ -27,7 +27,7 @@ fn every_ci_and_bench_case_resolves() {
     assert!(n >= 7, "{n} case and suite files");
 }
 
-/// The friction split (README, cross-code results) switches friction per pair and changes
+/// The friction split (docs/diagnostics.md) switches friction per pair and changes
 /// nothing else: μ_s per (grain–grain, grain–wall, grain–projectile) pair as its names say.
 #[test]
 fn friction_split_switches_only_friction() {
