@@ -27,4 +27,5 @@ pub mod progress;
 pub mod provenance;
 pub mod report;
 pub mod runner;
+pub mod stop;
 pub mod verify;

@@ -16,6 +16,7 @@ use crate::engine::walls::{Cylinder, Shape};
 use crate::engine::{MaterialTable, PairLaw, PairMaterial, Particles, World, WorldConfig};
 use crate::model::Oscillator;
 use crate::progress::Progress;
+use crate::stop::StopRequest;
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
@@ -142,6 +143,19 @@ pub struct PrepOptions {
     /// Stop with a checkpoint once this much wall time has passed (checked every stage check
     /// interval, i.e. every 2–10 ms of simulated time). Needs `checkpoint`; ignored without one.
     pub wall_limit: Option<Duration>,
+    /// Checked before every step: once made, the preparation finishes the step it is in, writes
+    /// its checkpoint (if it has one) and returns [`Prepared::Interrupted`] (the CLI makes the
+    /// request from SIGINT, SIGTERM and its warning signal).
+    pub stop: StopRequest,
+}
+
+/// What stopped a preparation before the bed was complete.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum StopCause {
+    /// [`PrepOptions::wall_limit`].
+    WallLimit,
+    /// [`PrepOptions::stop`]; the words for its cause (e.g. `SIGTERM`).
+    Requested(String),
 }
 
 /// The result of [`prepare_with`].
@@ -149,14 +163,17 @@ pub struct PrepOptions {
 pub enum Prepared {
     /// The bed is complete.
     Done(Box<Bed>),
-    /// The wall limit stopped the preparation; it continues from `checkpoint`.
+    /// The wall limit or a stop request stopped the preparation; it continues from `checkpoint`.
     Interrupted {
         /// Stage that was running.
         stage: String,
         /// Simulated time of the preparation so far (s).
         sim_time: f64,
-        /// The checkpoint written.
-        checkpoint: PathBuf,
+        /// The checkpoint written (`None`: the preparation had no checkpoint file, so a stop
+        /// request lost it).
+        checkpoint: Option<PathBuf>,
+        /// What stopped it.
+        cause: StopCause,
     },
 }
 
@@ -248,10 +265,10 @@ impl PrepState {
     }
 }
 
-/// Why [`run_stage`] returned.
+/// Why [`Runner::run_stage`] returned.
 enum StageEnd {
     Finished,
-    Interrupted,
+    Interrupted(StopCause),
 }
 
 struct Runner<'a> {
@@ -276,10 +293,25 @@ impl Runner<'_> {
         let pos = *st.in_stage.get_or_insert(InStage { t0: st.world.time, s0: st.world.step, wall_before: 0.0 });
         let start = Instant::now();
         let every = ((check / st.world.cfg.h).round() as u64).max(1);
+        let opts = self.opts;
+        let stop = || opts.stop.is_requested();
         let ended_by;
         loop {
             let w = &mut st.world;
-            w.run_steps(every).map_err(|e| BedError::Diverged { stage: name.to_string(), source: e })?;
+            // To the next stage check (a stage stopped between two continues to the next one, so
+            // the checks fall on the same steps as in a preparation that was never stopped).
+            let n = every - (w.step - pos.s0) % every;
+            let taken =
+                w.run_steps_until(n, &stop).map_err(|e| BedError::Diverged { stage: name.to_string(), source: e })?;
+            if taken < n {
+                let cause = StopCause::Requested(opts.stop.describe().unwrap_or_default());
+                if let Some(path) = &opts.checkpoint {
+                    st.in_stage = Some(InStage { wall_before: pos.wall_before + start.elapsed().as_secs_f64(), ..pos });
+                    st.save(path)?;
+                    self.last_checkpoint = Instant::now();
+                }
+                return Ok(StageEnd::Interrupted(cause));
+            }
             let elapsed = w.time - pos.t0;
             let ke = inside_ke(w, rc);
             let (mut inside, mut above, mut outside) = (0usize, 0usize, 0usize);
@@ -315,7 +347,7 @@ impl Runner<'_> {
                 st.save(path)?;
                 self.last_checkpoint = Instant::now();
                 if out_of_time {
-                    return Ok(StageEnd::Interrupted);
+                    return Ok(StageEnd::Interrupted(StopCause::WallLimit));
                 }
             }
         }
@@ -493,12 +525,12 @@ pub fn prepare_with(recipe: &BedRecipe, opts: &PrepOptions, progress: &mut dyn P
             }
             Phase::Done => unreachable!(),
         };
-        if let StageEnd::Interrupted = end {
-            let checkpoint = opts.checkpoint.clone().expect("interrupted only with a checkpoint");
+        if let StageEnd::Interrupted(cause) = end {
             return Ok(Prepared::Interrupted {
                 stage: st.phase.name().to_string(),
                 sim_time: st.world.time,
-                checkpoint,
+                checkpoint: opts.checkpoint.clone(),
+                cause,
             });
         }
         // Leave the stage.
@@ -606,6 +638,41 @@ mod tests {
 
     fn recipe() -> BedRecipe {
         Case::from_file(Path::new("tests/cases/bed-tiny.toml")).expect("tiny bed case").bed
+    }
+
+    /// A preparation checkpoint with flipped bits, or cut short, is refused with a message that
+    /// names the file; the intact one loads.
+    #[test]
+    fn a_damaged_or_truncated_preparation_checkpoint_is_refused() {
+        let r = recipe();
+        let lattice = initial_lattice(&r, hopper_heights(&r).1);
+        let st = PrepState {
+            recipe_hash: r.hash(),
+            ejecta_version: crate::provenance::VERSION.to_string(),
+            phase: Phase::Pour,
+            in_stage: None,
+            logs: Vec::new(),
+            spilled: 0,
+            removed: 0,
+            invocations: 1,
+            world: initial_world(&r, lattice, 0.1),
+        };
+        let tmp = tempfile::tempdir().unwrap();
+        let path = checkpoint_path(tmp.path(), &r);
+        st.save(&path).unwrap();
+        let good = std::fs::read(&path).unwrap();
+        assert_eq!(PrepState::load(&path, &r).unwrap().world.particles.len(), st.world.particles.len());
+        let mut flipped = good.clone();
+        for k in 0..8 {
+            let i = crate::checkpoint::HEADER_LEN + (k * 997) % (good.len() - crate::checkpoint::HEADER_LEN);
+            flipped[i] ^= 1 << k;
+        }
+        for (bytes, why) in [(flipped, "damaged EJ-BED checkpoint"), (good[..good.len() / 2].to_vec(), "truncated EJ-BED")] {
+            std::fs::write(&path, &bytes).unwrap();
+            let e = PrepState::load(&path, &r).err().expect("refused").to_string();
+            assert!(e.contains(&path.display().to_string()) && e.contains(why), "{e}");
+            assert!(e.contains("cannot continue this bed preparation"), "{e}");
+        }
     }
 
     /// Regression (procedure 6): the container jumped by A sin(ω t_start) in one step when the

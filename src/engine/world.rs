@@ -774,6 +774,21 @@ impl World {
         })
     }
 
+    /// Advances up to `n` steps, checking `stop` before each one: returns the steps taken (fewer
+    /// than `n` once `stop` says true), stopping at the first divergence. The state after `k`
+    /// steps is the same, bit for bit, as after [`World::run_steps`]`(k)`.
+    pub fn run_steps_until(&mut self, n: u64, stop: &(dyn Fn() -> bool + Sync)) -> Result<u64, Diverged> {
+        self.in_pool(|w| {
+            for k in 0..n {
+                if stop() {
+                    return Ok(k);
+                }
+                w.step_inner()?;
+            }
+            Ok(n)
+        })
+    }
+
     /// Advances one step.
     pub fn step(&mut self) -> Result<(), Diverged> {
         self.run_steps(1)

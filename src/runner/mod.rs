@@ -58,6 +58,9 @@ pub enum Status {
     Failed,
     /// The native engine stopped on a NaN or a fatal overlap.
     Diverged,
+    /// Stopped by a stop request (a signal) before the end: an interim result of the state at the
+    /// checkpoint; `ejecta run --resume` continues the run. Not a finished result.
+    Interrupted,
 }
 
 /// Provenance of a run.

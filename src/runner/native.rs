@@ -22,6 +22,7 @@ use crate::engine::walls::{Shape, mesh};
 use crate::engine::{MaterialTable, PairLaw, World, WorldConfig};
 use crate::metrics::{self, Container, CrossingTracker};
 use crate::progress::Progress;
+use crate::stop::StopRequest;
 use glam::{DQuat, DVec3};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
@@ -39,6 +40,10 @@ pub struct Options {
     pub command: String,
     /// Stop (leaving a checkpoint, status unchanged) after this much wall time in this process.
     pub wall_limit: Option<Duration>,
+    /// Checked before every step: once made, the run finishes the step it is in, writes a
+    /// checkpoint and an interim result.json with status `interrupted`, and returns that result
+    /// (the CLI makes the request from SIGINT, SIGTERM and its warning signal).
+    pub stop: StopRequest,
 }
 
 /// The material table of an impact world: 0 grain, 1 container, 2 projectile. With
@@ -357,17 +362,24 @@ fn drive(
     let mut status = Status::Ok;
     let mut failure = None;
     let stop_reason;
+    let stop = || opts.stop.is_requested();
     loop {
         if st.world.step >= max_steps {
             stop_reason = "max_time".to_string();
             break;
         }
-        let n = every.min(max_steps - st.world.step);
-        if let Err(d) = st.world.run_steps(n) {
-            status = Status::Diverged;
-            failure = Some(d.to_string());
-            stop_reason = "diverged".to_string();
-            break;
+        // To the next series sample (a run stopped between two continues to the next one, so the
+        // samples fall on the same steps as in a run that was never stopped).
+        let n = (every - st.world.step % every).min(max_steps - st.world.step);
+        match st.world.run_steps_until(n, &stop) {
+            Err(d) => {
+                status = Status::Diverged;
+                failure = Some(d.to_string());
+                stop_reason = "diverged".to_string();
+                break;
+            }
+            Ok(taken) if taken < n => return interrupt(case, &mut st, dir, opts, progress, wall0, start),
+            Ok(_) => {}
         }
         let row = sample(&mut st, case, &c);
         st.series.push(row);
@@ -418,6 +430,32 @@ fn drive(
             result.penetration_depth_mm_final,
             result.steps,
             result.wall_time_s
+        ),
+    );
+    Ok(result)
+}
+
+/// Stops the run on its stop request: a checkpoint and an interim result.json with status
+/// `interrupted` (the state at the checkpoint), returned.
+fn interrupt(
+    case: &Case,
+    st: &mut RunState,
+    dir: &Path,
+    opts: &Options,
+    progress: &mut dyn Progress,
+    wall0: f64,
+    start: Instant,
+) -> Result<RunResult, RunError> {
+    st.wall_time = wall0 + start.elapsed().as_secs_f64();
+    checkpoint(dir, st)?;
+    let cause = opts.stop.describe().unwrap_or_else(|| "a stop request".into());
+    let result = finish(case, st, Status::Interrupted, None, format!("interrupted ({cause})"), opts);
+    write_result(dir, &result)?;
+    progress.finish(
+        "impact",
+        &format!(
+            "interrupted by {cause} at t = {:.4} s (step {}); checkpoint written, resume with --resume",
+            st.world.time, st.world.step
         ),
     );
     Ok(result)
