@@ -1,7 +1,9 @@
-//! `ejecta bed CASE`: prepare or fetch the cached bed, print its packing fraction.
+//! `ejecta bed CASE`: prepare or fetch the cached bed, print its packing fraction. SIGINT,
+//! SIGTERM and `--checkpoint-signal` stop a preparation with its checkpoint (exit 3).
 
 use super::progress::Bar;
 use super::run::secs;
+use super::signals::{self, SignalArgs};
 use super::{InputError, Outcome};
 use ejecta::bed::{self, Bed, prepare};
 use ejecta::case::Case;
@@ -36,19 +38,23 @@ pub struct Args {
     /// command again to continue.
     #[arg(long, conflicts_with = "no_checkpoint")]
     wall_limit: Option<f64>,
-    /// Neither read nor write a preparation checkpoint.
+    /// Neither read nor write a preparation checkpoint (a signal then stops the preparation
+    /// without one: it starts over next time).
     #[arg(long)]
     no_checkpoint: bool,
+    #[command(flatten)]
+    signals: SignalArgs,
 }
 
 /// Prepares the bed of `case` into the cache `dir`, continuing from and writing the
-/// preparation checkpoint unless `opts.checkpoint` is `None`. `Ok(None)`: stopped by the wall limit.
+/// preparation checkpoint unless `opts.checkpoint` is `None`. `Ok(Err(outcome))`: stopped by the
+/// wall limit ([`Outcome::Failed`]) or the stop request ([`Outcome::Interrupted`]).
 pub fn prepare_into_cache(
     case: &Case,
     dir: &std::path::Path,
     opts: &prepare::PrepOptions,
     quiet: bool,
-) -> Result<Option<Bed>, InputError> {
+) -> Result<Result<Bed, Outcome>, InputError> {
     let (csv, json) = bed::cache_paths(dir, &case.bed);
     std::fs::create_dir_all(dir).map_err(|e| anyhow::anyhow!("cannot create bed cache {}: {e}", dir.display()))?;
     match &opts.checkpoint {
@@ -59,19 +65,29 @@ pub fn prepare_into_cache(
     match prepare::prepare_with(&case.bed, opts, &mut bar).map_err(|e| anyhow::anyhow!(e))? {
         prepare::Prepared::Done(mut b) => {
             b.write(&csv, &json)?;
-            Ok(Some(*b))
+            Ok(Ok(*b))
         }
-        prepare::Prepared::Interrupted { stage, sim_time, checkpoint } => {
-            eprintln!(
-                "stopped by the wall limit in stage {stage} at {sim_time:.4} s simulated; checkpoint {}; run the same command again to continue",
-                checkpoint.display()
-            );
-            Ok(None)
+        prepare::Prepared::Interrupted { stage, sim_time, checkpoint, cause } => {
+            let (by, outcome) = match cause {
+                prepare::StopCause::WallLimit => ("the wall limit".to_string(), Outcome::Failed),
+                prepare::StopCause::Requested(why) => (why, Outcome::Interrupted),
+            };
+            match checkpoint {
+                Some(c) => eprintln!(
+                    "stopped by {by} in stage {stage} at {sim_time:.4} s simulated; checkpoint {}; run the same command again to continue",
+                    c.display()
+                ),
+                None => eprintln!(
+                    "stopped by {by} in stage {stage} at {sim_time:.4} s simulated; no checkpoint (--no-checkpoint), so the preparation starts over next time"
+                ),
+            }
+            Ok(Err(outcome))
         }
     }
 }
 
 pub fn run(a: Args) -> Result<Outcome, InputError> {
+    let stop = signals::install(a.signals.checkpoint_signal)?;
     let case = Case::from_file(&a.case)?;
     let dir = a.beds.unwrap_or_else(bed::cache_dir);
     let (csv, _) = bed::cache_paths(&dir, &case.bed);
@@ -87,6 +103,7 @@ pub fn run(a: Args) -> Result<Outcome, InputError> {
                 checkpoint: (!a.no_checkpoint).then(|| prepare::checkpoint_path(&dir, &case.bed)),
                 checkpoint_every: secs("--checkpoint-every", a.checkpoint_every)?,
                 wall_limit: secs("--wall-limit", a.wall_limit)?,
+                stop,
             };
             if a.force
                 && let Some(c) = &opts.checkpoint
@@ -95,8 +112,8 @@ pub fn run(a: Args) -> Result<Outcome, InputError> {
                 std::fs::remove_file(c).map_err(|e| anyhow::anyhow!("cannot remove {}: {e}", c.display()))?;
             }
             match prepare_into_cache(&case, &dir, &opts, a.quiet)? {
-                Some(b) => b,
-                None => return Ok(Outcome::Failed),
+                Ok(b) => b,
+                Err(stopped) => return Ok(stopped),
             }
         }
     };

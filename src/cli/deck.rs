@@ -33,7 +33,10 @@ pub struct Args {
 pub fn run(a: Args) -> Result<Outcome, InputError> {
     let engine = Engine::from_name(&a.engine).ok_or_else(|| anyhow!("unknown engine {}", a.engine))?;
     let case = Case::from_file(&a.case)?;
-    let bed = load_bed(&case, a.bed.as_deref(), a.beds.as_deref(), 0, true)?;
+    let bed = match load_bed(&case, a.bed.as_deref(), a.beds.as_deref(), 0, true, &Default::default())? {
+        Ok(b) => b,
+        Err(stopped) => return Ok(stopped),
+    };
     let opts = DeckOptions { frames: a.frames, ..DeckOptions::default() };
     let deck = external::deck(engine, &case, &bed, &opts)?;
     deck.write(&a.out)?;

@@ -1,4 +1,9 @@
 //! Subcommands. Each file holds one; this module parses and dispatches.
+//!
+//! Exit codes ([`EXIT_CODES`]): 0 success; 1 a check, gate or run failed (and `bed --wall-limit`
+//! stopped); 2 bad input or usage (including a damaged, truncated or foreign checkpoint); 3
+//! interrupted by SIGINT, SIGTERM or the `--checkpoint-signal` warning signal, with a checkpoint
+//! written to continue from; 128 + N killed at once by a second SIGINT (130) or SIGTERM (143).
 
 mod bed;
 mod bench;
@@ -6,6 +11,7 @@ mod calibrate;
 mod deck;
 mod progress;
 mod run;
+mod signals;
 mod stiffness;
 mod validate;
 mod verify;
@@ -16,7 +22,7 @@ use std::process::ExitCode;
 /// Low-speed impacts into granular beds: a native SSDEM engine with pkdgrav's contact physics,
 /// the cases of Schwartz et al. (2014), and cross-code validation against LIGGGHTS and YADE.
 #[derive(Parser)]
-#[command(name = "ejecta", version, about, long_about = None)]
+#[command(name = "ejecta", version, about, long_about = None, after_help = EXIT_CODES)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -29,8 +35,10 @@ enum Command {
     /// pkdgrav's stiffness utility: k_n, k_t, contact duration and time step.
     Stiffness(stiffness::Args),
     /// Prepare (or fetch from the cache) the bed of a case and print its packing fraction.
+    #[command(after_help = EXIT_CODES)]
     Bed(bed::Args),
     /// Run one impact case and write its run directory (result.json, series.csv, snapshots).
+    #[command(after_help = EXIT_CODES)]
     Run(run::Args),
     /// Throughput of the native engine on the standard beds (static and impact phases).
     Bench(bench::Args),
@@ -43,13 +51,30 @@ enum Command {
     Validate(validate::Args),
 }
 
+/// The exit codes, as `ejecta --help` prints them.
+pub const EXIT_CODES: &str = "\
+Exit codes:
+  0    success
+  1    a check, gate or run failed (`bed --wall-limit`: stopped, run it again to continue)
+  2    bad input or usage, including a damaged, truncated or foreign checkpoint
+  3    interrupted (`run`, `bed`) by SIGINT, SIGTERM or the --checkpoint-signal warning signal:
+       the current step finished, a checkpoint and (`run`) a result.json with status
+       \"interrupted\" were written; continue with `ejecta run --resume DIR` or the same
+       `ejecta bed` command
+  130  a second SIGINT while stopping: exited at once (143 for a second SIGTERM)";
+
 /// Outcome of a subcommand, mapped to the exit code.
 pub enum Outcome {
     /// Everything passed (exit 0).
     Ok,
     /// A check, gate or run failed (exit 1).
     Failed,
+    /// Stopped by a signal with a checkpoint to continue from (exit 3).
+    Interrupted,
 }
+
+/// Exit code of [`Outcome::Interrupted`].
+pub const EXIT_INTERRUPTED: u8 = 3;
 
 /// An input or usage error (exit 2).
 pub struct InputError(pub anyhow::Error);
@@ -84,6 +109,7 @@ pub fn main() -> ExitCode {
     match res {
         Ok(Outcome::Ok) => ExitCode::SUCCESS,
         Ok(Outcome::Failed) => ExitCode::from(1),
+        Ok(Outcome::Interrupted) => ExitCode::from(EXIT_INTERRUPTED),
         Err(InputError(e)) => {
             eprintln!("error: {e:#}");
             ExitCode::from(2)

@@ -1,14 +1,20 @@
 //! `ejecta run CASE [--engine native|liggghts|yade] [--out DIR] [--threads N] [--json]` and
 //! `ejecta run --resume DIR` (native). External engines: `--threads` is the MPI ranks (LIGGGHTS)
 //! or OpenMP threads (YADE), `--wall-limit` the hard wall-clock limit (default 6 h).
+//!
+//! A native run stopped by SIGINT, SIGTERM or `--checkpoint-signal` ([`super::signals`]) writes
+//! a checkpoint and an interim result.json (status `interrupted`) and exits 3; `--resume`
+//! continues it bit for bit.
 
 use super::progress::Bar;
+use super::signals::{self, SignalArgs};
 use super::{InputError, Outcome};
 use anyhow::{Context, anyhow};
 use ejecta::bed::{self, Bed};
 use ejecta::case::Case;
 use ejecta::external::{self, Engine};
 use ejecta::runner::{self, RunResult, Status, native};
+use ejecta::stop::StopRequest;
 use std::path::{Path, PathBuf};
 use std::time::Duration;
 
@@ -49,6 +55,8 @@ pub struct Args {
     /// No progress output.
     #[arg(long)]
     quiet: bool,
+    #[command(flatten)]
+    signals: SignalArgs,
 }
 
 pub(crate) fn secs(name: &str, v: Option<f64>) -> Result<Option<Duration>, InputError> {
@@ -59,50 +67,61 @@ pub(crate) fn secs(name: &str, v: Option<f64>) -> Result<Option<Duration>, Input
     }
 }
 
-/// The bed for a case: an explicit file, or the cache (prepared on first use).
+/// The bed for a case: an explicit file, or the cache (prepared on first use; `Err(outcome)`
+/// if `stop` stopped the preparation, which continues from its checkpoint next time).
 pub fn load_bed(
     case: &Case,
     bed_file: Option<&Path>,
     beds: Option<&Path>,
     threads: usize,
     quiet: bool,
-) -> Result<Bed, InputError> {
+    stop: &StopRequest,
+) -> Result<Result<Bed, Outcome>, InputError> {
     if let Some(f) = bed_file {
         let json = f.with_extension("json");
-        return Ok(Bed::read(f, &json, Some(&case.bed.hash()))?);
+        return Ok(Ok(Bed::read(f, &json, Some(&case.bed.hash()))?));
     }
     let dir = beds.map(Path::to_path_buf).unwrap_or_else(bed::cache_dir);
     if let Some(b) = Bed::load_cached(&dir, &case.bed)? {
-        return Ok(b);
+        return Ok(Ok(b));
     }
     eprintln!("bed not cached; preparing it once (later runs reuse it)");
     let opts = bed::prepare::PrepOptions {
         threads,
         checkpoint: Some(bed::prepare::checkpoint_path(&dir, &case.bed)),
+        stop: stop.clone(),
         ..Default::default()
     };
-    Ok(super::bed::prepare_into_cache(case, &dir, &opts, quiet)?.expect("no wall limit was set"))
+    super::bed::prepare_into_cache(case, &dir, &opts, quiet)
 }
 
 pub fn run(a: Args) -> Result<Outcome, InputError> {
+    // Native runs (and their bed preparation) stop with a checkpoint on a signal; an external
+    // engine's run keeps the default actions (the signal ends ejecta and its code at once).
+    let native_run = a.resume.is_some() || Engine::from_name(&a.engine).is_none();
+    let stop = if native_run { signals::install(a.signals.checkpoint_signal)? } else { StopRequest::new() };
     let opts = native::Options {
         threads: a.threads,
         checkpoint_every: secs("--checkpoint-every", a.checkpoint_every)?,
         command: std::env::args().collect::<Vec<_>>().join(" "),
         wall_limit: secs("--wall-limit", a.wall_limit)?,
+        stop: stop.clone(),
     };
     let mut bar = Bar::new(a.quiet);
-    let result: RunResult = if let Some(dir) = &a.resume {
+    let (result, dir): (RunResult, PathBuf) = if let Some(dir) = &a.resume {
         if !dir.join("checkpoint.bin").exists() {
             return Err(anyhow!("{} has no checkpoint.bin to resume from", dir.display()).into());
         }
-        native::resume(dir, &opts, &mut bar)?
+        (native::resume(dir, &opts, &mut bar)?, dir.clone())
     } else {
         let path = a.case.as_ref().context("a case file is required")?;
         let case = Case::from_file(path)?;
-        let bed = load_bed(&case, a.bed.as_deref(), a.beds.as_deref(), a.threads, a.quiet)?;
+        let bed = match load_bed(&case, a.bed.as_deref(), a.beds.as_deref(), a.threads, a.quiet, &stop)? {
+            Ok(b) => b,
+            Err(stopped) => return Ok(stopped),
+        };
         let dir = a.out.clone().unwrap_or_else(|| PathBuf::from("runs").join(&case.name).join(&a.engine));
-        match Engine::from_name(&a.engine) {
+        let result = match Engine::from_name(&a.engine) {
             None => native::run(&case, &bed, &dir, &opts, &mut bar)?,
             Some(engine) => {
                 // A missing binary or an unsupported case is a usage error (exit 2); a failed run
@@ -118,7 +137,8 @@ pub fn run(a: Args) -> Result<Outcome, InputError> {
                 }
                 external::run(engine, &case, &bed, &dir, &ropts)?
             }
-        }
+        };
+        (result, dir)
     };
     if a.json {
         println!("{}", serde_json::to_string_pretty(&result)?);
@@ -127,6 +147,15 @@ pub fn run(a: Args) -> Result<Outcome, InputError> {
     }
     Ok(match result.status {
         Status::Ok => Outcome::Ok,
+        Status::Interrupted => {
+            eprintln!(
+                "{}: checkpoint written at t = {:.4} s; continue with `ejecta run --resume {}`",
+                result.stop_reason,
+                result.sim_time_s,
+                dir.display()
+            );
+            Outcome::Interrupted
+        }
         _ => Outcome::Failed,
     })
 }

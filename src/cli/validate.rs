@@ -308,7 +308,10 @@ fn run_all(
     let mut bar = SuiteBar::new(n, a.quiet);
     let mut k = 0;
     for case in &suite.cases {
-        let bed = super::run::load_bed(case, None, a.beds.as_deref(), a.threads, a.quiet)?;
+        let bed = match super::run::load_bed(case, None, a.beds.as_deref(), a.threads, a.quiet, &Default::default())? {
+            Ok(b) => b,
+            Err(_) => unreachable!("validate sets neither a wall limit nor a stop request"),
+        };
         for engine in engines {
             let dir = a.runs.join(&case.name).join(engine);
             bar.start_case(k, n, &format!("{} [{engine}]", case.name));
@@ -329,7 +332,7 @@ fn run_all(
                 let command = std::env::args().collect::<Vec<_>>().join(" ");
                 let result = if engine == "native" {
                     let opts =
-                        native::Options { threads: a.threads, checkpoint_every: None, command, wall_limit: None };
+                        native::Options { threads: a.threads, command, ..Default::default() };
                     Ok(native::run(case, &bed, &dir, &opts, &mut bar)?)
                 } else {
                     let e = Engine::from_name(engine).expect("validated engine name");

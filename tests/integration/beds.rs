@@ -56,6 +56,7 @@ fn preparation_continued_from_checkpoints_gives_the_same_bed_bit_for_bit() {
         checkpoint: Some(ckpt.clone()),
         checkpoint_every: None,
         wall_limit: Some(Duration::ZERO),
+        ..PrepOptions::default()
     };
     let mut invocations = 0;
     let resumed = loop {
@@ -63,7 +64,10 @@ fn preparation_continued_from_checkpoints_gives_the_same_bed_bit_for_bit() {
         assert!(invocations < 10_000, "the preparation does not progress");
         match prepare::prepare_with(&case.bed, &opts, &mut Silent).unwrap() {
             Prepared::Done(b) => break *b,
-            Prepared::Interrupted { checkpoint, .. } => assert_eq!(checkpoint, ckpt),
+            Prepared::Interrupted { checkpoint, cause, .. } => {
+                assert_eq!(checkpoint.as_ref(), Some(&ckpt));
+                assert_eq!(cause, prepare::StopCause::WallLimit);
+            }
         }
     };
     assert!(invocations > 100, "{invocations} invocations");
