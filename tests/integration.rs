@@ -10,6 +10,7 @@ mod integration {
     pub mod common;
     mod cross_code;
     mod runs;
+    mod signals;
     mod validate;
     mod verify;
 }
