@@ -64,7 +64,10 @@ pub fn decode<T: serde::de::DeserializeOwned>(tag: &[u8; 8], bytes: &[u8]) -> Re
     let body = &bytes[HEADER_LEN..];
     if len != body.len() as u64 {
         let what = if (body.len() as u64) < len { "truncated" } else { "damaged" };
-        return Err(format!("{what} {kind} checkpoint: the frame announces {len} bytes of state, the file holds {}", body.len()));
+        return Err(format!(
+            "{what} {kind} checkpoint: the frame announces {len} bytes of state, the file holds {}",
+            body.len()
+        ));
     }
     if Sha256::digest(body).as_slice() != &bytes[20..HEADER_LEN] {
         return Err(format!(
@@ -105,7 +108,9 @@ mod tests {
         let mut v2 = b"EJ-TEST ".to_vec();
         v2.extend_from_slice(&2u32.to_le_bytes());
         v2.extend_from_slice(body);
-        assert!(decode::<State>(b"EJ-TEST ", &v2).unwrap_err().contains("checkpoint format 2, this build reads format 3"));
+        assert!(
+            decode::<State>(b"EJ-TEST ", &v2).unwrap_err().contains("checkpoint format 2, this build reads format 3")
+        );
     }
 
     /// Any flipped bit in the body or its recorded SHA-256, and any truncation, is refused.

@@ -57,9 +57,9 @@ impl StopRequest {
 /// `a stop request`.
 pub fn describe_cause(cause: usize) -> String {
     match i32::try_from(cause) {
-        Ok(sig) if sig > 0 => signal_hook::low_level::signal_name(sig)
-            .map(str::to_string)
-            .unwrap_or_else(|| format!("signal {sig}")),
+        Ok(sig) if sig > 0 => {
+            signal_hook::low_level::signal_name(sig).map(str::to_string).unwrap_or_else(|| format!("signal {sig}"))
+        }
         _ => "a stop request".to_string(),
     }
 }

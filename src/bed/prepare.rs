@@ -667,7 +667,9 @@ mod tests {
             let i = crate::checkpoint::HEADER_LEN + (k * 997) % (good.len() - crate::checkpoint::HEADER_LEN);
             flipped[i] ^= 1 << k;
         }
-        for (bytes, why) in [(flipped, "damaged EJ-BED checkpoint"), (good[..good.len() / 2].to_vec(), "truncated EJ-BED")] {
+        for (bytes, why) in
+            [(flipped, "damaged EJ-BED checkpoint"), (good[..good.len() / 2].to_vec(), "truncated EJ-BED")]
+        {
             std::fs::write(&path, &bytes).unwrap();
             let e = PrepState::load(&path, &r).err().expect("refused").to_string();
             assert!(e.contains(&path.display().to_string()) && e.contains(why), "{e}");

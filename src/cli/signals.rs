@@ -55,8 +55,12 @@ fn describe(sig: i32) -> String {
 pub fn install(warning: Option<i32>) -> anyhow::Result<StopRequest> {
     let mut sigs = vec![SIGINT, SIGTERM];
     sigs.extend(warning.filter(|w| !sigs.contains(w)));
-    let mut signals = Signals::new(&sigs)
-        .map_err(|e| anyhow!("cannot install the handlers of {}: {e}", sigs.iter().map(|&s| describe(s)).collect::<Vec<_>>().join(", ")))?;
+    let mut signals = Signals::new(&sigs).map_err(|e| {
+        anyhow!(
+            "cannot install the handlers of {}: {e}",
+            sigs.iter().map(|&s| describe(s)).collect::<Vec<_>>().join(", ")
+        )
+    })?;
     let stop = StopRequest::new();
     let request = stop.clone();
     std::thread::Builder::new()
@@ -68,7 +72,10 @@ pub fn install(warning: Option<i32>) -> anyhow::Result<StopRequest> {
                     std::process::exit(128 + sig);
                 }
                 if !request.is_requested() {
-                    eprintln!("{}: stopping after the current step with a checkpoint (again to exit at once)", describe(sig));
+                    eprintln!(
+                        "{}: stopping after the current step with a checkpoint (again to exit at once)",
+                        describe(sig)
+                    );
                 }
                 request.request(sig as usize);
             }

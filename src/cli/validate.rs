@@ -331,8 +331,7 @@ fn run_all(
             } else {
                 let command = std::env::args().collect::<Vec<_>>().join(" ");
                 let result = if engine == "native" {
-                    let opts =
-                        native::Options { threads: a.threads, command, ..Default::default() };
+                    let opts = native::Options { threads: a.threads, command, ..Default::default() };
                     Ok(native::run(case, &bed, &dir, &opts, &mut bar)?)
                 } else {
                     let e = Engine::from_name(engine).expect("validated engine name");

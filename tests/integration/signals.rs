@@ -40,7 +40,16 @@ fn reference() -> &'static (PathBuf, String) {
         let _ = std::fs::remove_dir_all(&dir);
         let case = short_case(&dir, SIGNAL_CASE_TIME);
         let out = dir.join("straight");
-        ejecta().arg("run").arg(&case).arg("--quiet").arg("--bed").arg(ci_bed()).arg("--out").arg(&out).assert().success();
+        ejecta()
+            .arg("run")
+            .arg(&case)
+            .arg("--quiet")
+            .arg("--bed")
+            .arg(ci_bed())
+            .arg("--out")
+            .arg(&out)
+            .assert()
+            .success();
         let hash = result(&out)["final_state_hash"].as_str().unwrap().to_string();
         (out, hash)
     })
@@ -262,7 +271,8 @@ fn a_bed_preparation_checkpoint_with_flipped_bits_or_truncated_is_refused() {
     for k in 0..8 {
         flipped[ejecta::checkpoint::HEADER_LEN + (k * 7919) % n] ^= 1 << k;
     }
-    for (bytes, why) in [(flipped, "damaged EJ-BED checkpoint"), (good[..good.len() / 3].to_vec(), "truncated EJ-BED")] {
+    for (bytes, why) in [(flipped, "damaged EJ-BED checkpoint"), (good[..good.len() / 3].to_vec(), "truncated EJ-BED")]
+    {
         std::fs::write(&ckpt, &bytes).unwrap();
         let o = ejecta().args(["bed", TINY_BED, "--beds", beds, "--threads", "1"]).output().unwrap();
         let err = String::from_utf8_lossy(&o.stderr);
