@@ -26,6 +26,7 @@ pub mod nan_null;
 pub mod progress;
 pub mod provenance;
 pub mod report;
+pub mod rundir;
 pub mod runner;
 pub mod stop;
 pub mod verify;

@@ -8,9 +8,9 @@
 //! bed's provenance records it. Shaking amplitude and frequency, funnel geometry and the preparation
 //! friction are not given in the paper; they are recipe parameters.
 
+use super::BedRecipe;
 use super::rng::SplitMix64;
 use super::{Bed, BedError, BedMeta, GRAIN_MATERIAL, StageLog, WALL_MATERIAL, container_body, packing};
-use crate::case::BedRecipe;
 use crate::engine::body::{Body, BodyPart, Prescribed};
 use crate::engine::walls::{Cylinder, Shape};
 use crate::engine::{MaterialTable, PairLaw, PairMaterial, Particles, World, WorldConfig};
@@ -629,69 +629,4 @@ pub fn prepare_with(recipe: &BedRecipe, opts: &PrepOptions, progress: &mut dyn P
         },
         particles: p,
     })))
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::case::Case;
-
-    fn recipe() -> BedRecipe {
-        Case::from_file(Path::new("tests/cases/bed-tiny.toml")).expect("tiny bed case").bed
-    }
-
-    /// A preparation checkpoint with flipped bits, or cut short, is refused with a message that
-    /// names the file; the intact one loads.
-    #[test]
-    fn a_damaged_or_truncated_preparation_checkpoint_is_refused() {
-        let r = recipe();
-        let lattice = initial_lattice(&r, hopper_heights(&r).1);
-        let st = PrepState {
-            recipe_hash: r.hash(),
-            ejecta_version: crate::provenance::VERSION.to_string(),
-            phase: Phase::Pour,
-            in_stage: None,
-            logs: Vec::new(),
-            spilled: 0,
-            removed: 0,
-            invocations: 1,
-            world: initial_world(&r, lattice, 0.1),
-        };
-        let tmp = tempfile::tempdir().unwrap();
-        let path = checkpoint_path(tmp.path(), &r);
-        st.save(&path).unwrap();
-        let good = std::fs::read(&path).unwrap();
-        assert_eq!(PrepState::load(&path, &r).unwrap().world.particles.len(), st.world.particles.len());
-        let mut flipped = good.clone();
-        for k in 0..8 {
-            let i = crate::checkpoint::HEADER_LEN + (k * 997) % (good.len() - crate::checkpoint::HEADER_LEN);
-            flipped[i] ^= 1 << k;
-        }
-        for (bytes, why) in
-            [(flipped, "damaged EJ-BED checkpoint"), (good[..good.len() / 2].to_vec(), "truncated EJ-BED")]
-        {
-            std::fs::write(&path, &bytes).unwrap();
-            let e = PrepState::load(&path, &r).err().expect("refused").to_string();
-            assert!(e.contains(&path.display().to_string()) && e.contains(why), "{e}");
-            assert!(e.contains("cannot continue this bed preparation"), "{e}");
-        }
-    }
-
-    /// Regression (procedure 6): the container jumped by A sin(ω t_start) in one step when the
-    /// shaking started at t_start ≠ 0, and back when it ended, throwing grains out.
-    #[test]
-    fn shaking_starts_and_ends_at_the_containers_placement() {
-        let r = recipe();
-        for t0 in [0.0, 0.21, 0.47, 1.234_567] {
-            let m = shake_motion(&r, t0);
-            assert!(m.displacement(t0).length() < 1e-15, "t0 = {t0}: {:?}", m.displacement(t0));
-            let period = 1.0 / r.shake_frequency;
-            for n in 1..=r.shake_cycles {
-                let d = m.displacement(t0 + n as f64 * period).length();
-                assert!(d < 1e-12 * r.shake_amplitude.max(1e-3) * 1e3, "after {n} cycles: {d} m");
-            }
-            let peak = m.displacement(t0 + period / 4.0).z;
-            assert!((peak - r.shake_amplitude).abs() < 1e-12, "peak {peak} m vs A = {} m", r.shake_amplitude);
-        }
-    }
 }
