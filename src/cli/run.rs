@@ -99,7 +99,8 @@ pub fn load_bed(
 pub fn run(a: Args) -> Result<Outcome, InputError> {
     // Native runs (and their bed preparation) stop with a checkpoint on a signal; an external
     // engine's run keeps the default actions (the signal ends ejecta and its code at once).
-    let native_run = a.resume.is_some() || Engine::from_name(&a.engine).is_none();
+    let external_engine = Engine::from_name(&a.engine).filter(|e| e.is_external());
+    let native_run = a.resume.is_some() || external_engine.is_none();
     let stop = if native_run { signals::install(a.signals.checkpoint_signal)? } else { StopRequest::new() };
     let opts = native::Options {
         threads: a.threads,
@@ -122,7 +123,7 @@ pub fn run(a: Args) -> Result<Outcome, InputError> {
             Err(stopped) => return Ok(stopped),
         };
         let dir = a.out.clone().unwrap_or_else(|| PathBuf::from("runs").join(&case.name).join(&a.engine));
-        let result = match Engine::from_name(&a.engine) {
+        let result = match external_engine {
             None => native::run(&case, &bed, &dir, &opts, &mut bar)?,
             Some(engine) => {
                 // A missing binary or an unsupported case is a usage error (exit 2); a failed run
