@@ -29,4 +29,5 @@ pub mod provenance;
 pub mod report;
 pub mod rundir;
 pub mod runner;
+pub mod stop;
 pub mod verify;

@@ -248,8 +248,7 @@ pub fn run_all<E: From<RunError>>(
             } else {
                 let command = opts.command.clone();
                 let result = if engine == Engine::Native {
-                    let o =
-                        native::Options { threads: opts.threads, checkpoint_every: None, command, wall_limit: None };
+                    let o = native::Options { threads: opts.threads, command, ..Default::default() };
                     Ok(native::run(case, &bed, &dir, &o, progress)?)
                 } else {
                     let ropts = external::RunOptions {

@@ -11,6 +11,7 @@ mod integration {
     mod cross_code;
     mod report;
     mod runs;
+    mod signals;
     mod validate;
     mod verify;
 }

@@ -201,7 +201,8 @@ pub fn run(a: Args) -> Result<Outcome, InputError> {
     };
     let mut bar = SuiteBar::new(suite.cases.len() * engines.len(), a.quiet);
     let runs = orchestrate::run_all(&opts, &suite, &engines, &mut notes, &mut bar, |case| {
-        super::run::load_bed(case, None, a.beds.as_deref(), a.threads, a.quiet)
+        super::run::load_bed(case, None, a.beds.as_deref(), a.threads, a.quiet, &Default::default())
+            .map(|b| b.unwrap_or_else(|_| unreachable!("validate sets neither a wall limit nor a stop request")))
     })?;
     let mut restitution = orchestrate::restitution(&suite, &engines, &a.runs, &mut notes);
     // Other engines run in this validation are compared with the native runs like recorded values.

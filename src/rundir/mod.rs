@@ -3,7 +3,7 @@
 //!
 //! ```text
 //! runs/<case>/<engine>/
-//!   result.json   metrics + provenance + status (ok | failed | diverged)
+//!   result.json   metrics + provenance + status (ok | failed | diverged | interrupted)
 //!   series.csv    t, tip height, v_z, F_z, depth, ejected mass, kinetic energy
 //!   snapshots/    grain states (CSV, exact) and VTK files for ParaView
 //!   case.json     the resolved case (used by --resume)
@@ -55,6 +55,9 @@ pub enum Status {
     Failed,
     /// The native engine stopped on a NaN or a fatal overlap.
     Diverged,
+    /// Stopped by a stop request (a signal) before the end: an interim result of the state at the
+    /// checkpoint; `ejecta run --resume` continues the run. Not a finished result.
+    Interrupted,
 }
 
 /// Provenance of a run.
