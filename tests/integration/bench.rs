@@ -102,7 +102,7 @@ fn bench_refuses_an_unknown_code_and_a_zero_thread_count() {
 /// ratio are in the JSON, and the ratio is the rows' mean native over mean external rate.
 fn check_vs(engine: Engine, test: &str) {
     if let Err(e) = ejecta::external::locate(engine) {
-        println!("SKIPPED {test}: {e}");
+        super::common::skip(test, &e.to_string());
         return;
     }
     let tmp = tempfile::tempdir().unwrap();

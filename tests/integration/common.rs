@@ -70,3 +70,13 @@ pub fn lattice_bed(case: &Case, layers: usize) -> Bed {
     bed.meta.content_hash = ejecta::provenance::sha256_hex(ejecta::bed::grains_csv(&bed.particles));
     bed
 }
+
+/// Reports that `test` cannot run here because `reason` (an external program is missing):
+/// prints `SKIPPED <test>: <reason>`, or fails the test when `EJECTA_NO_SKIP` is set (as CI sets
+/// it), so a missing install step cannot pass quietly.
+pub fn skip(test: &str, reason: &str) {
+    if std::env::var_os("EJECTA_NO_SKIP").is_some_and(|v| !v.is_empty() && v != "0") {
+        panic!("{test} cannot run: {reason} (EJECTA_NO_SKIP is set, so a skip is a failure)");
+    }
+    println!("SKIPPED {test}: {reason}");
+}

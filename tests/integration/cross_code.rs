@@ -26,7 +26,7 @@ fn available(engine: Engine, test: &str) -> bool {
     match ejecta::external::locate(engine) {
         Ok(_) => true,
         Err(e) => {
-            println!("SKIPPED {test}: {e}");
+            super::common::skip(test, &e.to_string());
             false
         }
     }

@@ -227,7 +227,7 @@ fn cross_code_records_gate_and_stale_ones_do_not() {
 fn report_figures_load_in_headless_chromium() {
     let chromium = Path::new("/usr/bin/chromium");
     if !chromium.exists() {
-        println!("SKIPPED report_figures_load_in_headless_chromium: /usr/bin/chromium is not installed");
+        super::common::skip("report_figures_load_in_headless_chromium", "/usr/bin/chromium is not installed");
         return;
     }
     let (_, report, _) = first_run();
