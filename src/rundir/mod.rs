@@ -111,9 +111,11 @@ pub struct SeriesRow {
 pub struct EjectaStats {
     /// Grains seen crossing the rim plane upward inside the container.
     pub n_crossings: usize,
-    /// Median launch speed (m/s).
+    /// Median launch speed (m/s); NaN (`null`) without crossings.
+    #[serde(with = "crate::nan_null")]
     pub median_speed_m_s: f64,
-    /// Median launch angle above the horizontal (degrees).
+    /// Median launch angle above the horizontal (degrees); NaN (`null`) without crossings.
+    #[serde(with = "crate::nan_null")]
     pub median_angle_deg: f64,
     /// Every crossing.
     pub crossings: Vec<Crossing>,
@@ -377,5 +379,38 @@ pub fn failed_result(case: &Case, reason: &str, provenance: Provenance, wall_tim
         final_state_hash: String::new(),
         peak_rss_bytes: None,
         provenance,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A run without rim crossings (median launch speed and angle NaN) reads back: JSON has no
+    /// NaN, so they are written as `null`.
+    #[test]
+    fn a_result_without_crossings_reads_back() {
+        let tmp = tempfile::tempdir().unwrap();
+        let case = Case::from_file(Path::new("cases/ci/cone90-ps2.toml")).unwrap();
+        let provenance = Provenance {
+            engine: "native".into(),
+            engine_version: String::new(),
+            ejecta_version: String::new(),
+            git_rev: String::new(),
+            case_hash: case.hash(),
+            bed_recipe_hash: String::new(),
+            bed_content_hash: String::new(),
+            threads: 1,
+            started_utc: String::new(),
+            command: String::new(),
+            resumed: false,
+        };
+        let mut r = failed_result(&case, "test", provenance, 0.0);
+        r.ejecta.median_speed_m_s = median(Vec::new());
+        r.ejecta.median_angle_deg = f64::NAN;
+        write_result(tmp.path(), &r).unwrap();
+        let back = read_result(tmp.path()).expect("reads back");
+        assert!(back.ejecta.median_speed_m_s.is_nan() && back.ejecta.median_angle_deg.is_nan());
+        assert_eq!(back.case, r.case);
     }
 }
