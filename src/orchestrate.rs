@@ -4,7 +4,7 @@
 //! it; progress and bed preparation are the caller's.
 
 use crate::bed::Bed;
-use crate::case::suite::Suite;
+use crate::case::suite::{CaseSource, Suite};
 use crate::case::{Case, CaseError, Engine};
 use crate::compare::RunData;
 use crate::compare::restitution::RestitutionRow;
@@ -57,6 +57,9 @@ pub struct ResolvedSuite {
     pub description: String,
     /// Its cases, each once.
     pub cases: Vec<Case>,
+    /// Where each case came from (the values its suite set, a case file resolving to it),
+    /// parallel to `cases`.
+    pub sources: Vec<CaseSource>,
     /// What resolving it decided (cases with the same set-up run once).
     pub notes: Vec<String>,
 }
@@ -69,14 +72,19 @@ pub fn is_suite_file(path: &Path) -> Result<bool, SuiteError> {
     Ok(t.contains_key("base"))
 }
 
-/// The name, description and cases of a suite or case file.
-pub fn load_one(path: &Path) -> Result<(String, String, Vec<Case>), SuiteError> {
+/// A suite file expanded, or a case file as a suite of one case (its text as the source).
+pub fn load_one(path: &Path) -> Result<Suite, SuiteError> {
     if is_suite_file(path)? {
-        let s = Suite::from_file(path)?;
-        Ok((s.name, s.description, s.cases))
+        Ok(Suite::from_file(path)?)
     } else {
-        let c = Case::from_file(path)?;
-        Ok((c.name.clone(), c.description.clone(), vec![c]))
+        let text = std::fs::read_to_string(path).map_err(|e| SuiteError::Io { path: path.to_path_buf(), source: e })?;
+        let c = Case::from_toml(&text, path)?;
+        Ok(Suite {
+            name: c.name.clone(),
+            description: c.description.clone(),
+            cases: vec![c],
+            sources: vec![CaseSource { set: Vec::new(), text }],
+        })
     }
 }
 
@@ -108,11 +116,12 @@ pub fn resolve_suite(arg: &str) -> Result<ResolvedSuite, SuiteError> {
             .collect();
         files.sort();
         let mut cases: Vec<Case> = Vec::new();
+        let mut sources: Vec<CaseSource> = Vec::new();
         let mut seen: Vec<(String, String)> = Vec::new();
         let mut notes = Vec::new();
         for f in &files {
-            let (_, _, cs) = load_one(f)?;
-            for c in cs {
+            let one = load_one(f)?;
+            for (c, src) in one.cases.into_iter().zip(one.sources) {
                 let h = physics_hash(&c);
                 if let Some((_, first)) = seen.iter().find(|(x, _)| *x == h) {
                     notes.push(format!("{} is the same set-up as {first}: run once", c.name));
@@ -120,6 +129,7 @@ pub fn resolve_suite(arg: &str) -> Result<ResolvedSuite, SuiteError> {
                 }
                 seen.push((h, c.name.clone()));
                 cases.push(c);
+                sources.push(src);
             }
         }
         let name = path.file_name().map(|n| n.to_string_lossy().to_string()).unwrap_or_else(|| "suite".into());
@@ -127,11 +137,18 @@ pub fn resolve_suite(arg: &str) -> Result<ResolvedSuite, SuiteError> {
             description: format!("every case and suite file in {} ({} files)", path.display(), files.len()),
             name,
             cases,
+            sources,
             notes,
         });
     }
-    let (name, description, cases) = load_one(&path)?;
-    Ok(ResolvedSuite { name, description, cases, notes: Vec::new() })
+    let s = load_one(&path)?;
+    Ok(ResolvedSuite {
+        name: s.name,
+        description: s.description,
+        cases: s.cases,
+        sources: s.sources,
+        notes: Vec::new(),
+    })
 }
 
 /// A reusable run: result.json of a finished run with the same case hash and bed content hash.

@@ -82,7 +82,23 @@ pub struct Suite {
     pub description: String,
     /// Cases in expansion order.
     pub cases: Vec<Case>,
+    /// Where each case came from, parallel to `cases`.
+    pub sources: Vec<CaseSource>,
 }
+
+/// Where a resolved case came from: the values the suite set on its base, and a case file that
+/// resolves to exactly this case (so a child process given the file computes the same hash).
+#[derive(Clone, Debug, PartialEq)]
+pub struct CaseSource {
+    /// Dotted keys the suite set on its base and their values, in order: the axis values of a
+    /// product case (in axis order), or the `set` table of an extra case; empty for a case file.
+    pub set: Vec<(String, toml::Value)>,
+    /// TOML text of a case file (name included) that [`Case::from_toml`] resolves to the case.
+    pub text: String,
+}
+
+/// Dotted keys set on a base case and their values.
+type Settings = Vec<(String, toml::Value)>;
 
 fn set_dotted(root: &mut toml::Table, key: &str, value: toml::Value) -> Result<(), String> {
     let mut parts: Vec<&str> = key.split('.').collect();
@@ -119,9 +135,10 @@ impl Suite {
         let base: toml::Table = toml::from_str(&base_text)
             .map_err(|e| CaseError::Parse { path: base_path.clone(), message: super::toml_message(&base_text, &e) })?;
 
-        let mut tables: Vec<(String, toml::Table)> = Vec::new();
+        // (name, case table, the keys set on the base)
+        let mut tables: Vec<(String, toml::Table, Settings)> = Vec::new();
         if sf.product && !sf.axis.is_empty() {
-            let mut combos: Vec<(Vec<String>, toml::Table)> = vec![(vec![], base.clone())];
+            let mut combos: Vec<(Vec<String>, toml::Table, Settings)> = vec![(vec![], base.clone(), vec![])];
             for ax in &sf.axis {
                 if !ax.labels.is_empty() && ax.labels.len() != ax.values.len() {
                     return Err(invalid(format!(
@@ -132,19 +149,21 @@ impl Suite {
                     )));
                 }
                 let mut next = Vec::new();
-                for (names, t) in &combos {
+                for (names, t, set) in &combos {
                     for (k, v) in ax.values.iter().enumerate() {
                         let mut t2 = t.clone();
                         set_dotted(&mut t2, &ax.key, v.clone()).map_err(invalid)?;
                         let mut n2 = names.clone();
                         n2.push(ax.labels.get(k).cloned().unwrap_or_else(|| label(v)));
-                        next.push((n2, t2));
+                        let mut s2 = set.clone();
+                        s2.push((ax.key.clone(), v.clone()));
+                        next.push((n2, t2, s2));
                     }
                 }
                 combos = next;
             }
-            for (names, t) in combos {
-                tables.push((format!("{}-{}", sf.name, names.join("-")), t));
+            for (names, t, set) in combos {
+                tables.push((format!("{}-{}", sf.name, names.join("-")), t, set));
             }
         }
         for e in &sf.case {
@@ -152,17 +171,56 @@ impl Suite {
             for (k, v) in &e.set {
                 set_dotted(&mut t, k, v.clone()).map_err(invalid)?;
             }
-            tables.push((e.name.clone(), t));
+            tables.push((e.name.clone(), t, e.set.iter().map(|(k, v)| (k.clone(), v.clone())).collect()));
         }
         let mut cases = Vec::new();
-        for (name, mut t) in tables {
+        let mut sources = Vec::new();
+        for (name, mut t, set) in tables {
             let name = name.replace(['/', ' '], "_");
             t.insert("name".into(), toml::Value::String(name.clone()));
             let text = toml::to_string(&t).map_err(|e| invalid(e.to_string()))?;
             let case_path =
                 path.with_file_name(format!("{}#{}", path.file_name().unwrap_or_default().to_string_lossy(), name));
             cases.push(Case::from_toml(&text, &case_path)?);
+            sources.push(CaseSource { set, text });
         }
-        Ok(Suite { name: sf.name, description: sf.description, cases })
+        Ok(Suite { name: sf.name, description: sf.description, cases, sources })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every case of the paper's suites and case files: its JSON (a run directory's case.json)
+    /// reads back to the same case hash (serde_json parses floats exactly with its
+    /// `float_roundtrip` feature), so a resumed run reports the hash of the case it was started
+    /// with; and each suite case's source text resolves to the case itself.
+    #[test]
+    fn case_json_and_sources_resolve_to_the_same_hash() {
+        let mut n = 0;
+        for entry in std::fs::read_dir("cases/paper").unwrap() {
+            let path = entry.unwrap().path();
+            if path.extension().is_none_or(|e| e != "toml") {
+                continue;
+            }
+            let text = std::fs::read_to_string(&path).unwrap();
+            let cases = if text.lines().any(|l| l.starts_with("base = ")) {
+                let s = Suite::from_file(&path).unwrap();
+                assert_eq!(s.sources.len(), s.cases.len());
+                for (c, src) in s.cases.iter().zip(&s.sources) {
+                    assert_eq!(Case::from_toml(&src.text, &path).unwrap().hash(), c.hash(), "{}", c.name);
+                }
+                s.cases
+            } else {
+                vec![Case::from_file(&path).unwrap()]
+            };
+            for c in cases {
+                let back: Case = serde_json::from_str(&serde_json::to_string_pretty(&c).unwrap()).unwrap();
+                assert_eq!(back.hash(), c.hash(), "{}", c.name);
+                n += 1;
+            }
+        }
+        assert!(n > 70, "{n} cases");
     }
 }
