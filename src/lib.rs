@@ -15,6 +15,7 @@
 pub mod atomic;
 pub mod bed;
 pub mod bench;
+pub mod campaign;
 pub mod case;
 pub mod checkpoint;
 pub mod compare;
