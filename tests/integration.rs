@@ -12,6 +12,7 @@ mod integration {
     mod report;
     mod runs;
     mod signals;
+    mod sweep;
     mod validate;
     mod verify;
 }

@@ -3,16 +3,19 @@
 //! Exit codes ([`EXIT_CODES`]): 0 success; 1 a check, gate or run failed (and `bed --wall-limit`
 //! stopped); 2 bad input or usage (including a damaged, truncated or foreign checkpoint); 3
 //! interrupted by SIGINT, SIGTERM or the `--checkpoint-signal` warning signal, with a checkpoint
-//! written to continue from; 128 + N killed at once by a second SIGINT (130) or SIGTERM (143).
+//! written to continue from (`sweep`: forwarded to its runs); 128 + N killed at once by a second SIGINT (130) or SIGTERM (143).
 
 mod bed;
 mod bench;
 mod calibrate;
+mod collect;
 mod deck;
 mod progress;
 mod run;
 mod signals;
+mod status;
 mod stiffness;
+mod sweep;
 mod validate;
 mod verify;
 
@@ -49,6 +52,19 @@ enum Command {
     /// Run a suite, compare it with the paper and the recorded cross-code values, write the
     /// report and JUnit XML; exits 1 if a gate fails.
     Validate(validate::Args),
+    /// Run a suite as a campaign (`ejecta sweep SUITE --campaign DIR`): every member (case) in
+    /// its own run directory under DIR, tracked in DIR/manifest.json; run again, it skips
+    /// finished members and resumes interrupted ones. Exits 1 if a member failed, 2 if a
+    /// member's case changed since the campaign recorded it, 3 if interrupted (SIGINT and
+    /// SIGTERM are forwarded to the runs, which stop with checkpoints).
+    #[command(after_help = EXIT_CODES)]
+    Sweep(sweep::Args),
+    /// One row per member of a campaign (`ejecta status DIR`): state, simulated time reached,
+    /// ejected mass so far, wall time, job id.
+    Status(status::Args),
+    /// Gather a campaign's results into DIR/results.csv and compare the finished members with
+    /// the references as validate does (report in DIR/report); exits 1 if a gate fails.
+    Collect(collect::Args),
 }
 
 /// The exit codes, as `ejecta --help` prints them.
@@ -60,7 +76,8 @@ Exit codes:
   3    interrupted (`run`, `bed`) by SIGINT, SIGTERM or the --checkpoint-signal warning signal:
        the current step finished, a checkpoint and (`run`) a result.json with status
        \"interrupted\" were written; continue with `ejecta run --resume DIR` or the same
-       `ejecta bed` command
+       `ejecta bed` command. `sweep`: SIGINT or SIGTERM was forwarded to its runs, which
+       stopped so; the same `ejecta sweep` resumes them
   130  a second SIGINT while stopping: exited at once (143 for a second SIGTERM)";
 
 /// Outcome of a subcommand, mapped to the exit code.
@@ -105,6 +122,9 @@ pub fn main() -> ExitCode {
         Command::Deck(a) => deck::run(a),
         Command::Calibrate(a) => calibrate::run(a),
         Command::Validate(a) => validate::run(a),
+        Command::Sweep(a) => sweep::run(a),
+        Command::Status(a) => status::run(a),
+        Command::Collect(a) => collect::run(a),
     };
     match res {
         Ok(Outcome::Ok) => ExitCode::SUCCESS,

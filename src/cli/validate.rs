@@ -14,7 +14,7 @@ use ejecta::progress::Progress;
 use ejecta::report::{self, ReportInput};
 use indicatif::{MultiProgress, ProgressBar, ProgressStyle};
 use std::io::IsTerminal;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
 /// Arguments.
@@ -158,6 +158,62 @@ impl Progress for SuiteBar {
     fn finish(&mut self, _stage: &str, _summary: &str) {}
 }
 
+/// The references of a comparison: the paper's (`DIR/schwartz2014.toml`), the recorded
+/// cross-code values (`DIR/cross-code/`, their count returned) and `extra` files.
+pub(super) fn references(dir: &Path, extra: &[PathBuf]) -> Result<(ReferenceSet, usize), InputError> {
+    let mut refs = ReferenceSet::default();
+    let paper = dir.join("schwartz2014.toml");
+    if paper.exists() {
+        refs.add_file(&paper)?;
+    } else {
+        refs.notes.push(format!("{} not found: no paper references", paper.display()));
+    }
+    let n_cross = refs.add_dir(&dir.join("cross-code"), "cross-code values")?;
+    for f in extra {
+        refs.add_file(f)?;
+    }
+    Ok((refs, n_cross))
+}
+
+/// The note saying why no cross-code gate was evaluated, if none was.
+pub(super) fn cross_code_note(evaluation: &compare::Evaluation, n_cross: usize) -> Option<String> {
+    if evaluation.verdicts.iter().any(|v| v.category == compare::Category::CrossCode) {
+        return None;
+    }
+    Some(if n_cross == 0 {
+        "cross-code gates were not evaluated: there are no recorded LIGGGHTS/YADE results (reference/cross-code/ is empty; record them with --engines native,liggghts,yade --record-cross-code FILE)".into()
+    } else {
+        format!(
+            "cross-code gates were not evaluated: none of the {n_cross} files in reference/cross-code/ records a case of this suite"
+        )
+    })
+}
+
+/// The verdict table, failures and closing lines validate and collect print.
+pub(super) fn print_verdicts(evaluation: &compare::Evaluation, notes: &[String]) {
+    println!("{:<8} {:<64} {:>26} {:>30} {:>18}", "outcome", "verdict", "measured", "reference", "tolerance");
+    for v in &evaluation.verdicts {
+        println!(
+            "{:<8} {:<64} {:>26} {:>30} {:>18}",
+            match v.outcome() {
+                VOutcome::Pass => "pass",
+                VOutcome::Fail => "FAIL",
+                VOutcome::Info => "info",
+            },
+            trunc(&v.name, 64),
+            trunc(&v.measured_text, 26),
+            trunc(&v.reference_text, 30),
+            trunc(&v.tolerance, 18)
+        );
+    }
+    for v in evaluation.failures() {
+        println!("FAILED {}\n  {}\n  reason: {}", v.name, v.summary(), v.reason);
+    }
+    for n in notes {
+        println!("note: {n}");
+    }
+}
+
 pub fn run(a: Args) -> Result<Outcome, InputError> {
     let t0 = Instant::now();
     let suite_arg = a.suite.clone().or(a.suite_flag.clone()).unwrap_or_else(|| "ci".into());
@@ -177,17 +233,7 @@ pub fn run(a: Args) -> Result<Outcome, InputError> {
         return Err(anyhow!("suite {suite_arg:?} has no cases").into());
     }
     let tolerances = read_tolerances(&a.tolerances)?;
-    let mut refs = ReferenceSet::default();
-    let paper = a.references.join("schwartz2014.toml");
-    if paper.exists() {
-        refs.add_file(&paper)?;
-    } else {
-        refs.notes.push(format!("{} not found: no paper references", paper.display()));
-    }
-    let n_cross = refs.add_dir(&a.references.join("cross-code"), "cross-code values")?;
-    for f in &a.extra_references {
-        refs.add_file(f)?;
-    }
+    let (mut refs, n_cross) = references(&a.references, &a.extra_references)?;
     let mut notes: Vec<String> = suite.notes.clone();
     notes.extend(refs.notes.iter().cloned());
     let report_dir = a.report.clone().unwrap_or_else(|| PathBuf::from("reports").join(&suite.name));
@@ -244,13 +290,7 @@ pub fn run(a: Args) -> Result<Outcome, InputError> {
     let rv = compare::restitution::verdicts(&restitution, &refs, &suite.cases, &tolerances);
     compare::restitution::cover(&mut evaluation, &refs, &rv);
     evaluation.verdicts.extend(rv);
-    if !evaluation.verdicts.iter().any(|v| v.category == compare::Category::CrossCode) {
-        notes.push(if n_cross == 0 {
-            "cross-code gates were not evaluated: there are no recorded LIGGGHTS/YADE results (reference/cross-code/ is empty; record them with --engines native,liggghts,yade --record-cross-code FILE)".into()
-        } else {
-            format!("cross-code gates were not evaluated: none of the {n_cross} files in reference/cross-code/ records a case of this suite")
-        });
-    }
+    notes.extend(cross_code_note(&evaluation, n_cross));
     let mut seen_notes = std::collections::HashSet::new();
     notes.retain(|n| seen_notes.insert(n.clone()));
     let wall = t0.elapsed().as_secs_f64();
@@ -277,27 +317,7 @@ pub fn run(a: Args) -> Result<Outcome, InputError> {
     if a.json {
         println!("{}", serde_json::to_string_pretty(&evaluation)?);
     } else {
-        println!("{:<8} {:<64} {:>26} {:>30} {:>18}", "outcome", "verdict", "measured", "reference", "tolerance");
-        for v in &evaluation.verdicts {
-            println!(
-                "{:<8} {:<64} {:>26} {:>30} {:>18}",
-                match v.outcome() {
-                    VOutcome::Pass => "pass",
-                    VOutcome::Fail => "FAIL",
-                    VOutcome::Info => "info",
-                },
-                trunc(&v.name, 64),
-                trunc(&v.measured_text, 26),
-                trunc(&v.reference_text, 30),
-                trunc(&v.tolerance, 18)
-            );
-        }
-        for v in evaluation.failures() {
-            println!("FAILED {}\n  {}\n  reason: {}", v.name, v.summary(), v.reason);
-        }
-        for n in &notes {
-            println!("note: {n}");
-        }
+        print_verdicts(&evaluation, &notes);
         let reused = runs.iter().filter(|r| r.reused).count();
         println!("runs: {} run, {reused} reused (same case and bed)", runs.len() - reused);
         println!("report: {}", report_dir.join("index.html").display());

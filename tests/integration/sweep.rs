@@ -1,0 +1,316 @@
+//! Campaigns end to end (`ejecta sweep`, `ejecta status`, `ejecta collect`) on a tiny suite: four
+//! impact speeds into a lattice bed of a 50-mm cup for a few milliseconds, so a campaign runs in
+//! seconds.
+
+use super::common::{ejecta, lattice_bed};
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant, SystemTime};
+
+/// The tiny base case; `max_time` in seconds.
+fn base_case(max_time: f64) -> String {
+    format!(
+        r#"version = 1
+name = "tiny"
+description = "90° cone into a 50 mm cup of 5-mm beads (lattice), PS2, k_n = 1e6 N/m"
+
+[bed]
+grain_diameter = 0.005
+grain_mass = 0.163e-3
+container_radius = 0.025
+container_height = 0.04
+
+[material]
+preset = "PS2"
+
+[contact]
+kn = 1.0e6
+
+[projectile]
+preset = "cone90"
+
+[impact]
+speed = 11.0
+
+[run]
+max_time = {max_time}
+series_interval = 1e-4
+"#
+    )
+}
+
+/// The suite: four speeds, labelled so that an edited value keeps its member id.
+fn suite_text(speeds: [f64; 4]) -> String {
+    format!(
+        "version = 1\nname = \"tiny\"\ndescription = \"four impact speeds\"\nbase = \"base.toml\"\n\n[[axis]]\n\
+         key = \"impact.speed\"\nvalues = [{}]\nlabels = [\"v1\", \"v2\", \"v3\", \"v4\"]\n",
+        speeds.map(|s| format!("{s:?}")).join(", ")
+    )
+}
+
+const SPEEDS: [f64; 4] = [9.0, 10.0, 11.0, 12.0];
+const IDS: [&str; 4] = ["tiny-v1", "tiny-v2", "tiny-v3", "tiny-v4"];
+
+/// A suite and a bed cache holding its lattice bed, in `dir`; returns (suite file, bed cache).
+fn fixture(dir: &Path, max_time: f64) -> (PathBuf, PathBuf) {
+    std::fs::write(dir.join("base.toml"), base_case(max_time)).unwrap();
+    let suite = dir.join("suite.toml");
+    std::fs::write(&suite, suite_text(SPEEDS)).unwrap();
+    let case = ejecta::case::Case::from_toml(&base_case(max_time), Path::new("base.toml")).unwrap();
+    let beds = dir.join("beds");
+    let mut bed = lattice_bed(&case, 4);
+    let (csv, json) = ejecta::bed::cache_paths(&beds, &case.bed);
+    bed.write(&csv, &json).unwrap();
+    (suite, beds)
+}
+
+fn sweep(suite: &Path, camp: &Path, beds: &Path, extra: &[&str]) -> (std::process::Output, f64) {
+    let t0 = Instant::now();
+    let out = ejecta()
+        .arg("sweep")
+        .arg(suite)
+        .arg("--campaign")
+        .arg(camp)
+        .arg("--beds")
+        .arg(beds)
+        .args(extra)
+        .output()
+        .unwrap();
+    (out, t0.elapsed().as_secs_f64())
+}
+
+fn text(b: &[u8]) -> String {
+    String::from_utf8_lossy(b).into_owned()
+}
+
+fn result(camp: &Path, id: &str) -> serde_json::Value {
+    let p = camp.join("runs").join(id).join("native/result.json");
+    serde_json::from_str(&std::fs::read_to_string(&p).unwrap_or_else(|e| panic!("{}: {e}", p.display()))).unwrap()
+}
+
+fn manifest(camp: &Path) -> serde_json::Value {
+    serde_json::from_str(&std::fs::read_to_string(camp.join("manifest.json")).unwrap()).unwrap()
+}
+
+fn mtime(p: &Path) -> SystemTime {
+    std::fs::metadata(p).and_then(|m| m.modified()).unwrap()
+}
+
+/// results.csv as rows of cells.
+fn csv_rows(camp: &Path) -> Vec<Vec<String>> {
+    let mut r = csv::ReaderBuilder::new().has_headers(false).from_path(camp.join("results.csv")).unwrap();
+    r.records().map(|x| x.unwrap().iter().map(str::to_string).collect()).collect()
+}
+
+/// results.csv without the columns that depend on the machine's pace and threads.
+fn csv_without_timing(camp: &Path) -> Vec<Vec<String>> {
+    let rows = csv_rows(camp);
+    let drop: Vec<usize> = rows[0]
+        .iter()
+        .enumerate()
+        .filter(|(_, h)| ["wall_time_s", "particle_steps_per_s", "threads"].contains(&h.as_str()))
+        .map(|(i, _)| i)
+        .collect();
+    assert_eq!(drop.len(), 3, "{:?}", rows[0]);
+    rows.into_iter()
+        .map(|r| r.into_iter().enumerate().filter(|(i, _)| !drop.contains(i)).map(|(_, c)| c).collect())
+        .collect()
+}
+
+/// `ejecta collect` (exit 0, or 1 when a gate fails: the tiny case matches the paper's setups
+/// loosely and fails some of its gates).
+fn collect(camp: &Path) -> std::process::Output {
+    let out = ejecta().arg("collect").arg(camp).args(["--quiet", "--no-restitution"]).output().unwrap();
+    assert!(matches!(out.status.code(), Some(0 | 1)), "{}\n{}", text(&out.stdout), text(&out.stderr));
+    assert!(text(&out.stdout).contains("results: "), "{}", text(&out.stdout));
+    out
+}
+
+/// A 4-member campaign with 2 jobs × 1 thread and with 1 job × 2 threads gives bit-identical
+/// members and the same results.csv (timing columns aside); a second sweep runs nothing; status
+/// prints a row per member; a member whose case was edited afterwards is refused (exit 2) with
+/// both hashes. Prints both campaigns' wall times.
+#[test]
+fn sweep_jobs_and_threads_agree_reruns_skip_and_edits_are_refused() {
+    let tmp = tempfile::tempdir().unwrap();
+    let (suite, beds) = fixture(tmp.path(), 0.004);
+    let a = tmp.path().join("jobs2x1");
+    let b = tmp.path().join("jobs1x2");
+    let (out_a, wall_a) = sweep(&suite, &a, &beds, &["--jobs", "2", "--threads-per-job", "1"]);
+    assert!(out_a.status.success(), "{}\n{}", text(&out_a.stdout), text(&out_a.stderr));
+    let (out_b, wall_b) = sweep(&suite, &b, &beds, &["--jobs", "1", "--threads-per-job", "2"]);
+    assert!(out_b.status.success(), "{}\n{}", text(&out_b.stdout), text(&out_b.stderr));
+    eprintln!(
+        "campaign wall time, 4 members: --jobs 2 --threads-per-job 1: {wall_a:.2} s; --jobs 1 --threads-per-job 2: {wall_b:.2} s"
+    );
+
+    let m = manifest(&a);
+    let members = m["members"].as_array().unwrap();
+    assert_eq!(members.iter().map(|x| x["id"].as_str().unwrap()).collect::<Vec<_>>(), IDS);
+    for (x, s) in members.iter().zip(SPEEDS) {
+        assert_eq!(x["state"], "done");
+        assert_eq!(x["axes"][0]["key"], "impact.speed");
+        assert_eq!(x["axes"][0]["value"].as_f64(), Some(s));
+        assert!(x["job_id"].as_str().unwrap().starts_with("local:"));
+        assert!(x["bed_content_hash"].as_str().is_some_and(|h| h.len() == 64));
+        assert_eq!(x["engine"], "native");
+        assert!(a.join("cases").join(format!("{}.toml", x["id"].as_str().unwrap())).exists());
+    }
+    let mut hashes = Vec::new();
+    for id in IDS {
+        let (ra, rb) = (result(&a, id), result(&b, id));
+        assert_eq!(ra["status"], "ok");
+        assert_eq!(ra["provenance"]["threads"], 1);
+        assert_eq!(rb["provenance"]["threads"], 2);
+        assert_eq!(ra["provenance"]["case_hash"], members.iter().find(|x| x["id"] == id).unwrap()["case_hash"]);
+        let h = ra["final_state_hash"].as_str().unwrap().to_string();
+        assert_eq!(h, rb["final_state_hash"].as_str().unwrap(), "{id}: 2 jobs × 1 thread vs 1 job × 2 threads");
+        hashes.push(h);
+    }
+    hashes.dedup();
+    assert_eq!(hashes.len(), 4, "four speeds, four different runs");
+
+    // status: one row per member.
+    let st = ejecta().arg("status").arg(&a).output().unwrap();
+    assert!(st.status.success());
+    let st = text(&st.stdout);
+    for id in IDS {
+        let row = st.lines().find(|l| l.starts_with(id)).unwrap_or_else(|| panic!("no row for {id}:\n{st}"));
+        let cells: Vec<&str> = row.split_whitespace().collect();
+        assert_eq!(cells[1], "done", "{row}");
+        let t: f64 = cells[2].parse().unwrap();
+        assert!((t - 0.004).abs() < 1e-9, "{row}");
+        assert!(cells[3].parse::<f64>().is_ok() && cells[4].parse::<f64>().is_ok(), "{row}");
+    }
+
+    // collect: the same results.csv for both campaigns, units in the header.
+    for camp in [&a, &b] {
+        collect(camp);
+        assert!(camp.join("report/index.html").exists() && camp.join("report/junit.xml").exists());
+    }
+    let rows = csv_rows(&a);
+    assert_eq!(rows.len(), 5);
+    let head = &rows[0];
+    assert_eq!(head[..4], ["member", "impact.speed", "engine", "state"]);
+    for col in ["ejected_mass_g", "penetration_depth_mm_final", "penetration_depth_mm_max", "wall_time_s", "sim_time_s"]
+    {
+        assert!(head.iter().any(|h| h == col), "{col} missing from {head:?}");
+    }
+    assert_eq!(rows[1][..4], ["tiny-v1", "9.0", "native", "done"]);
+    assert_eq!(csv_without_timing(&a), csv_without_timing(&b), "results.csv differ beyond timing");
+
+    // A second sweep runs nothing.
+    let before: Vec<SystemTime> =
+        IDS.iter().map(|id| mtime(&a.join("runs").join(id).join("native/result.json"))).collect();
+    let walls: Vec<f64> = IDS.iter().map(|id| result(&a, id)["wall_time_s"].as_f64().unwrap()).collect();
+    let (again, _) = sweep(&suite, &a, &beds, &["--jobs", "2"]);
+    assert!(again.status.success(), "{}", text(&again.stderr));
+    let (so, se) = (text(&again.stdout), text(&again.stderr));
+    assert!(so.contains("0 to run, 0 to resume, 4 left as they are"), "{so}");
+    assert!(!se.contains("started"), "{se}");
+    assert!(so.contains("4 done") && so.contains("0 started"), "{so}");
+    let after: Vec<SystemTime> =
+        IDS.iter().map(|id| mtime(&a.join("runs").join(id).join("native/result.json"))).collect();
+    assert_eq!(before, after, "no result was rewritten");
+    assert_eq!(walls, IDS.iter().map(|id| result(&a, id)["wall_time_s"].as_f64().unwrap()).collect::<Vec<_>>());
+
+    // One member's case edited (same label, so the same id): refused, nothing runs.
+    std::fs::write(&suite, suite_text([9.0, 10.0, 11.0, 12.5])).unwrap();
+    let recorded = manifest(&a)["members"][3]["case_hash"].as_str().unwrap().to_string();
+    let now = ejecta::orchestrate::resolve_suite(suite.to_str().unwrap()).unwrap().cases[3].hash();
+    assert_ne!(recorded, now);
+    let (edited, _) = sweep(&suite, &a, &beds, &[]);
+    assert_eq!(edited.status.code(), Some(2), "{}", text(&edited.stderr));
+    let err = text(&edited.stderr);
+    assert!(err.contains("member tiny-v4") && err.contains(&recorded) && err.contains(&now), "{err}");
+    assert!(!err.contains("tiny-v1"), "only the edited member is named: {err}");
+    assert_eq!(after[3], mtime(&a.join("runs/tiny-v4/native/result.json")));
+    assert_eq!(manifest(&a)["members"][3]["case_hash"].as_str().unwrap(), recorded, "the manifest is unchanged");
+}
+
+/// SIGTERM to a sweep is forwarded to its running member, which stops with a checkpoint; the
+/// sweep exits 3. Status and collect show the interrupted and pending members (empty metrics);
+/// the next sweep resumes the interrupted member to the same end as a run never stopped.
+#[test]
+fn sweep_interrupted_by_sigterm_resumes_and_unfinished_members_are_marked() {
+    let tmp = tempfile::tempdir().unwrap();
+    let (suite, beds) = fixture(tmp.path(), 0.03);
+    let camp = tmp.path().join("camp");
+    let exe = assert_cmd::cargo::cargo_bin("ejecta");
+    let child = std::process::Command::new(&exe)
+        .current_dir(super::common::root())
+        .arg("sweep")
+        .arg(&suite)
+        .arg("--campaign")
+        .arg(&camp)
+        .arg("--beds")
+        .arg(&beds)
+        .args(["--jobs", "1", "--quiet"])
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    // Wait until the first member runs (its series is written only at its end or checkpoint).
+    let t0 = Instant::now();
+    while t0.elapsed() < Duration::from_secs(60) {
+        let running = std::fs::read_to_string(camp.join("manifest.json"))
+            .ok()
+            .and_then(|t| serde_json::from_str::<serde_json::Value>(&t).ok())
+            .is_some_and(|m| m["members"][0]["state"] == "running");
+        if running {
+            break;
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    std::thread::sleep(Duration::from_millis(700));
+    let pid = rustix::process::Pid::from_raw(child.id() as i32).unwrap();
+    rustix::process::kill_process(pid, rustix::process::Signal::TERM).unwrap();
+    let out = child.wait_with_output().unwrap();
+    let err = text(&out.stderr);
+    assert_eq!(out.status.code(), Some(3), "{}\n{err}", text(&out.stdout));
+    assert!(err.contains("SIGTERM forwarded to 1 running member"), "{err}");
+    let m = manifest(&camp);
+    let states: Vec<&str> = m["members"].as_array().unwrap().iter().map(|x| x["state"].as_str().unwrap()).collect();
+    assert_eq!(states, ["interrupted", "pending", "pending", "pending"], "{err}");
+    let run = camp.join("runs/tiny-v1/native");
+    assert!(run.join("checkpoint.bin").exists());
+    assert_eq!(result(&camp, "tiny-v1")["status"], "interrupted");
+
+    let st = text(&ejecta().arg("status").arg(&camp).output().unwrap().stdout);
+    let row = |id: &str| st.lines().find(|l| l.starts_with(id)).unwrap_or_else(|| panic!("{id}:\n{st}")).to_string();
+    assert!(row("tiny-v1").split_whitespace().nth(1) == Some("interrupted"), "{st}");
+    let t: f64 = row("tiny-v1").split_whitespace().nth(2).unwrap().parse().unwrap();
+    assert!(t > 0.0 && t < 0.03, "{st}");
+    assert!(row("tiny-v2").split_whitespace().collect::<Vec<_>>()[1..5] == ["pending", "-", "-", "-"], "{st}");
+
+    collect(&camp);
+    let rows = csv_rows(&camp);
+    let state = rows[0].iter().position(|h| h == "state").unwrap();
+    let mass = rows[0].iter().position(|h| h == "ejected_mass_g").unwrap();
+    assert_eq!(rows.iter().skip(1).map(|r| r[state].as_str()).collect::<Vec<_>>(), states);
+    for r in &rows[1..] {
+        assert!(r[state + 1..].iter().all(|c| c.is_empty()), "unfinished members have empty metrics: {r:?}");
+    }
+    assert!(rows[1][mass].is_empty());
+
+    // The next sweep resumes the interrupted member and runs the others.
+    let (again, _) = sweep(&suite, &camp, &beds, &["--jobs", "2", "--quiet"]);
+    let se = text(&again.stderr);
+    assert!(again.status.success(), "{se}");
+    assert!(se.contains("tiny-v1: resuming from its checkpoint"), "{se}");
+    let r = result(&camp, "tiny-v1");
+    assert_eq!((r["status"].as_str(), r["provenance"]["resumed"].as_bool()), (Some("ok"), Some(true)));
+    let straight = tmp.path().join("straight");
+    ejecta()
+        .arg("run")
+        .arg(camp.join("cases/tiny-v1.toml"))
+        .arg("--beds")
+        .arg(&beds)
+        .args(["--quiet", "--threads", "1", "--out"])
+        .arg(&straight)
+        .assert()
+        .success();
+    let s: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(straight.join("result.json")).unwrap()).unwrap();
+    assert_eq!(r["final_state_hash"], s["final_state_hash"], "resumed member vs a run never stopped");
+    assert_eq!(r["provenance"]["case_hash"], s["provenance"]["case_hash"], "the case file gives the member's hash");
+}
