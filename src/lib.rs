@@ -20,6 +20,7 @@ pub mod checkpoint;
 pub mod compare;
 pub mod engine;
 pub mod external;
+pub mod golden;
 pub mod metrics;
 pub mod model;
 pub mod nan_null;

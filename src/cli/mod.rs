@@ -4,6 +4,7 @@ mod bed;
 mod bench;
 mod calibrate;
 mod deck;
+mod golden;
 mod progress;
 mod run;
 mod stiffness;
@@ -41,6 +42,10 @@ enum Command {
     /// Run a suite, compare it with the paper and the recorded cross-code values, write the
     /// report and JUnit XML; exits 1 if a gate fails.
     Validate(validate::Args),
+    /// The golden regression test of the physics: `check` reruns a short CI impact and compares
+    /// its depth and ejected-mass series with the committed golden file (exits 1 on a
+    /// difference beyond tolerance); `bless --reason` rewrites that file.
+    Golden(golden::Args),
 }
 
 /// Outcome of a subcommand, mapped to the exit code.
@@ -80,6 +85,7 @@ pub fn main() -> ExitCode {
         Command::Deck(a) => deck::run(a),
         Command::Calibrate(a) => calibrate::run(a),
         Command::Validate(a) => validate::run(a),
+        Command::Golden(a) => golden::run(a),
     };
     match res {
         Ok(Outcome::Ok) => ExitCode::SUCCESS,
