@@ -31,8 +31,8 @@ use std::time::Instant;
 pub const DEFAULT_FILE: &str = "reference/golden/ci-cone90.toml";
 /// The case the golden file is blessed from by default, relative to the repository root.
 pub const DEFAULT_CASE: &str = "cases/ci/cone90-ps2.toml";
-/// Simulated time of the golden run (s): the first 3 ms of the impact (the tip touches the bed
-/// at ≈ 0.15 ms), long enough for ≈ 19 g of ejecta, ≈ 10 s of wall time on one core.
+/// Simulated time of the golden run (s): the first 3 ms of the impact (the first contact falls
+/// between 0.15 and 0.20 ms), long enough for ≈ 19 g of ejecta; ≈ 6 s of CPU time on one core.
 pub const MAX_TIME_S: f64 = 3e-3;
 /// Interval between compared samples (s); rounded to whole time steps as series.csv is.
 pub const SAMPLE_INTERVAL_S: f64 = 5e-5;
@@ -130,7 +130,7 @@ pub struct Variant {
 impl Variant {
     /// The unperturbed run on `threads` threads.
     pub fn plain(threads: usize) -> Variant {
-        Variant { label: "golden".into(), threads, perturbation: Perturbation::None }
+        Variant { label: "unperturbed".into(), threads, perturbation: Perturbation::None }
     }
     /// The run with k_n multiplied by `factor` (1 thread).
     pub fn stiffness(factor: f64) -> Variant {

@@ -9,6 +9,7 @@ mod integration {
     mod cli;
     pub mod common;
     mod cross_code;
+    mod golden;
     mod report;
     mod runs;
     mod validate;
