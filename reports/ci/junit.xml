@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<testsuites name="ejecta validate ci" tests="120" skipped="0" failures="0" errors="0" time="0.117">
+<testsuites name="ejecta validate ci" tests="120" skipped="0" failures="0" errors="0" time="685.281">
     <testsuite name="ci.invariant" tests="32" skipped="0" errors="0" failures="0">
         <testcase name="run.status / ci-cone90-ps2 [native]" classname="run.status">
             <properties>
@@ -852,7 +852,7 @@ conventions differ (slip rule: native pkdgrav, liggghts truncate; spring frame: 
                 <property name="measured" value="27.368 mm"/>
                 <property name="reference" value="24.52122 mm"/>
                 <property name="tolerance" value="±2.5 mm"/>
-                <property name="gap" value="2.8463090863485405 mm"/>
+                <property name="gap" value="2.846309086348544 mm"/>
             </properties>
             <system-out>info: outside: measured 27.368 mm vs reference 24.52122 mm, gap +2.8463 mm; tolerance ±2.5 mm, outside by 0.3463 mm
 conventions differ (slip rule: native pkdgrav, liggghts truncate; spring frame: native pkdgrav, liggghts project; walls: native exact, liggghts facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
@@ -936,7 +936,7 @@ conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: 
                 <property name="measured" value="27.368 mm"/>
                 <property name="reference" value="23.97027 mm"/>
                 <property name="tolerance" value="±2.5 mm"/>
-                <property name="gap" value="3.3972553987443277 mm"/>
+                <property name="gap" value="3.3972553987443312 mm"/>
             </properties>
             <system-out>info: outside: measured 27.368 mm vs reference 23.97027 mm, gap +3.3973 mm; tolerance ±2.5 mm, outside by 0.8973 mm
 conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on; walls: native exact, yade facets; tangential stiffness: native ratio, yade yade): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
@@ -1140,7 +1140,7 @@ conventions differ (spring frame: native pkdgrav, liggghts project; tangential s
                 <property name="measured" value="25.995 mm"/>
                 <property name="reference" value="25.18898 mm"/>
                 <property name="tolerance" value="±2.5 mm"/>
-                <property name="gap" value="0.8062456568763245 mm"/>
+                <property name="gap" value="0.8062456568763281 mm"/>
             </properties>
             <system-out>info: within: measured 25.995 mm vs reference 25.18898 mm, gap +0.8062 mm; tolerance ±2.5 mm
 conventions differ (spring frame: native pkdgrav, liggghts project; tangential stiffness: native yade, liggghts ratio): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
@@ -1164,7 +1164,7 @@ conventions differ (spring frame: native pkdgrav, liggghts project; tangential s
                 <property name="measured" value="25.995 mm"/>
                 <property name="reference" value="25.18898 mm"/>
                 <property name="tolerance" value="±5%"/>
-                <property name="gap" value="0.8062456568763245 mm"/>
+                <property name="gap" value="0.8062456568763281 mm"/>
             </properties>
             <system-out>info: within: measured 25.995 mm vs reference 25.18898 mm, gap +0.8062 mm; tolerance ±5%
 conventions differ (spring frame: native pkdgrav, liggghts project; tangential stiffness: native yade, liggghts ratio): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
@@ -1224,7 +1224,7 @@ conventions differ (spring frame: native pkdgrav, liggghts project; tangential s
                 <property name="measured" value="25.995 mm"/>
                 <property name="reference" value="24.53803 mm"/>
                 <property name="tolerance" value="±2.5 mm"/>
-                <property name="gap" value="1.457194073526523 mm"/>
+                <property name="gap" value="1.4571940735265265 mm"/>
             </properties>
             <system-out>pass: measured 25.995 mm vs reference 24.53803 mm, gap +1.4572 mm; tolerance ±2.5 mm
 </system-out>
@@ -1248,7 +1248,7 @@ conventions differ (spring frame: native pkdgrav, liggghts project; tangential s
                 <property name="measured" value="25.995 mm"/>
                 <property name="reference" value="24.53803 mm"/>
                 <property name="tolerance" value="±5%"/>
-                <property name="gap" value="1.457194073526523 mm"/>
+                <property name="gap" value="1.4571940735265265 mm"/>
             </properties>
             <system-out>info: outside: measured 25.995 mm vs reference 24.53803 mm, gap +1.4572 mm; tolerance ±5%, outside by 0.2303 mm
 </system-out>
