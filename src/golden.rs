@@ -1,7 +1,6 @@
 //! The golden regression test of the physics: a short native run of the CI cone case on the
 //! committed CI bed whose penetration-depth and ejected-mass series must stay within per-sample
-//! tolerances of a committed golden series (`reference/golden/ci-cone90.toml`). It replaces
-//! bit-identity with an earlier build as the guard against physics regressions, so that kernel
+//! tolerances of a committed golden series (`reference/golden/ci-cone90.toml`), so that kernel
 //! rewrites which only reorder floating-point sums pass while a change of the physics fails.
 //!
 //! * [`check`] reruns the golden file's case and compares it sample by sample ([`compare`]).

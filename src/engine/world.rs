@@ -643,8 +643,8 @@ fn wall_rows(
                 }
             }
         }
-        // Added to the own-row sums in candidate order, zeros included (as the serial
-        // apply of earlier builds did: the sums stay bit-identical).
+        // Added to the own-row sums in candidate order, zeros included (the order of a serial
+        // apply, so the sums are bit-identical to it).
         let o = &out[k];
         let a = wpart[e0 + k] as usize - base;
         fo[a] += o.f;
