@@ -10,6 +10,7 @@ mod bench;
 mod calibrate;
 mod collect;
 mod deck;
+mod golden;
 mod progress;
 mod run;
 mod signals;
@@ -65,6 +66,10 @@ enum Command {
     /// Gather a campaign's results into DIR/results.csv and compare the finished members with
     /// the references as validate does (report in DIR/report); exits 1 if a gate fails.
     Collect(collect::Args),
+    /// The golden regression test of the physics: `check` reruns a short CI impact and compares
+    /// its depth and ejected-mass series with the committed golden file (exits 1 on a
+    /// difference beyond tolerance); `bless --reason` rewrites that file.
+    Golden(golden::Args),
 }
 
 /// The exit codes, as `ejecta --help` prints them.
@@ -125,6 +130,7 @@ pub fn main() -> ExitCode {
         Command::Sweep(a) => sweep::run(a),
         Command::Status(a) => status::run(a),
         Command::Collect(a) => collect::run(a),
+        Command::Golden(a) => golden::run(a),
     };
     match res {
         Ok(Outcome::Ok) => ExitCode::SUCCESS,
