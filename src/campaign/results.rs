@@ -9,68 +9,40 @@ use crate::compare::RunData;
 use crate::rundir::{self, RunResult};
 use std::path::Path;
 
-/// The metric columns of results.csv after the axis values and the state, units in the names:
-/// `_g` grams, `_mm` millimetres, `_m` metres, `_s` seconds, `_m_s` metres per second, `_deg`
-/// degrees, `_percent`, `_per_s` per second, `_bytes`; the others are counts, fractions or text.
-pub const METRIC_COLUMNS: [&str; 24] = [
-    "stop_reason",
-    "ejected_mass_g",
-    "ejected_grains",
-    "lost_grains",
-    "penetration_depth_mm_final",
-    "penetration_depth_mm_max",
-    "packing_fraction_global",
-    "packing_fraction_core",
-    "surface_height_m",
-    "n_grains",
-    "steps",
-    "sim_time_s",
-    "wall_time_s",
-    "particle_steps_per_s",
-    "max_overlap_percent",
-    "overlaps_above_3_percent",
-    "ejecta_crossings",
-    "ejecta_median_speed_m_s",
-    "ejecta_median_angle_deg",
-    "peak_rss_bytes",
-    "threads",
-    "case_hash",
-    "bed_content_hash",
-    "final_state_hash",
-];
-
 fn num(x: f64) -> String {
     if x.is_finite() { format!("{x}") } else { String::new() }
 }
 
-fn metric_values(r: &RunResult) -> Vec<String> {
-    vec![
-        r.stop_reason.clone(),
-        num(r.ejected_mass_g),
-        r.ejected_grains.to_string(),
-        r.lost_grains.to_string(),
-        num(r.penetration_depth_mm_final),
-        num(r.penetration_depth_mm_max),
-        num(r.packing_fraction_global),
-        num(r.packing_fraction_core),
-        num(r.surface_height_m),
-        r.n_grains.to_string(),
-        r.steps.to_string(),
-        num(r.sim_time_s),
-        num(r.wall_time_s),
-        num(r.particle_steps_per_s),
-        num(r.max_overlap_percent),
-        r.overlaps_above_3_percent.to_string(),
-        r.ejecta.n_crossings.to_string(),
-        num(r.ejecta.median_speed_m_s),
-        num(r.ejecta.median_angle_deg),
-        r.peak_rss_bytes.map(|b| b.to_string()).unwrap_or_default(),
-        r.provenance.threads.to_string(),
-        r.provenance.case_hash.clone(),
-        r.provenance.bed_content_hash.clone(),
-        r.final_state_hash.clone(),
-    ]
-}
+/// The metric columns of results.csv after the axis values and the state, each with how its
+/// value is read from a result; units in the names: `_g` grams, `_mm` millimetres, `_m` metres,
+/// `_s` seconds, `_m_s` metres per second, `_deg` degrees, `_percent`, `_per_s` per second,
+/// `_bytes`; the others are counts, fractions or text.
+pub const METRICS: [(&str, fn(&RunResult) -> String); 24] = [
+    ("stop_reason", |r| r.stop_reason.clone()),
+    ("ejected_mass_g", |r| num(r.ejected_mass_g)),
+    ("ejected_grains", |r| r.ejected_grains.to_string()),
+    ("lost_grains", |r| r.lost_grains.to_string()),
+    ("penetration_depth_mm_final", |r| num(r.penetration_depth_mm_final)),
+    ("penetration_depth_mm_max", |r| num(r.penetration_depth_mm_max)),
+    ("packing_fraction_global", |r| num(r.packing_fraction_global)),
+    ("packing_fraction_core", |r| num(r.packing_fraction_core)),
+    ("surface_height_m", |r| num(r.surface_height_m)),
+    ("n_grains", |r| r.n_grains.to_string()),
+    ("steps", |r| r.steps.to_string()),
+    ("sim_time_s", |r| num(r.sim_time_s)),
+    ("wall_time_s", |r| num(r.wall_time_s)),
+    ("particle_steps_per_s", |r| num(r.particle_steps_per_s)),
+    ("max_overlap_percent", |r| num(r.max_overlap_percent)),
+    ("overlaps_above_3_percent", |r| r.overlaps_above_3_percent.to_string()),
+    ("ejecta_crossings", |r| r.ejecta.n_crossings.to_string()),
+    ("ejecta_median_speed_m_s", |r| num(r.ejecta.median_speed_m_s)),
+    ("ejecta_median_angle_deg", |r| num(r.ejecta.median_angle_deg)),
+    ("peak_rss_bytes", |r| r.peak_rss_bytes.map(|b| b.to_string()).unwrap_or_default()),
+    ("threads", |r| r.provenance.threads.to_string()),
+    ("case_hash", |r| r.provenance.case_hash.clone()),
+    ("bed_content_hash", |r| r.provenance.bed_content_hash.clone()),
+    ("final_state_hash", |r| r.final_state_hash.clone()),
+];
 
 fn axis_text(v: &serde_json::Value) -> String {
     match v {
@@ -117,7 +89,7 @@ pub fn collect(dir: &Path) -> Result<Collected, CampaignError> {
     let mut header: Vec<String> = vec!["member".into()];
     header.extend(keys.iter().cloned());
     header.extend(["engine".into(), "state".into()]);
-    header.extend(METRIC_COLUMNS.iter().map(|s| s.to_string()));
+    header.extend(METRICS.iter().map(|(name, _)| name.to_string()));
     w.write_record(&header).map_err(csv_err)?;
     let mut states = Vec::new();
     let mut runs = Vec::new();
@@ -129,8 +101,8 @@ pub fn collect(dir: &Path) -> Result<Collected, CampaignError> {
         }
         row.extend([m.engine.clone(), obs.state.name().to_string()]);
         match (&obs.result, obs.state) {
-            (Some(r), State::Done) => row.extend(metric_values(r)),
-            _ => row.extend(METRIC_COLUMNS.iter().map(|_| String::new())),
+            (Some(r), State::Done) => row.extend(METRICS.iter().map(|(_, value)| value(r))),
+            _ => row.extend(METRICS.iter().map(|_| String::new())),
         }
         w.write_record(&row).map_err(csv_err)?;
         states.push((m.id.clone(), obs.state));

@@ -25,15 +25,8 @@ pub struct Args {
     /// Report directory (default DIR/report).
     #[arg(long)]
     report: Option<PathBuf>,
-    /// Tolerance file.
-    #[arg(long, default_value = "reference/tolerances.toml")]
-    tolerances: PathBuf,
-    /// Directory with the paper's reference file and cross-code/ records.
-    #[arg(long, default_value = "reference")]
-    references: PathBuf,
-    /// Extra reference files; repeatable.
-    #[arg(long = "reference", value_name = "FILE")]
-    extra_references: Vec<PathBuf>,
+    #[command(flatten)]
+    comparison: super::validate::ComparisonArgs,
     /// Leave out the binary-collision calibration of the realised restitution (runs under
     /// DIR/calibration/).
     #[arg(long)]
@@ -45,8 +38,8 @@ pub struct Args {
 
 pub fn run(a: Args) -> Result<Outcome, InputError> {
     let t0 = Instant::now();
-    let tolerances = read_tolerances(&a.tolerances)?;
-    let (refs, n_cross) = references(&a.references, &a.extra_references)?;
+    let tolerances = read_tolerances(&a.comparison.tolerances)?;
+    let (refs, n_cross) = references(&a.comparison.references, &a.comparison.extra_references)?;
     let collected = results::collect(&a.dir).map_err(|e| anyhow!(e))?;
     let csv = results::write_csv(&a.dir, &collected).map_err(|e| anyhow!(e))?;
     let m = &collected.manifest;
@@ -91,7 +84,7 @@ pub fn run(a: Args) -> Result<Outcome, InputError> {
         runs: &runs,
         evaluation: &evaluation,
         references: &refs,
-        tolerances_path: a.tolerances.display().to_string(),
+        tolerances_path: a.comparison.tolerances.display().to_string(),
         notes: notes.clone(),
         restitution,
         wall_time_s: t0.elapsed().as_secs_f64(),

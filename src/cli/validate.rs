@@ -41,15 +41,8 @@ pub struct Args {
     /// Root of the run directories (runs/<case>/<engine>/).
     #[arg(long, default_value = "runs")]
     runs: PathBuf,
-    /// Tolerance file.
-    #[arg(long, default_value = "reference/tolerances.toml")]
-    tolerances: PathBuf,
-    /// Directory with the paper's reference file and cross-code/ records.
-    #[arg(long, default_value = "reference")]
-    references: PathBuf,
-    /// Extra reference files (e.g. your own lab measurements); repeatable.
-    #[arg(long = "reference", value_name = "FILE")]
-    extra_references: Vec<PathBuf>,
+    #[command(flatten)]
+    comparison: ComparisonArgs,
     /// Write the results of the non-native engines of this validation as a cross-code reference
     /// file (e.g. reference/cross-code/ci.toml) for later validations to compare with.
     #[arg(long, value_name = "FILE")]
@@ -158,6 +151,20 @@ impl Progress for SuiteBar {
     fn finish(&mut self, _stage: &str, _summary: &str) {}
 }
 
+/// What the runs are compared with: the tolerances and the reference files (`validate`, `collect`).
+#[derive(clap::Args)]
+pub struct ComparisonArgs {
+    /// Tolerance file.
+    #[arg(long, default_value = "reference/tolerances.toml")]
+    pub tolerances: PathBuf,
+    /// Directory with the paper's reference file and cross-code/ records.
+    #[arg(long, default_value = "reference")]
+    pub references: PathBuf,
+    /// Extra reference files (e.g. your own lab measurements); repeatable.
+    #[arg(long = "reference", value_name = "FILE")]
+    pub extra_references: Vec<PathBuf>,
+}
+
 /// The references of a comparison: the paper's (`DIR/schwartz2014.toml`), the recorded
 /// cross-code values (`DIR/cross-code/`, their count returned) and `extra` files.
 pub(super) fn references(dir: &Path, extra: &[PathBuf]) -> Result<(ReferenceSet, usize), InputError> {
@@ -232,8 +239,8 @@ pub fn run(a: Args) -> Result<Outcome, InputError> {
     if suite.cases.is_empty() {
         return Err(anyhow!("suite {suite_arg:?} has no cases").into());
     }
-    let tolerances = read_tolerances(&a.tolerances)?;
-    let (mut refs, n_cross) = references(&a.references, &a.extra_references)?;
+    let tolerances = read_tolerances(&a.comparison.tolerances)?;
+    let (mut refs, n_cross) = references(&a.comparison.references, &a.comparison.extra_references)?;
     let mut notes: Vec<String> = suite.notes.clone();
     notes.extend(refs.notes.iter().cloned());
     let report_dir = a.report.clone().unwrap_or_else(|| PathBuf::from("reports").join(&suite.name));
@@ -302,7 +309,7 @@ pub fn run(a: Args) -> Result<Outcome, InputError> {
         runs: &runs,
         evaluation: &evaluation,
         references: &refs,
-        tolerances_path: a.tolerances.display().to_string(),
+        tolerances_path: a.comparison.tolerances.display().to_string(),
         notes: notes.clone(),
         restitution,
         wall_time_s: wall,

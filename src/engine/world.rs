@@ -766,17 +766,12 @@ impl World {
 
     /// Advances `n` steps, stopping at the first divergence.
     pub fn run_steps(&mut self, n: u64) -> Result<(), Diverged> {
-        self.in_pool(|w| {
-            for _ in 0..n {
-                w.step_inner()?;
-            }
-            Ok(())
-        })
+        self.run_steps_until(n, &|| false).map(|_| ())
     }
 
     /// Advances up to `n` steps, checking `stop` before each one: returns the steps taken (fewer
     /// than `n` once `stop` says true), stopping at the first divergence. The state after `k`
-    /// steps is the same, bit for bit, as after [`World::run_steps`]`(k)`.
+    /// steps is the same whether or not it stopped there.
     pub fn run_steps_until(&mut self, n: u64, stop: &(dyn Fn() -> bool + Sync)) -> Result<u64, Diverged> {
         self.in_pool(|w| {
             for k in 0..n {

@@ -47,6 +47,9 @@ pub enum ExternalError {
         /// Debian package that provides it.
         package: String,
     },
+    /// The native engine was asked for what only an external code has (an executable, a deck).
+    #[error("the native engine is built into ejecta: it has no executable and no deck")]
+    NotExternal,
     /// The case uses something this deck generator cannot express in that code.
     #[error("{engine} cannot run case {case}: {what}")]
     Unsupported {
@@ -82,9 +85,9 @@ pub(crate) fn io_err(path: &Path) -> impl FnOnce(std::io::Error) -> ExternalErro
 pub use crate::case::Engine;
 
 /// Finds the executable of an external `engine` on PATH, or [`ExternalError::MissingBinary`]
-/// (also for the native engine, which has none).
+/// ([`ExternalError::NotExternal`] for the native engine).
 pub fn locate(engine: Engine) -> Result<PathBuf, ExternalError> {
-    let binary = engine.binary().unwrap_or("(none: the native engine is built in)");
+    let binary = engine.binary().ok_or(ExternalError::NotExternal)?;
     find_binary(binary).ok_or_else(|| ExternalError::MissingBinary {
         engine: engine.name().into(),
         binary: binary.into(),
@@ -254,7 +257,7 @@ pub fn deck(engine: Engine, case: &Case, bed: &Bed, opts: &DeckOptions) -> Resul
     match engine {
         Engine::Liggghts => liggghts::deck::generate(case, bed, opts),
         Engine::Yade => yade::deck::generate(case, bed, opts),
-        Engine::Native => Err(unsupported(engine, case, "the native engine runs without a deck")),
+        Engine::Native => Err(ExternalError::NotExternal),
     }
 }
 

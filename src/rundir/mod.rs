@@ -16,7 +16,7 @@ pub mod vtk;
 use crate::bed::Packing;
 use crate::case::Case;
 use crate::engine::Particles;
-use crate::metrics::{self, Container, Crossing};
+use crate::metrics::{self, Crossing};
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
@@ -241,11 +241,6 @@ pub fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(f64::total_cmp);
     let n = v.len();
     if n % 2 == 1 { v[n / 2] } else { 0.5 * (v[n / 2 - 1] + v[n / 2]) }
-}
-
-/// The container of a case as the metrics see it.
-pub fn container(case: &Case) -> Container {
-    Container { radius: case.bed.container_radius, height: case.bed.container_height, gravity: case.gravity }
 }
 
 /// What any engine hands to the metrics layer at the end of a run; [`build_result`] turns it into

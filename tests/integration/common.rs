@@ -3,7 +3,7 @@
 use ejecta::bed::{Bed, BedMeta, GRAIN_MATERIAL, packing};
 use ejecta::case::Case;
 use glam::DVec3;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 /// Repository root (the crate's manifest directory).
 pub fn root() -> PathBuf {
@@ -79,4 +79,33 @@ pub fn skip(test: &str, reason: &str) {
         panic!("{test} cannot run: {reason} (EJECTA_NO_SKIP is set, so a skip is a failure)");
     }
     println!("SKIPPED {test}: {reason}");
+}
+
+/// The `result.json` of the run directory `dir`, as JSON.
+pub fn result(dir: &Path) -> serde_json::Value {
+    serde_json::from_str(&std::fs::read_to_string(dir.join("result.json")).expect("result.json")).unwrap()
+}
+
+/// A copy of the CI cone case that stops after `max_time` seconds, written into `dir` (created).
+pub fn short_case(dir: &Path, max_time: f64) -> PathBuf {
+    let base = std::fs::read_to_string(root().join("cases/ci/cone90-ps2.toml")).unwrap();
+    let text = base.replace("max_time = 0.08", &format!("max_time = {max_time}"));
+    assert_ne!(text, base, "the CI case's max_time line changed; update this test");
+    std::fs::create_dir_all(dir).unwrap();
+    let p = dir.join("short.toml");
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+/// Asserts that the resumed run in `resumed` ended as the uninterrupted run in `straight` did:
+/// marked resumed, the same final-state hash and the same series.csv.
+pub fn assert_resumed_like(resumed: &Path, straight: &Path) {
+    let (r, s) = (result(resumed), result(straight));
+    assert_eq!(r["provenance"]["resumed"], true);
+    assert_eq!(r["final_state_hash"], s["final_state_hash"], "resumed run differs from the uninterrupted one");
+    assert_eq!(
+        std::fs::read_to_string(resumed.join("series.csv")).unwrap(),
+        std::fs::read_to_string(straight.join("series.csv")).unwrap(),
+        "series differ"
+    );
 }

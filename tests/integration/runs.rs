@@ -1,23 +1,9 @@
 //! End-to-end native runs of the CI cases on the committed CI bed, and the resume guarantee: a run
 //! killed with SIGKILL and resumed from its checkpoint ends in a bit-identical final state.
 
-use super::common::{ci_bed, ejecta, root};
-use std::path::{Path, PathBuf};
+use super::common::{assert_resumed_like, ci_bed, ejecta, result, root, short_case};
+use std::path::Path;
 use std::time::{Duration, Instant};
-
-fn result(dir: &Path) -> serde_json::Value {
-    serde_json::from_str(&std::fs::read_to_string(dir.join("result.json")).expect("result.json")).unwrap()
-}
-
-/// A copy of the CI cone case that stops after `max_time` seconds.
-fn short_case(dir: &Path, max_time: f64) -> PathBuf {
-    let base = std::fs::read_to_string(root().join("cases/ci/cone90-ps2.toml")).unwrap();
-    let text = base.replace("max_time = 0.08", &format!("max_time = {max_time}"));
-    assert_ne!(text, base, "the CI case's max_time line changed; update this test");
-    let p = dir.join("short.toml");
-    std::fs::write(&p, text).unwrap();
-    p
-}
 
 #[test]
 fn ci_cone_case_runs_end_to_end() {
@@ -88,14 +74,7 @@ fn straight_and_resumed(case: &Path, dir: &Path) -> String {
     let killed = dir.join("killed");
     run_and_kill(case, &bed, &killed);
     ejecta().args(["run", "--quiet", "--resume"]).arg(&killed).assert().success();
-    let r = result(&killed);
-    assert_eq!(r["provenance"]["resumed"], true);
-    assert_eq!(r["final_state_hash"].as_str().unwrap(), reference, "resumed run differs from the uninterrupted one");
-    assert_eq!(
-        std::fs::read_to_string(killed.join("series.csv")).unwrap(),
-        std::fs::read_to_string(straight.join("series.csv")).unwrap(),
-        "series differ"
-    );
+    assert_resumed_like(&killed, &straight);
     reference
 }
 

@@ -4,7 +4,7 @@
 //! same final state as the uninterrupted run. A second signal exits at once. A checkpoint with
 //! flipped bits or cut short is refused with exit 2 and a message naming the file.
 
-use super::common::{ci_bed, ejecta, root};
+use super::common::{assert_resumed_like, ci_bed, ejecta, result, root, short_case};
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, ExitStatus, Stdio};
 use std::sync::OnceLock;
@@ -13,28 +13,13 @@ use std::time::{Duration, Instant};
 /// Exit code of an interrupted run or preparation (`ejecta --help`).
 const INTERRUPTED: i32 = 3;
 
-fn result(dir: &Path) -> serde_json::Value {
-    serde_json::from_str(&std::fs::read_to_string(dir.join("result.json")).expect("result.json")).unwrap()
-}
-
-/// A copy of the CI cone case that stops after `max_time` seconds, written into `dir`.
-fn short_case(dir: &Path, max_time: f64) -> PathBuf {
-    let base = std::fs::read_to_string(root().join("cases/ci/cone90-ps2.toml")).unwrap();
-    let text = base.replace("max_time = 0.08", &format!("max_time = {max_time}"));
-    assert_ne!(text, base, "the CI case's max_time line changed; update this test");
-    std::fs::create_dir_all(dir).unwrap();
-    let p = dir.join("short.toml");
-    std::fs::write(&p, text).unwrap();
-    p
-}
-
 /// Simulated time of the signal tests' case (s): about 7000 steps, several seconds of wall time.
 const SIGNAL_CASE_TIME: f64 = 0.004;
 
 /// The signal tests' case, run once without interruption (in the target's scratch directory, as
-/// the test binary's tests share it): (its directory, final-state hash).
-fn reference() -> &'static (PathBuf, String) {
-    static REF: OnceLock<(PathBuf, String)> = OnceLock::new();
+/// the test binary's tests share it): its run directory.
+fn reference() -> &'static Path {
+    static REF: OnceLock<PathBuf> = OnceLock::new();
     REF.get_or_init(|| {
         let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("signals-reference");
         let _ = std::fs::remove_dir_all(&dir);
@@ -50,8 +35,7 @@ fn reference() -> &'static (PathBuf, String) {
             .arg(&out)
             .assert()
             .success();
-        let hash = result(&out)["final_state_hash"].as_str().unwrap().to_string();
-        (out, hash)
+        out
     })
 }
 
@@ -121,16 +105,9 @@ fn interrupt(args: &[&std::ffi::OsStr], envs: &[(&str, &str)], dir: &Path, sig: 
 /// Resumes the run in `dir` to its end and checks it ends as the uninterrupted run did.
 fn resume_to_the_end(dir: &Path) {
     ejecta().args(["run", "--quiet", "--resume"]).arg(dir).assert().success();
-    let (straight, hash) = reference();
-    let r = result(dir);
-    assert_eq!(r["status"], "ok");
-    assert_eq!(r["provenance"]["resumed"], true);
-    assert_eq!(r["final_state_hash"].as_str().unwrap(), hash, "resumed run differs from the uninterrupted one");
-    assert_eq!(
-        std::fs::read_to_string(dir.join("series.csv")).unwrap(),
-        std::fs::read_to_string(straight.join("series.csv")).unwrap(),
-        "series differ"
-    );
+    let straight = reference();
+    assert_eq!(result(dir)["status"], "ok");
+    assert_resumed_like(dir, straight);
     assert!(!dir.join("checkpoint.bin").exists(), "the checkpoint is removed at the end");
 }
 
