@@ -13,11 +13,14 @@ fn num(x: f64) -> String {
     if x.is_finite() { format!("{x}") } else { String::new() }
 }
 
+/// How a results.csv column's value is read from a member's result (empty for a non-finite number).
+pub type Metric = fn(&RunResult) -> String;
+
 /// The metric columns of results.csv after the axis values and the state, each with how its
 /// value is read from a result; units in the names: `_g` grams, `_mm` millimetres, `_m` metres,
 /// `_s` seconds, `_m_s` metres per second, `_deg` degrees, `_percent`, `_per_s` per second,
 /// `_bytes`; the others are counts, fractions or text.
-pub const METRICS: [(&str, fn(&RunResult) -> String); 24] = [
+pub const METRICS: [(&str, Metric); 24] = [
     ("stop_reason", |r| r.stop_reason.clone()),
     ("ejected_mass_g", |r| num(r.ejected_mass_g)),
     ("ejected_grains", |r| r.ejected_grains.to_string()),
