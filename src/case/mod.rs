@@ -127,6 +127,10 @@ pub struct RunControl {
     /// When a grain near the rim counts as decided (left out of the case hash when `rest`).
     #[serde(default, skip_serializing_if = "StopRule::is_rest")]
     pub stop_rule: StopRule,
+    /// Window of the `reach` rule's speed envelopes (s); `None` unless the rule is `reach` (then
+    /// left out of the case hash).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub reach_window: Option<f64>,
 }
 
 fn is_zero(v: &f64) -> bool {
@@ -143,6 +147,13 @@ pub enum StopRule {
     /// Below the rim and unable to rise to it on its own kinetic energy, ½|v|² < g (H − z), or
     /// else slower than `run.rest_speed`.
     Energy,
+    /// Every grain that started in the container, near the rim or not, is decided when it cannot
+    /// change its fate: flying grains when they land, grains outside when they cannot rise to the
+    /// rim, grains inside when twice the path they can still travel (ballistic range plus the
+    /// extrapolated trend of their speed envelope over `run.reach_window`) is shorter than their
+    /// distance to the rim crest; the projectile when it cannot move by a grain radius
+    /// (`metrics::reach`).
+    Reach,
 }
 
 impl StopRule {

@@ -4,7 +4,8 @@
 
 use super::schema::{BedSpec, ContactSpec, ImpactSpec, MaterialSpec, ProjectileSpec, RunSpec, SurfaceSpec};
 use super::{
-    BedRecipe, Case, CaseFile, KtConvention, Materials, ProjectileModel, ProjectileSetup, RunControl, WallMesh, presets,
+    BedRecipe, Case, CaseFile, KtConvention, Materials, ProjectileModel, ProjectileSetup, RunControl, StopRule,
+    WallMesh, presets,
 };
 use crate::engine::{ContactOptions, PairMaterial, ReducedMass};
 use crate::model::{Oscillator, StiffnessInput, stiffness_utility};
@@ -446,6 +447,21 @@ fn run(r: &RunSpec, h: f64) -> Result<RunControl, String> {
     } else if r.sleep_time.is_some() {
         return Err("run.sleep_time is set but run.sleep_speed is not (sleeping is off)".into());
     }
+    let stop_rule = r.stop_rule.unwrap_or_default();
+    let reach_window = match (stop_rule, r.reach_window) {
+        (StopRule::Reach, w) => {
+            let w = w.unwrap_or(0.01);
+            positive("run.reach_window", w, "s", false)?;
+            if w < series_interval {
+                return Err(format!(
+                    "run.reach_window {w:e} s is shorter than run.series_interval {series_interval:e} s (the envelopes are taken over series samples)"
+                ));
+            }
+            Some(w)
+        }
+        (_, Some(_)) => return Err("run.reach_window is set but run.stop_rule is not \"reach\"".into()),
+        (_, None) => None,
+    };
     Ok(RunControl {
         max_time,
         series_interval,
@@ -455,7 +471,8 @@ fn run(r: &RunSpec, h: f64) -> Result<RunControl, String> {
         min_time,
         sleep_speed,
         sleep_time,
-        stop_rule: r.stop_rule.unwrap_or_default(),
+        stop_rule,
+        reach_window,
     })
 }
 

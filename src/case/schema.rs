@@ -258,6 +258,10 @@ pub struct RunSpec {
     /// When a grain near the rim counts as decided: `rest` (default: slower than `rest_speed`)
     /// or `energy` (below the rim and too slow to rise to it, ½|v|² < g (H − z); above the rim
     /// as for `rest`). `energy` ends runs that `rest` cannot, e.g. while grains slide round the
-    /// side wall; it changes when a run stops, so measure its effect.
+    /// side wall; it changes when a run stops, so measure its effect. `reach`: every grain is
+    /// judged on what it can still do (its energy, its speed trend, its distance to the rim crest;
+    /// docs/model.md §10.5), which ends runs while ejecta still roll on the floor and creep.
     pub stop_rule: Option<super::StopRule>,
+    /// Window of the `reach` rule's speed envelopes (s). Default 0.01; only with `stop_rule = "reach"`.
+    pub reach_window: Option<f64>,
 }

@@ -69,7 +69,7 @@ pub fn prepare_into_cache(
         }
         prepare::Prepared::Interrupted { stage, sim_time, checkpoint, cause } => {
             let (by, outcome) = match cause {
-                prepare::StopCause::WallLimit => ("the wall limit".to_string(), Outcome::Failed),
+                prepare::StopCause::WallLimit => ("the wall limit".to_string(), Outcome::Interrupted),
                 prepare::StopCause::Requested(why) => (why, Outcome::Interrupted),
             };
             match checkpoint {

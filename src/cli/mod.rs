@@ -1,8 +1,8 @@
 //! Subcommands. Each file holds one; this module parses and dispatches.
 //!
-//! Exit codes ([`EXIT_CODES`]): 0 success; 1 a check, gate or run failed (and `bed --wall-limit`
-//! stopped); 2 bad input or usage (including a damaged, truncated or foreign checkpoint); 3
-//! interrupted by SIGINT, SIGTERM or the `--checkpoint-signal` warning signal, with a checkpoint
+//! Exit codes ([`EXIT_CODES`]): 0 success; 1 a check, gate or run failed (and a failed
+//! `run --check-stop`); 2 bad input or usage (including a damaged, truncated or foreign checkpoint); 3
+//! interrupted by SIGINT, SIGTERM, the `--checkpoint-signal` warning signal or `--wall-limit`, with a checkpoint
 //! written to continue from (`sweep`: forwarded to its runs); 128 + N killed at once by a second SIGINT (130) or SIGTERM (143).
 
 mod bed;
@@ -76,9 +76,11 @@ enum Command {
 pub const EXIT_CODES: &str = "\
 Exit codes:
   0    success
-  1    a check, gate or run failed (`bed --wall-limit`: stopped, run it again to continue)
+  1    a check, gate or run failed (`run --check-stop`: a grain's fate changed after the stop
+       rule fired, or it never fired)
   2    bad input or usage, including a damaged, truncated or foreign checkpoint
-  3    interrupted (`run`, `bed`) by SIGINT, SIGTERM or the --checkpoint-signal warning signal:
+  3    interrupted (`run`, `bed`) by SIGINT, SIGTERM, the --checkpoint-signal warning signal or
+       --wall-limit:
        the current step finished, a checkpoint and (`run`) a result.json with status
        \"interrupted\" were written; continue with `ejecta run --resume DIR` or the same
        `ejecta bed` command. `sweep`: SIGINT or SIGTERM was forwarded to its runs, which

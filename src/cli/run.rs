@@ -56,6 +56,11 @@ pub struct Args {
     /// No progress output.
     #[arg(long)]
     quiet: bool,
+    /// Check the stop rule (native): run on to `run.max_time` past the moment the rule fires and
+    /// report every grain whose fate changed afterwards (result.json `stop_check`); exits 1 if one
+    /// did or if the rule never fired.
+    #[arg(long)]
+    check_stop: bool,
     #[command(flatten)]
     signals: SignalArgs,
 }
@@ -108,6 +113,7 @@ pub fn run(a: Args) -> Result<Outcome, InputError> {
         command: std::env::args().collect::<Vec<_>>().join(" "),
         wall_limit: secs("--wall-limit", a.wall_limit)?,
         stop: stop.clone(),
+        check_stop: a.check_stop,
     };
     let mut bar = Bar::new(a.quiet);
     let (result, dir): (RunResult, PathBuf) = if let Some(dir) = &a.resume {
@@ -148,6 +154,7 @@ pub fn run(a: Args) -> Result<Outcome, InputError> {
         print_summary(&result);
     }
     Ok(match result.status {
+        Status::Ok if result.stop_check.as_ref().is_some_and(|c| !c.held()) => Outcome::Failed,
         Status::Ok => Outcome::Ok,
         Status::Interrupted => {
             eprintln!(
@@ -171,6 +178,18 @@ fn print_summary(r: &RunResult) {
         r.failure.as_deref().map(|f| format!(" ({f})")).unwrap_or_default()
     );
     println!("stop reason           {}", r.stop_reason);
+    if let Some(c) = &r.stop_check {
+        match (c.fired_at_s, c.ejected_mass_at_fire_g) {
+            (Some(t), Some(m)) => println!(
+                "stop check            rule `{}` fired at {t:.4} s with {m:.3} g ejected; after it {} grains left and {} returned: {}",
+                c.rule,
+                c.left_after.len(),
+                c.returned_after.len(),
+                if c.held() { "held" } else { "FAILED" }
+            ),
+            _ => println!("stop check            rule `{}` never fired before run.max_time: FAILED", c.rule),
+        }
+    }
     println!(
         "ejected mass          {:.3} g ({} grains, {} lost from the box)",
         r.ejected_mass_g, r.ejected_grains, r.lost_grains

@@ -296,6 +296,7 @@ fn native_only_notes(engine: Engine, case: &Case) -> Vec<String> {
         match case.run.stop_rule {
             StopRule::Rest => "rest",
             StopRule::Energy => "energy",
+            StopRule::Reach => "reach",
         }
     )];
     if case.run.sleep_speed > 0.0 {

@@ -5,6 +5,9 @@
 //!   container radius, plus grains above the rim whose collisionless parabola lands outside.
 //! * Surface height, penetration depth, crater profile.
 //! * Speeds and angles of ejecta as they cross the rim plane upward.
+//! * The `reach` stop rule's judgement of what each grain can still do ([`reach`]).
+
+pub mod reach;
 
 use crate::engine::Particles;
 use glam::DVec3;
@@ -100,22 +103,37 @@ pub struct EjectaTally {
 pub fn ejected(p: &Particles, c: &Container, initial: &dyn Fn(u32) -> Option<DVec3>) -> EjectaTally {
     let mut t = EjectaTally::default();
     for i in 0..p.len() {
-        if initial(p.id[i]).is_some_and(|x0| !c.holds(x0)) {
-            continue;
-        }
-        match c.fate(p.pos[i], p.vel[i]) {
-            Fate::Inside => {}
-            Fate::Out => {
+        match bed_grain_fate(p, c, initial, i) {
+            None | Some(Fate::Inside) => {}
+            Some(Fate::Out) => {
                 t.n_out += 1;
                 t.mass += p.mass[i];
             }
-            Fate::Flying => {
+            Some(Fate::Flying) => {
                 t.n_flying += 1;
                 t.mass += p.mass[i];
             }
         }
     }
     t
+}
+
+/// Ids of the grains [`ejected`] counts, ascending.
+pub fn ejected_ids(p: &Particles, c: &Container, initial: &dyn Fn(u32) -> Option<DVec3>) -> Vec<u32> {
+    let mut ids: Vec<u32> = (0..p.len())
+        .filter(|&i| matches!(bed_grain_fate(p, c, initial, i), Some(Fate::Out | Fate::Flying)))
+        .map(|i| p.id[i])
+        .collect();
+    ids.sort_unstable();
+    ids
+}
+
+/// The fate of grain `i`, or `None` if it did not start in the container.
+fn bed_grain_fate(p: &Particles, c: &Container, initial: &dyn Fn(u32) -> Option<DVec3>, i: usize) -> Option<Fate> {
+    if initial(p.id[i]).is_some_and(|x0| !c.holds(x0)) {
+        return None;
+    }
+    Some(c.fate(p.pos[i], p.vel[i]))
 }
 
 /// Mean surface height (m): the xy plane is cut into square columns of edge `cell` (m); each

@@ -180,8 +180,41 @@ pub struct RunResult {
     /// `ejecta bench` reports by component, and for results written before the field existed.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub peak_rss_bytes: Option<u64>,
+    /// The stop-rule check of a run continued past the moment its stop rule fired
+    /// (`ejecta run --check-stop`); `None` otherwise.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub stop_check: Option<StopCheck>,
     /// Provenance.
     pub provenance: Provenance,
+}
+
+/// A run continued past the moment its stop rule fired, to `run.max_time`: what the rule would
+/// have reported, and every grain whose fate changed afterwards.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct StopCheck {
+    /// The stop rule checked (`rest`, `energy`, `reach`).
+    pub rule: String,
+    /// When the rule fired (s); `None` if it never did before `run.max_time`.
+    pub fired_at_s: Option<f64>,
+    /// Step at which it fired.
+    pub fired_at_step: Option<u64>,
+    /// Ejected mass when it fired (g).
+    pub ejected_mass_at_fire_g: Option<f64>,
+    /// Penetration depth when it fired (mm).
+    pub penetration_depth_at_fire_mm: Option<f64>,
+    /// Ids of the grains counted as ejected when it fired.
+    pub ejected_at_fire: Vec<u32>,
+    /// Grains counted as ejected at the end that were not when the rule fired.
+    pub left_after: Vec<u32>,
+    /// Grains counted as ejected when the rule fired that were not at the end.
+    pub returned_after: Vec<u32>,
+}
+
+impl StopCheck {
+    /// True if the rule fired and no grain's fate changed after it.
+    pub fn held(&self) -> bool {
+        self.fired_at_s.is_some() && self.left_after.is_empty() && self.returned_after.is_empty()
+    }
 }
 
 /// Writes series.csv.
@@ -336,6 +369,7 @@ pub fn build_result(r: &RunRecord) -> RunResult {
         crater_profile_mm: crater,
         final_state_hash: r.final_state_hash.clone(),
         peak_rss_bytes: None,
+        stop_check: None,
         ejecta: EjectaStats {
             n_crossings: cr.len(),
             median_speed_m_s: median(cr.iter().map(|k| k.speed).collect()),
@@ -373,6 +407,7 @@ pub fn failed_result(case: &Case, reason: &str, provenance: Provenance, wall_tim
         ejecta: EjectaStats::default(),
         final_state_hash: String::new(),
         peak_rss_bytes: None,
+        stop_check: None,
         provenance,
     }
 }

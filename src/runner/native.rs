@@ -8,17 +8,22 @@
 //! that could still cross the rim are those inside or near the container (r ≤ R + b d) with
 //! H − b d ≤ z ≤ H + b d, b = `run.ballistic_height`; grains higher than H + b d fly on their
 //! collisionless parabola (their landing decides their fate), grains outside below the rim are
-//! ejected, grains deeper than H − b d cannot leave.
+//! ejected, grains deeper than H − b d cannot leave. `run.stop_rule = "energy"` also decides
+//! grains below the rim that cannot rise to it; `run.stop_rule = "reach"` judges every grain on
+//! what it can still do ([`crate::metrics::reach`]). With [`Options::check_stop`] the run goes on
+//! to `run.max_time` past the moment its rule fires and records every grain whose fate changed
+//! afterwards.
 
 use crate::bed::{Bed, PROJECTILE_MATERIAL, Packing, WALL_MATERIAL, container_body};
 use crate::case::{Case, ProjectileModel, WallMesh};
 use crate::engine::body::{Body, BodyGeometry, BodyPart, Dynamics, Prescribed};
 use crate::engine::walls::{Shape, mesh};
 use crate::engine::{World, WorldConfig};
+use crate::metrics::reach::ReachTracker;
 use crate::metrics::{self, Container, CrossingTracker};
 use crate::progress::Progress;
 use crate::rundir::{
-    Provenance, RunError, RunRecord, RunResult, SeriesRow, Status, build_result, write_file, write_result,
+    Provenance, RunError, RunRecord, RunResult, SeriesRow, Status, StopCheck, build_result, write_file, write_result,
     write_series, write_snapshot,
 };
 use crate::stop::StopRequest;
@@ -37,12 +42,16 @@ pub struct Options {
     pub checkpoint_every: Option<Duration>,
     /// Command line, for the provenance.
     pub command: String,
-    /// Stop (leaving a checkpoint, status unchanged) after this much wall time in this process.
+    /// Stop after this much wall time in this process, as on a stop request (a checkpoint and an
+    /// interim result.json with status `interrupted`).
     pub wall_limit: Option<Duration>,
     /// Checked before every step: once made, the run finishes the step it is in, writes a
     /// checkpoint and an interim result.json with status `interrupted`, and returns that result
     /// (the CLI makes the request from SIGINT, SIGTERM and its warning signal).
     pub stop: StopRequest,
+    /// Continue past the moment the stop rule fires, to `run.max_time`, and record in the
+    /// result's `stop_check` every grain whose fate changed afterwards. Kept across a resume.
+    pub check_stop: bool,
 }
 
 /// The container of an impact run: [`container_body`], or with `contact.wall_mesh = "facets"` its
@@ -169,6 +178,14 @@ struct RunState {
     resumed: bool,
     n_grains: usize,
     initial: Vec<(u32, DVec3)>,
+    /// The `reach` rule's envelopes, and its last count of undecided grains.
+    reach: ReachTracker,
+    reach_undecided: usize,
+    reach_decided: bool,
+    reach_detail: String,
+    /// Continue past the stop rule (`Options::check_stop`), and what it saw when it fired.
+    check_stop: bool,
+    fired: Option<StopCheck>,
 }
 
 const PROJECTILE: usize = 1;
@@ -200,6 +217,40 @@ fn undecided(w: &World, case: &Case) -> usize {
                 && !(energy && x.z < hc && 0.5 * p.vel[i].length_squared() < case.gravity * (hc - x.z))
         })
         .count()
+}
+
+/// The stop rule's verdict after a series sample: the grains it still waits for and whether the
+/// run is decided. `rest` and `energy` judge every sample; `reach` samples the speed envelopes at
+/// every sample and judges when a window completes, keeping its verdict until the next.
+fn judge(st: &mut RunState, case: &Case, c: &Container) -> (usize, bool) {
+    if case.run.stop_rule != crate::case::StopRule::Reach {
+        let waiting = undecided(&st.world, case);
+        return (waiting, decided(&st.world, case, waiting));
+    }
+    let w = &st.world;
+    if st.reach.sample(&w.particles, projectile(w).vel, w.time) {
+        let init = initial_lookup(&st.initial);
+        let counts = |id: u32| init(id).is_none_or(|x0| c.holds(x0));
+        let v = st.reach.judge(&w.particles, c, &counts, w.time, case.run.max_time, 0.5 * case.bed.grain_diameter);
+        st.reach_undecided = v.undecided + usize::from(v.projectile_undecided);
+        st.reach_decided = v.decided();
+        st.reach_detail = format!(
+            " ({} flying, {} outside, {} inside{})",
+            v.flying,
+            v.outside,
+            v.undecided - v.flying - v.outside,
+            if v.projectile_undecided { ", projectile" } else { "" }
+        );
+    }
+    (st.reach_undecided, st.reach_decided && w.time >= case.run.min_time)
+}
+
+fn rule_name(case: &Case) -> &'static str {
+    match case.run.stop_rule {
+        crate::case::StopRule::Rest => "rest",
+        crate::case::StopRule::Energy => "energy",
+        crate::case::StopRule::Reach => "reach",
+    }
 }
 
 /// The progress line of an impact run: ejected mass, depth and projectile speed, the grains the
@@ -249,8 +300,9 @@ pub fn run(
     let (world, packing, tip0) = build_world(case, bed);
     let initial: Vec<(u32, DVec3)> =
         (0..world.particles.len()).map(|i| (world.particles.id[i], world.particles.pos[i])).collect();
+    let n_grains = world.particles.len();
     let mut st = RunState {
-        n_grains: world.particles.len(),
+        n_grains,
         world,
         series: Vec::new(),
         tracker: CrossingTracker::default(),
@@ -264,6 +316,12 @@ pub fn run(
         bed_content_hash: bed.meta.content_hash.clone(),
         resumed: false,
         initial,
+        reach: ReachTracker::new(case.run.reach_window.unwrap_or(0.01), 0.0),
+        reach_undecided: n_grains + 1,
+        reach_decided: false,
+        reach_detail: String::new(),
+        check_stop: opts.check_stop,
+        fired: None,
     };
     let c = case.container();
     let row = sample(&mut st, case, &c);
@@ -293,6 +351,7 @@ pub fn resume(dir: &Path, opts: &Options, progress: &mut dyn Progress) -> Result
     st.world.cfg.options.spring_frame = case.spring_frame;
     st.world.cfg.options.facet_point = case.facet_point;
     st.resumed = true;
+    st.check_stop |= opts.check_stop;
     drive(&case, st, dir, opts, progress)
 }
 
@@ -346,7 +405,10 @@ fn drive(
                 stop_reason = "diverged".to_string();
                 break;
             }
-            Ok(taken) if taken < n => return interrupt(case, &mut st, dir, opts, progress, wall0, start),
+            Ok(taken) if taken < n => {
+                let cause = opts.stop.describe().unwrap_or_else(|| "a stop request".into());
+                return interrupt(case, &mut st, dir, opts, progress, wall0, start, &cause);
+            }
             Ok(_) => {}
         }
         let row = sample(&mut st, case, &c);
@@ -358,11 +420,36 @@ fn drive(
             write_snapshot(dir, &label, &st.world.particles, &init)?;
             st.next_snapshot += 1;
         }
-        let waiting = undecided(&st.world, case);
-        progress.update("impact", st.world.time, case.run.max_time, &progress_line(&st.world, &row, waiting));
-        if decided(&st.world, case, waiting) {
-            stop_reason = "fate_decided".to_string();
-            break;
+        let (waiting, now_decided) = judge(&mut st, case, &c);
+        let line = progress_line(&st.world, &row, waiting) + &st.reach_detail;
+        progress.update("impact", st.world.time, case.run.max_time, &line);
+        if now_decided {
+            if !st.check_stop {
+                stop_reason = "fate_decided".to_string();
+                break;
+            }
+            if st.fired.is_none() {
+                let init = initial_lookup(&st.initial);
+                st.fired = Some(StopCheck {
+                    rule: rule_name(case).into(),
+                    fired_at_s: Some(st.world.time),
+                    fired_at_step: Some(st.world.step),
+                    ejected_mass_at_fire_g: Some(row.ejected_g),
+                    penetration_depth_at_fire_mm: Some(row.depth_mm),
+                    ejected_at_fire: metrics::ejected_ids(&st.world.particles, &c, &init),
+                    ..StopCheck::default()
+                });
+                progress.finish(
+                    "stop rule",
+                    &format!(
+                    "stop rule `{}` fired at t = {:.4} s (ejected {:.3} g); continuing to run.max_time = {} s to check it",
+                    rule_name(case),
+                    st.world.time,
+                    row.ejected_g,
+                    case.run.max_time
+                ),
+                );
+            }
         }
         if let Some(every) = opts.checkpoint_every
             && last_cp.elapsed() >= every
@@ -374,10 +461,7 @@ fn drive(
         if let Some(limit) = opts.wall_limit
             && start.elapsed() >= limit
         {
-            st.wall_time = wall0 + start.elapsed().as_secs_f64();
-            checkpoint(dir, &st)?;
-            progress.finish("impact", "wall-time limit reached; checkpoint written, resume with --resume");
-            return Ok(interim_result(case, &st, "interrupted (wall limit)", opts));
+            return interrupt(case, &mut st, dir, opts, progress, wall0, start, "the wall-time limit");
         }
     }
     st.wall_time = wall0 + start.elapsed().as_secs_f64();
@@ -403,8 +487,9 @@ fn drive(
     Ok(result)
 }
 
-/// Stops the run on its stop request: a checkpoint and an interim result.json with status
-/// `interrupted` (the state at the checkpoint), returned.
+/// Stops the run on its stop request or wall-time limit (`cause`): a checkpoint and an interim
+/// result.json with status `interrupted` (the state at the checkpoint), returned.
+#[allow(clippy::too_many_arguments)]
 fn interrupt(
     case: &Case,
     st: &mut RunState,
@@ -413,10 +498,10 @@ fn interrupt(
     progress: &mut dyn Progress,
     wall0: f64,
     start: Instant,
+    cause: &str,
 ) -> Result<RunResult, RunError> {
     st.wall_time = wall0 + start.elapsed().as_secs_f64();
     checkpoint(dir, st)?;
-    let cause = opts.stop.describe().unwrap_or_else(|| "a stop request".into());
     let result = finish(case, st, Status::Interrupted, None, format!("interrupted ({cause})"), opts);
     write_result(dir, &result)?;
     progress.finish(
@@ -429,10 +514,6 @@ fn interrupt(
     Ok(result)
 }
 
-fn interim_result(case: &Case, st: &RunState, why: &str, opts: &Options) -> RunResult {
-    finish(case, st, Status::Ok, None, why.to_string(), opts)
-}
-
 fn finish(
     case: &Case,
     st: &RunState,
@@ -443,7 +524,18 @@ fn finish(
 ) -> RunResult {
     let w = &st.world;
     let init = initial_lookup(&st.initial);
-    build_result(&RunRecord {
+    let stop_check = st.check_stop.then(|| {
+        let mut chk =
+            st.fired.clone().unwrap_or_else(|| StopCheck { rule: rule_name(case).into(), ..StopCheck::default() });
+        if chk.fired_at_s.is_some() {
+            let now = metrics::ejected_ids(&w.particles, &case.container(), &init);
+            chk.left_after = now.iter().filter(|i| chk.ejected_at_fire.binary_search(i).is_err()).copied().collect();
+            chk.returned_after =
+                chk.ejected_at_fire.iter().filter(|i| now.binary_search(i).is_err()).copied().collect();
+        }
+        chk
+    });
+    let result = build_result(&RunRecord {
         case,
         initial: &init,
         final_state: &w.particles,
@@ -475,7 +567,8 @@ fn finish(
             command: opts.command.clone(),
             resumed: st.resumed,
         },
-    })
+    });
+    RunResult { stop_check, ..result }
 }
 
 #[cfg(test)]

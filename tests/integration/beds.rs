@@ -93,7 +93,7 @@ fn bed_command_stops_at_its_wall_limit_and_continues_when_run_again() {
     let beds = tmp.path().to_str().unwrap();
     let out = ejecta().args(["bed", TINY, "--beds", beds, "--threads", "1", "--wall-limit", "0"]).output().unwrap();
     let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(1), "{err}");
+    assert_eq!(out.status.code(), Some(3), "{err}");
     assert!(
         err.contains("stopped by the wall limit in stage pour") && err.contains("run the same command again"),
         "{err}"

@@ -179,7 +179,7 @@ fn a_second_signal_exits_at_once() {
 }
 
 /// A run of the CI cone stopped after its first series sample (`--wall-limit 0`) with a
-/// checkpoint: its directory and the checkpoint's bytes.
+/// checkpoint and an interim result (exit 3): its directory and the checkpoint's bytes.
 fn checkpointed_run(tmp: &Path) -> (PathBuf, Vec<u8>) {
     let case = short_case(tmp, 0.0005);
     let out = tmp.join("run");
@@ -191,22 +191,30 @@ fn checkpointed_run(tmp: &Path) -> (PathBuf, Vec<u8>) {
         .arg("--out")
         .arg(&out)
         .assert()
-        .success();
+        .code(3);
+    let interim = result(&out);
+    assert_eq!(interim["status"], "interrupted");
+    assert_eq!(interim["stop_reason"], "interrupted (the wall-time limit)");
     let bytes = std::fs::read(out.join("checkpoint.bin")).expect("a checkpoint");
     (out, bytes)
 }
 
 /// Resumes `dir` with `checkpoint.bin` replaced by `bytes`: refused with exit 2 and `why`,
-/// naming the file, and nothing is written.
+/// naming the file, and nothing is written (the interim result.json stays as it was).
 fn refused(dir: &Path, bytes: &[u8], why: &str) {
     let cp = dir.join("checkpoint.bin");
     std::fs::write(&cp, bytes).unwrap();
+    let interim = std::fs::read(dir.join("result.json")).unwrap();
     let o = ejecta().args(["run", "--quiet", "--resume"]).arg(dir).output().unwrap();
     let err = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(2), "{err}");
     let head = format!("error: {}: cannot resume this run: {why}", cp.display());
     assert!(err.starts_with(&head), "{head:?} not at the start of {err}");
-    assert!(!dir.join("result.json").exists(), "a refused checkpoint must not leave a result");
+    assert_eq!(
+        std::fs::read(dir.join("result.json")).unwrap(),
+        interim,
+        "a refused checkpoint must not write a result"
+    );
     assert_eq!(std::fs::read(&cp).unwrap(), bytes, "the refused checkpoint is left as it was");
 }
 
@@ -239,7 +247,7 @@ fn a_bed_preparation_checkpoint_with_flipped_bits_or_truncated_is_refused() {
     let tmp = tempfile::tempdir().unwrap();
     let beds = tmp.path().to_str().unwrap();
     let o = ejecta().args(["bed", TINY_BED, "--beds", beds, "--threads", "1", "--wall-limit", "0"]).output().unwrap();
-    assert_eq!(o.status.code(), Some(1), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_eq!(o.status.code(), Some(3), "{}", String::from_utf8_lossy(&o.stderr));
     let recipe = ejecta::case::Case::from_file(&root().join(TINY_BED)).unwrap().bed;
     let ckpt = ejecta::bed::prepare::checkpoint_path(tmp.path(), &recipe);
     let good = std::fs::read(&ckpt).unwrap();
