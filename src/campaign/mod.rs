@@ -671,23 +671,47 @@ pub struct StatusRow {
     pub wall_s: Option<f64>,
     /// Job id of the last attempt.
     pub job_id: Option<String>,
+    /// The batch system's state of that job (Slurm's `PENDING`, `RUNNING`, `CANCELLED`, ...), if
+    /// it was asked and still knows the job.
+    pub job_state: Option<String>,
+}
+
+/// True if Slurm's job state `s` means the job's processes are running.
+fn job_running(s: &str) -> bool {
+    matches!(s, "RUNNING" | "COMPLETING")
 }
 
 /// The status of every member of the campaign in `dir`, from its manifest and run directories.
 pub fn status(dir: &Path) -> Result<(Manifest, Vec<StatusRow>), CampaignError> {
+    status_with_jobs(dir, &HashMap::new())
+}
+
+/// As [`status`], with the batch system's state of each job (by job id, from
+/// [`slurm::job_states`]): a member that is not done or failed and whose job is running is
+/// shown running (the run directory alone cannot tell a queued member from a running one).
+pub fn status_with_jobs(
+    dir: &Path,
+    jobs: &HashMap<String, String>,
+) -> Result<(Manifest, Vec<StatusRow>), CampaignError> {
     let m = read_manifest(dir)?;
     let rows = m
         .members
         .iter()
         .map(|mem| {
             let o = observe(dir, mem);
+            let job_state = mem.job_id.as_ref().and_then(|j| jobs.get(j)).cloned();
+            let state = match (&job_state, o.state) {
+                (Some(js), State::Pending | State::Interrupted | State::Running) if job_running(js) => State::Running,
+                (_, s) => s,
+            };
             StatusRow {
                 id: mem.id.clone(),
-                state: o.state,
+                state,
                 t_s: o.t_s,
                 ejected_g: o.ejected_g,
                 wall_s: o.wall_s,
                 job_id: mem.job_id.clone(),
+                job_state,
             }
         })
         .collect();
@@ -759,5 +783,31 @@ mod tests {
         assert!(!msg.contains("t-10.0"), "only the changed member is named: {msg}");
         let err = Campaign::open(&dir, &suite, "suite.toml", Engine::Yade, "local").err().expect("refused");
         assert!(err.to_string().contains("runs engine native"), "{err}");
+    }
+
+    /// A member whose Slurm job is running is shown running (its run directory has nothing yet);
+    /// a cancelled job leaves the member as its run directory says; a job Slurm does not list
+    /// has no job state.
+    #[test]
+    fn status_shows_the_slurm_job_states() {
+        let tmp = tempfile::tempdir().unwrap();
+        let dir = tmp.path().join("c");
+        let suite = suite_in(tmp.path(), "10.0, 11.0");
+        let mut c = Campaign::open(&dir, &suite, "suite.toml", Engine::Native, "slurm").unwrap();
+        for (k, m) in c.manifest.members.iter_mut().enumerate() {
+            m.job_id = Some(format!("5_{k}"));
+        }
+        c.save().unwrap();
+        drop(c);
+        let jobs: HashMap<String, String> =
+            [("5_0", "RUNNING"), ("5_1", "CANCELLED")].map(|(j, s)| (j.to_string(), s.to_string())).into();
+        let (_, rows) = status_with_jobs(&dir, &jobs).unwrap();
+        let got: Vec<(State, Option<&str>)> = rows.iter().map(|r| (r.state, r.job_state.as_deref())).collect();
+        assert_eq!(
+            got,
+            [(State::Running, Some("RUNNING")), (State::Pending, Some("CANCELLED")), (State::Pending, None)]
+        );
+        let (_, plain) = status(&dir).unwrap();
+        assert!(plain.iter().all(|r| r.state == State::Pending && r.job_state.is_none()));
     }
 }

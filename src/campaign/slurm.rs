@@ -11,7 +11,7 @@
 //! from its checkpoint.
 
 use super::{Action, Campaign, CampaignError, State};
-use std::collections::HashSet;
+use std::collections::{HashMap, HashSet};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -111,6 +111,13 @@ fn header(name: &str, time: &str, opts: &SlurmOptions, output: &Path) -> String 
     h
 }
 
+/// After the `#SBATCH` lines: the batch shell ignores the warning signal, so that one sent to the
+/// whole job (`scancel --full -s USR1`, `--signal=B:USR1`) does not kill it (bash has no handler
+/// for SIGUSR1 and would die of it, so the task would fail instead of requeueing). The run, a
+/// job step started by slurmstepd, still gets the signal.
+const IGNORE_WARNING: &str =
+    "# SIGUSR1 is for the run (a job step); this shell ignores it and requeues on exit 3.\ntrap '' USR1\n";
+
 const REQUEUE: &str = r#"code=$?
 if [ "$code" -eq 3 ]; then
     # Stopped with a checkpoint before the time limit (SIGUSR1): queue this task again, and its
@@ -137,6 +144,7 @@ pub fn scripts(c: &Campaign, todo: &[(usize, Action)], beds_to_prepare: &[String
             opts,
             &logs.join("slurm-bed-%j.log"),
         );
+        t += IGNORE_WARNING;
         t += &format!("# The bed (recipe {recipe}) of the members using it, prepared once into the cache.\n");
         t += "task=\"$SLURM_JOB_ID\"\n";
         t += &format!(
@@ -155,6 +163,7 @@ pub fn scripts(c: &Campaign, todo: &[(usize, Action)], beds_to_prepare: &[String
         // The array line after the header's job name (sbatch reads every #SBATCH line before the
         // first command).
         t = t.replacen("#SBATCH --cpus-per-task", &format!("#SBATCH --array=0-{}{limit}\n#SBATCH --cpus-per-task", tasks.len() - 1), 1);
+        t += IGNORE_WARNING;
         t += "# One task per member: the member ids, in task order.\nids=(\n";
         for i in &tasks {
             t += &format!("    {}\n", shell_word(&c.manifest.members[*i].id));
@@ -240,14 +249,48 @@ pub fn active_jobs(squeue: &Path) -> Result<HashSet<String>, CampaignError> {
     Ok(String::from_utf8_lossy(&out.stdout).lines().map(|l| l.trim().to_string()).filter(|l| !l.is_empty()).collect())
 }
 
-/// Submits the scripts (written first): the bed jobs, then the array depending on them; records
-/// the job ids in the manifest (members pending with `<array job>_<task>`) and writes it.
-/// Returns the array job's id.
-pub fn submit(c: &mut Campaign, s: &Scripts, sbatch_bin: &Path) -> Result<Option<String>, CampaignError> {
+/// Slurm's state (`PENDING`, `RUNNING`, `COMPLETED`, `CANCELLED`, `TIMEOUT`, `FAILED`, ...) of each
+/// of the user's jobs the controller still holds, by job id (`<job>` and `<array job>_<task>`):
+/// `squeue --me -h -r -t all -o "%i %T"`. Finished jobs stay listed for the cluster's
+/// `MinJobAge` (300 s by default); no accounting database (sacct) is needed.
+pub fn job_states(squeue: &Path) -> Result<HashMap<String, String>, CampaignError> {
+    let out = Command::new(squeue)
+        .args(["--me", "-h", "-r", "-t", "all", "-o", "%i %T"])
+        .output()
+        .map_err(|e| CampaignError::Spawn { program: squeue.to_path_buf(), source: e })?;
+    if !out.status.success() {
+        return Err(CampaignError::Slurm(format!(
+            "{} failed, so the jobs' states are unknown: {}",
+            squeue.display(),
+            String::from_utf8_lossy(&out.stderr).trim()
+        )));
+    }
+    Ok(parse_job_states(&String::from_utf8_lossy(&out.stdout)))
+}
+
+/// `<job id> <state>` lines (squeue's `%i %T`) as a map.
+pub fn parse_job_states(text: &str) -> HashMap<String, String> {
+    text.lines()
+        .filter_map(|l| {
+            let mut w = l.split_whitespace();
+            Some((w.next()?.to_string(), w.next()?.to_string()))
+        })
+        .collect()
+}
+
+/// Submits the scripts (written first): the bed jobs, then the array depending on them and on the
+/// jobs in `after` (bed jobs of an earlier submission still preparing); records the job ids in the
+/// manifest (members pending with `<array job>_<task>`) and writes it. Returns the array job's id.
+pub fn submit(
+    c: &mut Campaign,
+    s: &Scripts,
+    after: &[String],
+    sbatch_bin: &Path,
+) -> Result<Option<String>, CampaignError> {
     write_scripts(s)?;
     let logs = c.dir.join("logs");
     std::fs::create_dir_all(&logs).map_err(|e| CampaignError::Io { path: logs, source: e })?;
-    let mut bed_jobs = Vec::new();
+    let mut bed_jobs: Vec<String> = after.to_vec();
     for (recipe, sc) in &s.beds {
         let id = sbatch(sbatch_bin, &[], &sc.path)?;
         if let Some(b) = c.manifest.beds.iter_mut().find(|b| &b.recipe_hash == recipe) {
@@ -331,6 +374,7 @@ mod tests {
             "args=(run \"$campaign/cases/$id.toml\" --engine native --out \"$run\")",
             "srun /opt/ejecta/bin/ejecta \"${args[@]}\" --threads \"$SLURM_CPUS_PER_TASK\" --checkpoint-every 60 --checkpoint-signal USR1 --quiet\n",
             "scontrol requeue \"$task\"",
+            "\ntrap '' USR1\n",
         ] {
             assert!(t.contains(line), "{line:?} missing from\n{t}");
         }
@@ -352,6 +396,10 @@ mod tests {
         assert_eq!(parse_job_id("1234;cluster\n"), Some("1234".into()));
         assert_eq!(parse_job_id("Submitted batch job 1\n"), None);
         assert_eq!(shell_word("a b'c"), r"'a b'\''c'");
+        let states = parse_job_states("12_0 RUNNING\n12_1 PENDING\n7 COMPLETED\n\n");
+        assert_eq!(states.len(), 3);
+        assert_eq!(states["12_0"], "RUNNING");
+        assert_eq!(states["7"], "COMPLETED");
     }
 
     /// Submitting runs `sbatch --parsable` for the bed, then the array with `--dependency=afterok`
@@ -376,13 +424,13 @@ mod tests {
         let todo = [(0, Action::Run), (1, Action::Run), (2, Action::Run)];
         let recipe = c.manifest.beds[0].recipe_hash.clone();
         let s = scripts(&c, &todo, &[recipe], &SlurmOptions::default());
-        let job = submit(&mut c, &s, &fake).unwrap();
+        let job = submit(&mut c, &s, &["99".to_string()], &fake).unwrap();
         assert_eq!(job.as_deref(), Some("102"));
         let calls = std::fs::read_to_string(&log).unwrap();
         let lines: Vec<&str> = calls.lines().collect();
         assert!(lines[0].starts_with("--parsable ") && lines[0].ends_with("bed-s-0.sh"), "{calls}");
         assert!(
-            lines[1].starts_with("--parsable --dependency=afterok:101 ") && lines[1].ends_with("array.sh"),
+            lines[1].starts_with("--parsable --dependency=afterok:99:101 ") && lines[1].ends_with("array.sh"),
             "{calls}"
         );
         let m = super::super::read_manifest(&c.dir).unwrap();

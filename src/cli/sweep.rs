@@ -176,12 +176,14 @@ fn absolute(p: &Path) -> Result<PathBuf, InputError> {
 }
 
 fn sweep_slurm(a: &Args, c: &mut Campaign, mut todo: Vec<(usize, Action)>) -> Result<Outcome, InputError> {
-    // Members already queued or running (from an earlier submission) are not submitted again.
-    let submitted = todo.iter().any(|(i, x)| {
-        *x != Action::Skip && c.manifest.members[*i].job_id.as_deref().is_some_and(|j| !j.starts_with("local:"))
-    });
+    // Members and beds already queued or running (from an earlier submission) are not submitted
+    // again.
+    let slurm_job = |j: &Option<String>| j.as_deref().is_some_and(|j| !j.starts_with("local:"));
+    let submitted = todo.iter().any(|(i, x)| *x != Action::Skip && slurm_job(&c.manifest.members[*i].job_id))
+        || c.manifest.beds.iter().any(|b| b.content_hash.is_none() && slurm_job(&b.job_id));
+    let mut active = std::collections::HashSet::new();
     if submitted && !a.no_submit {
-        let active = slurm::active_jobs(&a.squeue).map_err(input)?;
+        active = slurm::active_jobs(&a.squeue).map_err(input)?;
         for (i, x) in &mut todo {
             let m = &c.manifest.members[*i];
             if *x != Action::Skip && m.job_id.as_ref().is_some_and(|j| active.contains(j)) {
@@ -194,9 +196,11 @@ fn sweep_slurm(a: &Args, c: &mut Campaign, mut todo: Vec<(usize, Action)>) -> Re
             }
         }
     }
-    // Beds: a cached one is recorded now; the others get a preparation job.
+    // Beds: a cached one is recorded now; one whose preparation job is still queued or running
+    // is waited for; the others get a preparation job.
     let beds_dir = a.beds.clone().unwrap_or_else(bed::cache_dir);
     let mut to_prepare: Vec<String> = Vec::new();
+    let mut after: Vec<String> = Vec::new();
     for (i, x) in &todo {
         if *x == Action::Skip {
             continue;
@@ -208,9 +212,20 @@ fn sweep_slurm(a: &Args, c: &mut Campaign, mut todo: Vec<(usize, Action)>) -> Re
             continue;
         }
         let Some((_, p)) = c.planned.iter().find(|(j, _)| j == i) else { continue };
+        let bed_job = c.manifest.beds.iter().find(|b| b.recipe_hash == recipe).and_then(|b| b.job_id.clone());
         match Bed::load_cached(&beds_dir, &p.case.bed)? {
             Some(b) => c.record_bed(&recipe, &b.meta.content_hash),
-            None => to_prepare.push(recipe),
+            None => match bed_job.filter(|j| active.contains(j)) {
+                Some(j) if !after.contains(&j) => {
+                    eprintln!(
+                        "[sweep] the bed of {}: job {j} is still preparing it; the members wait for it",
+                        p.member.id
+                    );
+                    after.push(j);
+                }
+                Some(_) => {}
+                None => to_prepare.push(recipe),
+            },
         }
     }
     let opts = SlurmOptions {
@@ -240,12 +255,12 @@ fn sweep_slurm(a: &Args, c: &mut Campaign, mut todo: Vec<(usize, Action)>) -> Re
         }
         let array = scripts.array.as_ref().expect("checked");
         println!("array script ({} tasks): {}", scripts.tasks.len(), array.path.display());
-        if !scripts.beds.is_empty() {
+        if !scripts.beds.is_empty() || !after.is_empty() {
             println!("submit the bed jobs first and the array with --dependency=afterok:<their job ids>");
         }
         return Ok(Outcome::Ok);
     }
-    let job = slurm::submit(c, &scripts, &a.sbatch).map_err(input)?;
+    let job = slurm::submit(c, &scripts, &after, &a.sbatch).map_err(input)?;
     for b in c.manifest.beds.iter().filter(|b| b.job_id.is_some() && to_prepare.contains(&b.recipe_hash)) {
         println!("bed job {} (prepares the bed of {})", b.job_id.as_deref().unwrap_or(""), b.member);
     }
