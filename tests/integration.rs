@@ -13,6 +13,7 @@ mod integration {
     mod report;
     mod runs;
     mod signals;
+    mod slurm;
     mod sweep;
     mod validate;
     mod verify;

@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant, SystemTime};
 
 /// The tiny base case; `max_time` in seconds.
-fn base_case(max_time: f64) -> String {
+pub(super) fn base_case(max_time: f64) -> String {
     format!(
         r#"version = 1
 name = "tiny"
@@ -38,12 +38,14 @@ series_interval = 1e-4
     )
 }
 
-/// The suite: four speeds, labelled so that an edited value keeps its member id.
-fn suite_text(speeds: [f64; 4]) -> String {
+/// The suite: the impact speeds, labelled `v1`, `v2`, … so that an edited value keeps its member
+/// id (`tiny-v1`, …).
+pub(super) fn suite_text(speeds: &[f64]) -> String {
     format!(
-        "version = 1\nname = \"tiny\"\ndescription = \"four impact speeds\"\nbase = \"base.toml\"\n\n[[axis]]\n\
-         key = \"impact.speed\"\nvalues = [{}]\nlabels = [\"v1\", \"v2\", \"v3\", \"v4\"]\n",
-        speeds.map(|s| format!("{s:?}")).join(", ")
+        "version = 1\nname = \"tiny\"\ndescription = \"impact speeds\"\nbase = \"base.toml\"\n\n[[axis]]\n\
+         key = \"impact.speed\"\nvalues = [{}]\nlabels = [{}]\n",
+        speeds.iter().map(|s| format!("{s:?}")).collect::<Vec<_>>().join(", "),
+        (1..=speeds.len()).map(|k| format!("\"v{k}\"")).collect::<Vec<_>>().join(", ")
     )
 }
 
@@ -52,9 +54,15 @@ const IDS: [&str; 4] = ["tiny-v1", "tiny-v2", "tiny-v3", "tiny-v4"];
 
 /// A suite and a bed cache holding its lattice bed, in `dir`; returns (suite file, bed cache).
 fn fixture(dir: &Path, max_time: f64) -> (PathBuf, PathBuf) {
+    fixture_with(dir, max_time, &SPEEDS)
+}
+
+/// A suite of the tiny case at `speeds` (m/s) and a bed cache holding its lattice bed, in `dir`;
+/// returns (suite file, bed cache).
+pub(super) fn fixture_with(dir: &Path, max_time: f64, speeds: &[f64]) -> (PathBuf, PathBuf) {
     std::fs::write(dir.join("base.toml"), base_case(max_time)).unwrap();
     let suite = dir.join("suite.toml");
-    std::fs::write(&suite, suite_text(SPEEDS)).unwrap();
+    std::fs::write(&suite, suite_text(speeds)).unwrap();
     let case = ejecta::case::Case::from_toml(&base_case(max_time), Path::new("base.toml")).unwrap();
     let beds = dir.join("beds");
     let mut bed = lattice_bed(&case, 4);
@@ -63,7 +71,7 @@ fn fixture(dir: &Path, max_time: f64) -> (PathBuf, PathBuf) {
     (suite, beds)
 }
 
-fn sweep(suite: &Path, camp: &Path, beds: &Path, extra: &[&str]) -> (std::process::Output, f64) {
+pub(super) fn sweep(suite: &Path, camp: &Path, beds: &Path, extra: &[&str]) -> (std::process::Output, f64) {
     let t0 = Instant::now();
     let out = ejecta()
         .arg("sweep")
@@ -78,16 +86,16 @@ fn sweep(suite: &Path, camp: &Path, beds: &Path, extra: &[&str]) -> (std::proces
     (out, t0.elapsed().as_secs_f64())
 }
 
-fn text(b: &[u8]) -> String {
+pub(super) fn text(b: &[u8]) -> String {
     String::from_utf8_lossy(b).into_owned()
 }
 
-fn result(camp: &Path, id: &str) -> serde_json::Value {
+pub(super) fn result(camp: &Path, id: &str) -> serde_json::Value {
     let p = camp.join("runs").join(id).join("native/result.json");
     serde_json::from_str(&std::fs::read_to_string(&p).unwrap_or_else(|e| panic!("{}: {e}", p.display()))).unwrap()
 }
 
-fn manifest(camp: &Path) -> serde_json::Value {
+pub(super) fn manifest(camp: &Path) -> serde_json::Value {
     serde_json::from_str(&std::fs::read_to_string(camp.join("manifest.json")).unwrap()).unwrap()
 }
 
@@ -96,13 +104,13 @@ fn mtime(p: &Path) -> SystemTime {
 }
 
 /// results.csv as rows of cells.
-fn csv_rows(camp: &Path) -> Vec<Vec<String>> {
+pub(super) fn csv_rows(camp: &Path) -> Vec<Vec<String>> {
     let mut r = csv::ReaderBuilder::new().has_headers(false).from_path(camp.join("results.csv")).unwrap();
     r.records().map(|x| x.unwrap().iter().map(str::to_string).collect()).collect()
 }
 
 /// results.csv without the columns that depend on the machine's pace and threads.
-fn csv_without_timing(camp: &Path) -> Vec<Vec<String>> {
+pub(super) fn csv_without_timing(camp: &Path) -> Vec<Vec<String>> {
     let rows = csv_rows(camp);
     let drop: Vec<usize> = rows[0]
         .iter()
@@ -118,7 +126,7 @@ fn csv_without_timing(camp: &Path) -> Vec<Vec<String>> {
 
 /// `ejecta collect` (exit 0, or 1 when a gate fails: the tiny case matches the paper's setups
 /// loosely and fails some of its gates).
-fn collect(camp: &Path) -> std::process::Output {
+pub(super) fn collect(camp: &Path) -> std::process::Output {
     let out = ejecta().arg("collect").arg(camp).args(["--quiet", "--no-restitution"]).output().unwrap();
     assert!(matches!(out.status.code(), Some(0 | 1)), "{}\n{}", text(&out.stdout), text(&out.stderr));
     assert!(text(&out.stdout).contains("results: "), "{}", text(&out.stdout));
@@ -214,7 +222,7 @@ fn sweep_jobs_and_threads_agree_reruns_skip_and_edits_are_refused() {
     assert_eq!(walls, IDS.iter().map(|id| result(&a, id)["wall_time_s"].as_f64().unwrap()).collect::<Vec<_>>());
 
     // One member's case edited (same label, so the same id): refused, nothing runs.
-    std::fs::write(&suite, suite_text([9.0, 10.0, 11.0, 12.5])).unwrap();
+    std::fs::write(&suite, suite_text(&[9.0, 10.0, 11.0, 12.5])).unwrap();
     let recorded = manifest(&a)["members"][3]["case_hash"].as_str().unwrap().to_string();
     let now = ejecta::orchestrate::resolve_suite(suite.to_str().unwrap()).unwrap().cases[3].hash();
     assert_ne!(recorded, now);
