@@ -8,7 +8,8 @@
 //! before the time limit; `ejecta run --checkpoint-signal USR1` then stops with a checkpoint
 //! (exit 3) and the task requeues itself (`scontrol requeue`, allowed by `--requeue`), so its next
 //! start resumes the run. Bed jobs do the same with `ejecta bed`, which continues a preparation
-//! from its checkpoint.
+//! from its checkpoint. The batch shell ignores SIGUSR1, so a warning sent to the whole job
+//! (`scancel --full`, `--signal=B:USR1`) does not kill it before it can requeue the task.
 
 use super::{Action, Campaign, CampaignError, State};
 use std::collections::{HashMap, HashSet};
