@@ -255,7 +255,7 @@ fn sweep_slurm(a: &Args, c: &mut Campaign, mut todo: Vec<(usize, Action)>) -> Re
         }
         let array = scripts.array.as_ref().expect("checked");
         println!("array script ({} tasks): {}", scripts.tasks.len(), array.path.display());
-        if !scripts.beds.is_empty() || !after.is_empty() {
+        if !scripts.beds.is_empty() {
             println!("submit the bed jobs first and the array with --dependency=afterok:<their job ids>");
         }
         return Ok(Outcome::Ok);
