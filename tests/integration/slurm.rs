@@ -53,7 +53,7 @@ fn slurm_available(test: &str) -> bool {
                 "sinfo shows no node that can run jobs (exit {:?}, states {:?}, {}): .ci/slurm-up starts a Slurm",
                 out.status.code(),
                 states.trim(),
-                text(&out.stderr).trim()
+                text(&out.stderr).lines().last().unwrap_or("").trim()
             ),
         );
         return false;
