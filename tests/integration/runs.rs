@@ -1,7 +1,7 @@
 //! End-to-end native runs of the CI cases on the committed CI bed, and the resume guarantee: a run
 //! killed with SIGKILL and resumed from its checkpoint ends in a bit-identical final state.
 
-use super::common::{assert_resumed_like, ci_bed, ejecta, result, root, short_case};
+use super::common::{assert_resumed_like, ci_bed, ejecta, lattice_bed, result, root, short_case};
 use std::path::Path;
 use std::time::{Duration, Instant};
 
@@ -134,4 +134,73 @@ fn a_killed_run_in_liggghts_spring_frame_resumes_in_it() {
 #[test]
 fn a_killed_run_with_the_mid_overlap_facet_point_resumes_with_it() {
     an_option_survives_resume("wall_mesh = \"facets\"\n", "facet_point", "mid_overlap");
+}
+
+/// The tiny cup on its lattice bed, struck gently, with the `reach` stop rule: written into
+/// `dir` with the bed in `dir/beds`; the case file's path.
+fn gentle_reach_case(dir: &Path, max_time: f64) -> std::path::PathBuf {
+    let base = std::fs::read_to_string(root().join("tests/cases/cross-tiny.toml")).unwrap();
+    let text = base.replace("speed = 11.0      # m/s", "speed = 0.3").replace(
+        "max_time = 0.004  # s",
+        &format!("max_time = {max_time}\nmin_time = 0.01\nstop_rule = \"reach\"\nreach_window = 0.004"),
+    );
+    assert!(text.contains("speed = 0.3") && text.contains("reach_window"), "the tiny case changed; update this test");
+    std::fs::create_dir_all(dir).unwrap();
+    let case_path = dir.join("gentle.toml");
+    std::fs::write(&case_path, text).unwrap();
+    let c = ejecta::case::Case::from_file(&case_path).unwrap();
+    let (csv, json) = ejecta::bed::cache_paths(&dir.join("beds"), &c.bed);
+    lattice_bed(&c, 8).write(&csv, &json).unwrap();
+    case_path
+}
+
+/// `ejecta run --check-stop` goes on past the moment the stop rule fires and records it: the
+/// plain run stops at exactly that step with the same mass, and nothing changed after it. A run
+/// too short for the rule to fire fails the check (exit 1).
+#[test]
+fn check_stop_continues_past_the_reach_rule_and_records_what_changed() {
+    let tmp = tempfile::tempdir().unwrap();
+    let case = gentle_reach_case(tmp.path(), 0.06);
+    let run = |out: &str, check: bool| {
+        let mut c = ejecta();
+        c.arg("run").arg(&case).args(["--quiet", "--threads", "1", "--beds"]).arg(tmp.path().join("beds"));
+        if check {
+            c.arg("--check-stop");
+        }
+        c.arg("--out").arg(tmp.path().join(out)).output().unwrap()
+    };
+    let o = run("checked", true);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(String::from_utf8_lossy(&o.stdout).contains("held"));
+    let checked = result(&tmp.path().join("checked"));
+    let chk = &checked["stop_check"];
+    assert_eq!(checked["stop_reason"], "max_time");
+    assert_eq!(chk["rule"], "reach");
+    let fired = chk["fired_at_s"].as_f64().expect("the rule fired");
+    assert!((0.01..0.06).contains(&fired), "fired at {fired} s");
+    assert_eq!(chk["left_after"].as_array().unwrap().len(), 0);
+    assert_eq!(chk["returned_after"].as_array().unwrap().len(), 0);
+
+    let o = run("plain", false);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let plain = result(&tmp.path().join("plain"));
+    assert_eq!(plain["stop_reason"], "fate_decided");
+    assert_eq!(plain["steps"], chk["fired_at_step"], "the plain run stops where the check saw the rule fire");
+    assert_eq!(plain["ejected_mass_g"], chk["ejected_mass_at_fire_g"]);
+    assert_eq!(plain["ejected_grains"].as_u64().unwrap() as usize, chk["ejected_at_fire"].as_array().unwrap().len());
+    assert!(plain.get("stop_check").is_none());
+
+    let short = gentle_reach_case(&tmp.path().join("short"), 0.005);
+    let o = ejecta()
+        .arg("run")
+        .arg(&short)
+        .args(["--quiet", "--threads", "1", "--check-stop", "--beds"])
+        .arg(tmp.path().join("short/beds"))
+        .arg("--out")
+        .arg(tmp.path().join("short/run"))
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(1), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(String::from_utf8_lossy(&o.stdout).contains("never fired before run.max_time"));
+    assert!(result(&tmp.path().join("short/run"))["stop_check"]["fired_at_s"].is_null());
 }
