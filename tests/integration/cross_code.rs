@@ -248,6 +248,63 @@ fn the_wall_clock_limit_kills_a_run_and_fails_it() {
     assert!(r.failure.unwrap().contains("wall-clock limit"));
 }
 
+/// LIGGGHTS on 2 MPI ranks (`mpirun -np 2`, the domain split in two) and on 1 rank, same deck
+/// and bed: the results agree within the cross-code gates (depth 2.5 mm, ejected mass 10 %;
+/// `reference/tolerances-xcode.toml`); only the summation order of the forces differs.
+#[test]
+fn liggghts_on_two_ranks_agrees_with_one_rank() {
+    let test = "liggghts_on_two_ranks_agrees_with_one_rank";
+    if !available(Engine::Liggghts, test) {
+        return;
+    }
+    if which("mpirun").is_none() {
+        super::common::skip(test, "mpirun is not on PATH");
+        return;
+    }
+    let (c, bed) = tiny();
+    let tmp = tempfile::tempdir().unwrap();
+    let run = |ranks: usize| {
+        let opts = RunOptions {
+            deck: DeckOptions { threads: ranks, ..DeckOptions::default() },
+            wall_limit: Duration::from_secs(300),
+            ..RunOptions::default()
+        };
+        let r = external::run(Engine::Liggghts, &c, &bed, &tmp.path().join(format!("np{ranks}")), &opts).unwrap();
+        assert_eq!(r.status, Status::Ok, "{ranks} ranks: {:?}", r.failure);
+        r
+    };
+    let (one, two) = (run(1), run(2));
+    assert_eq!(two.provenance.threads, 2);
+    let dd = (one.penetration_depth_mm_final - two.penetration_depth_mm_final).abs();
+    assert!(
+        dd < 2.5,
+        "depth {} mm on 1 rank, {} mm on 2",
+        one.penetration_depth_mm_final,
+        two.penetration_depth_mm_final
+    );
+    let dm = (one.ejected_mass_g - two.ejected_mass_g).abs();
+    assert!(
+        dm <= 0.1 * one.ejected_mass_g.max(two.ejected_mass_g) + 1e-9,
+        "ejected {} g against {} g",
+        one.ejected_mass_g,
+        two.ejected_mass_g
+    );
+    assert_eq!(one.n_grains, two.n_grains);
+    println!(
+        "liggghts 1 vs 2 ranks: depth {:.4} / {:.4} mm, ejected {:.3} / {:.3} g, wall {:.1} / {:.1} s",
+        one.penetration_depth_mm_final,
+        two.penetration_depth_mm_final,
+        one.ejected_mass_g,
+        two.ejected_mass_g,
+        one.wall_time_s,
+        two.wall_time_s
+    );
+}
+
+fn which(program: &str) -> Option<std::path::PathBuf> {
+    std::env::var_os("PATH").and_then(|p| std::env::split_paths(&p).map(|d| d.join(program)).find(|f| f.is_file()))
+}
+
 #[test]
 fn a_missing_binary_is_a_usage_error_naming_it() {
     let tmp = tempfile::tempdir().unwrap();
