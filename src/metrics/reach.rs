@@ -21,8 +21,9 @@
 //!   The path bound is a ballistic term |v|²/g (the longest flat range at speed |v|; with g = 0,
 //!   |v| times the time left T) plus a creep term ([`creep_bound`]): for an envelope that fell
 //!   in both of the last two windows, its decay continued geometrically at the slower of the two
-//!   rates, W E₂ r/(1 − r), at most E₂ T; otherwise its growth continued linearly at its rate over
-//!   the two windows, E₂ T + ½ max(0, E₂ − E₀)/(2W) T².
+//!   rates, W E₂ r/(1 − r), at most E₂ T; one that rose in both, its growth continued linearly at
+//!   its rate over the two windows, E₂ T + ½ (E₂ − E₀)/(2W) T²; any other (a grain that slips
+//!   and stops) steady at its largest envelope, max(E₀, E₁, E₂) T.
 //!
 //! The projectile is decided when `SAFETY` times its own creep bound is below one grain radius.
 //! The run is decided when the projectile and every grain are decided after `run.min_time`.
@@ -80,8 +81,9 @@ impl ReachVerdict {
 
 /// The path bound of the creep term (m) from the envelopes `e` (m/s, oldest first) of the last
 /// three windows of `window` seconds, with `left` seconds left to run: an envelope that fell in
-/// both windows decays on geometrically at the slower rate r, W e₂ r/(1 − r) (at most e₂ T);
-/// any other grows on linearly at its rate over the two windows, e₂ T + ½ max(0, e₂ − e₀)/(2W) T².
+/// both windows decays on geometrically at the slower rate r, W e₂ r/(1 − r) (at most e₂ T); one
+/// that rose in both grows on linearly at its rate over the two windows, e₂ T + ½ (e₂ − e₀)/(2W) T²;
+/// any other stays at its largest envelope, max(e₀, e₁, e₂) T.
 pub fn creep_bound(e: [f64; 3], window: f64, left: f64) -> f64 {
     let [e0, e1, e2] = e;
     if e2 <= 0.0 && e1 <= 0.0 && e0 <= 0.0 {
@@ -91,8 +93,11 @@ pub fn creep_bound(e: [f64; 3], window: f64, left: f64) -> f64 {
         let r = (e1 / e0).max(e2 / e1);
         return (window * e2 * r / (1.0 - r)).min(e2 * left);
     }
-    let rate = (e2 - e0).max(0.0) / (2.0 * window);
-    e2 * left + 0.5 * rate * left * left
+    if e0 < e1 && e1 < e2 {
+        let rate = (e2 - e0) / (2.0 * window);
+        return e2 * left + 0.5 * rate * left * left;
+    }
+    e0.max(e1).max(e2) * left
 }
 
 /// Whether a grain of radius `s` (m) at `x` (m) with velocity `v` (m/s), above the rim, passes
@@ -258,8 +263,11 @@ mod tests {
         assert!((creep_bound([1.0, 0.99, 0.98], 0.01, 0.5) - 0.49).abs() < 1e-12);
         // Steady: e₂ T.
         assert!((creep_bound([1e-3, 1e-3, 1e-3], 0.01, 0.5) - 5e-4).abs() < 1e-15);
-        // Down then up: no decay counted; growth e₂ − e₀ = 1e-3 over 0.02 s, ½ · 0.05 m/s² · T².
-        assert!((creep_bound([1e-3, 0.5e-3, 2e-3], 0.01, 0.5) - (1e-3 + 0.5 * 0.05 * 0.25)).abs() < 1e-12);
+        // Up in both windows: growth e₂ − e₀ = 1e-3 over 0.02 s, e₂ T + ½ · 0.05 m/s² · T².
+        assert!((creep_bound([1e-3, 1.5e-3, 2e-3], 0.01, 0.5) - (1e-3 + 0.5 * 0.05 * 0.25)).abs() < 1e-12);
+        // Down then up (a slip that stopped, or jitter): steady at the largest, 2e-3 T.
+        assert!((creep_bound([1e-3, 0.5e-3, 2e-3], 0.01, 0.5) - 1e-3).abs() < 1e-15);
+        assert!((creep_bound([3e-3, 0.5e-3, 2e-3], 0.01, 0.5) - 1.5e-3).abs() < 1e-15);
         assert_eq!(creep_bound([0.0; 3], 0.01, 0.5), 0.0);
     }
 
