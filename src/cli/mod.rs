@@ -80,8 +80,7 @@ Exit codes:
        rule fired, or it never fired)
   2    bad input or usage, including a damaged, truncated or foreign checkpoint
   3    interrupted (`run`, `bed`) by SIGINT, SIGTERM, the --checkpoint-signal warning signal or
-       --wall-limit:
-       the current step finished, a checkpoint and (`run`) a result.json with status
+       --wall-limit: the current step finished, a checkpoint and (`run`) a result.json with status
        \"interrupted\" were written; continue with `ejecta run --resume DIR` or the same
        `ejecta bed` command. `sweep`: SIGINT or SIGTERM was forwarded to its runs, which
        stopped so; the same `ejecta sweep` resumes them

@@ -41,7 +41,8 @@ pub struct Args {
     /// Members running at once (local: default 1; slurm: the array's `%N` limit, default none).
     #[arg(long, value_name = "N")]
     jobs: Option<usize>,
-    /// Threads of each member's run (slurm: `--cpus-per-task`).
+    /// Threads of each member's run: native threads, LIGGGHTS MPI ranks (`mpirun -np T`), YADE
+    /// OpenMP threads (slurm: also `--cpus-per-task`).
     #[arg(long, value_name = "T", default_value_t = 1)]
     threads_per_job: usize,
     /// Wall-clock seconds between each run's checkpoints.
