@@ -7,7 +7,7 @@ use ejecta::case::suite::Suite;
 #[test]
 fn every_ci_and_bench_case_resolves() {
     let mut n = 0;
-    let files = ["cases/ci", "cases/bench", "cases/diagnostics/friction-split"]
+    let files = ["cases/ci", "cases/bench", "cases/diagnostics/friction-split", "cases/stopcheck"]
         .into_iter()
         .flat_map(|d| std::fs::read_dir(root().join(d)).unwrap());
     for e in files {
@@ -25,6 +25,21 @@ fn every_ci_and_bench_case_resolves() {
         }
     }
     assert!(n >= 7, "{n} case and suite files");
+}
+
+/// The committed stop-rule check (docs/validation.md) is of the committed case as it now
+/// resolves, and it held: the rule fired before 1 s and no grain's fate changed after it.
+#[test]
+fn the_committed_stop_rule_check_is_of_the_committed_case_and_held() {
+    let case = Case::from_file(&root().join("cases/stopcheck/ci-cone90-reach.toml")).unwrap();
+    let dir = root().join("runs").join(&case.name).join("native");
+    let r: ejecta::rundir::RunResult =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("result.json")).unwrap()).unwrap();
+    assert_eq!(r.provenance.case_hash, case.hash(), "the case changed since its check was recorded; rerun it");
+    let chk = r.stop_check.expect("a run with --check-stop");
+    assert!(chk.held(), "{chk:?}");
+    assert_eq!(chk.ejected_mass_at_fire_g, Some(r.ejected_mass_g));
+    assert!(r.sim_time_s >= case.run.max_time - case.h);
 }
 
 /// The friction split (docs/diagnostics.md) switches friction per pair and changes
