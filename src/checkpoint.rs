@@ -108,9 +108,8 @@ mod tests {
         let mut v2 = b"EJ-TEST ".to_vec();
         v2.extend_from_slice(&2u32.to_le_bytes());
         v2.extend_from_slice(body);
-        assert!(
-            decode::<State>(b"EJ-TEST ", &v2).unwrap_err().contains("checkpoint format 2, this build reads format 3")
-        );
+        let e = decode::<State>(b"EJ-TEST ", &v2).unwrap_err();
+        assert!(e.contains(&format!("checkpoint format 2, this build reads format {FORMAT}")), "{e}");
     }
 
     /// Any flipped bit in the body or its recorded SHA-256, and any truncation, is refused.
