@@ -45,7 +45,8 @@ fn slurm_available(test: &str) -> bool {
     }
     let out = child.wait_with_output().unwrap();
     let states = text(&out.stdout);
-    let usable = states.lines().any(|s| ["idle", "mixed", "allocated"].contains(&s.trim().trim_end_matches('*')));
+    let usable =
+        states.lines().any(|s| ["idle", "mixed", "allocated", "completing"].contains(&s.trim().trim_end_matches('*')));
     if !out.status.success() || !usable {
         skip(
             test,
