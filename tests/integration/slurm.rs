@@ -16,8 +16,10 @@ use std::process::{Command, Stdio};
 use std::sync::OnceLock;
 use std::time::{Duration, Instant};
 
-/// Simulated time of the members that are signalled or cancelled while they run (s).
-const LONG: f64 = 0.1;
+/// Simulated time of the members that are signalled or cancelled while they run (s): long enough
+/// (about 10 s of wall time on one fast core) that a resumed segment is still running when the
+/// test signals it; a signal after a run's last step finds it finished, not interrupted.
+const LONG: f64 = 0.3;
 
 /// Longest wait for a member or job to reach a state: the node has 2 CPUs, shared with the rest
 /// of the test suite.
