@@ -160,6 +160,15 @@ impl StopRule {
     fn is_rest(&self) -> bool {
         *self == StopRule::Rest
     }
+
+    /// The rule's name in case files (`rest`, `energy`, `reach`).
+    pub fn name(self) -> &'static str {
+        match self {
+            StopRule::Rest => "rest",
+            StopRule::Energy => "energy",
+            StopRule::Reach => "reach",
+        }
+    }
 }
 
 /// How the native engine represents the container's side wall and the projectile's wall parts.

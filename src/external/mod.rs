@@ -289,15 +289,11 @@ fn check_case_form(engine: Engine, case: &Case) -> Result<ProjectileForm, Extern
 /// grain to `run.max_time` (the native stop rule, sleeping and the native-only contact switches
 /// have no counterpart in the deck), so a user comparing run lengths or costs sees why.
 fn native_only_notes(engine: Engine, case: &Case) -> Vec<String> {
-    use crate::case::{KtConvention, StopRule};
+    use crate::case::KtConvention;
     let mut notes = vec![format!(
         "run length: always run.max_time = {} s; the native stop rule ({}) has no counterpart in this deck",
         num(case.run.max_time),
-        match case.run.stop_rule {
-            StopRule::Rest => "rest",
-            StopRule::Energy => "energy",
-            StopRule::Reach => "reach",
-        }
+        case.run.stop_rule.name()
     )];
     if case.run.sleep_speed > 0.0 {
         notes.push(format!(

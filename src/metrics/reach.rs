@@ -60,7 +60,7 @@ pub struct ReachTracker {
 }
 
 /// What the rule found at the end of a window.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub struct ReachVerdict {
     /// Grains whose fate may still change.
     pub undecided: usize,
@@ -76,6 +76,22 @@ impl ReachVerdict {
     /// True if neither a grain nor the projectile is undecided.
     pub fn decided(&self) -> bool {
         self.undecided == 0 && !self.projectile_undecided
+    }
+
+    /// What the run still waits for: the undecided grains, plus one for the projectile.
+    pub fn waiting(&self) -> usize {
+        self.undecided + usize::from(self.projectile_undecided)
+    }
+
+    /// The undecided grains by kind, for a progress line: ` (F flying, O outside, I inside)`.
+    pub fn detail(&self) -> String {
+        format!(
+            " ({} flying, {} outside, {} inside{})",
+            self.flying,
+            self.outside,
+            self.undecided - self.flying - self.outside,
+            if self.projectile_undecided { ", projectile" } else { "" }
+        )
     }
 }
 
@@ -147,13 +163,13 @@ impl ReachTracker {
     /// Takes one sample at time `t` (s) of the grains `p` and the projectile's velocity `vp` (m/s).
     /// Returns true when the sample completed a window (the rule can then be judged).
     pub fn sample(&mut self, p: &Particles, vp: DVec3, t: f64) -> bool {
-        let n_ids = p.id.iter().map(|&i| i as usize + 1).max().unwrap_or(0);
-        if self.cur.len() < n_ids {
-            self.cur.resize(n_ids, 0.0);
-            self.env.iter_mut().for_each(|e| e.resize(n_ids, 0.0));
-        }
         for i in 0..p.len() {
-            let e = &mut self.cur[p.id[i] as usize];
+            let id = p.id[i] as usize;
+            if id >= self.cur.len() {
+                self.cur.resize(id + 1, 0.0);
+                self.env.iter_mut().for_each(|e| e.resize(id + 1, 0.0));
+            }
+            let e = &mut self.cur[id];
             *e = e.max(p.vel[i].length());
         }
         self.projectile[3] = self.projectile[3].max(vp.length());

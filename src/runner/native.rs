@@ -180,9 +180,7 @@ struct RunState {
     initial: Vec<(u32, DVec3)>,
     /// The `reach` rule's envelopes, and its last count of undecided grains.
     reach: ReachTracker,
-    reach_undecided: usize,
-    reach_decided: bool,
-    reach_detail: String,
+    reach_verdict: Option<crate::metrics::reach::ReachVerdict>,
     /// Continue past the stop rule (`Options::check_stop`), and what it saw when it fired.
     check_stop: bool,
     fired: Option<StopCheck>,
@@ -232,24 +230,11 @@ fn judge(st: &mut RunState, case: &Case, c: &Container) -> (usize, bool) {
         let init = initial_lookup(&st.initial);
         let counts = |id: u32| init(id).is_none_or(|x0| c.holds(x0));
         let v = st.reach.judge(&w.particles, c, &counts, w.time, case.run.max_time, 0.5 * case.bed.grain_diameter);
-        st.reach_undecided = v.undecided + usize::from(v.projectile_undecided);
-        st.reach_decided = v.decided();
-        st.reach_detail = format!(
-            " ({} flying, {} outside, {} inside{})",
-            v.flying,
-            v.outside,
-            v.undecided - v.flying - v.outside,
-            if v.projectile_undecided { ", projectile" } else { "" }
-        );
+        st.reach_verdict = Some(v);
     }
-    (st.reach_undecided, st.reach_decided && w.time >= case.run.min_time)
-}
-
-fn rule_name(case: &Case) -> &'static str {
-    match case.run.stop_rule {
-        crate::case::StopRule::Rest => "rest",
-        crate::case::StopRule::Energy => "energy",
-        crate::case::StopRule::Reach => "reach",
+    match st.reach_verdict {
+        Some(v) => (v.waiting(), v.decided() && w.time >= case.run.min_time),
+        None => (st.n_grains + 1, false),
     }
 }
 
@@ -317,9 +302,7 @@ pub fn run(
         resumed: false,
         initial,
         reach: ReachTracker::new(case.run.reach_window.unwrap_or(0.01), 0.0),
-        reach_undecided: n_grains + 1,
-        reach_decided: false,
-        reach_detail: String::new(),
+        reach_verdict: None,
         check_stop: opts.check_stop,
         fired: None,
     };
@@ -421,7 +404,8 @@ fn drive(
             st.next_snapshot += 1;
         }
         let (waiting, now_decided) = judge(&mut st, case, &c);
-        let line = progress_line(&st.world, &row, waiting) + &st.reach_detail;
+        let detail = st.reach_verdict.map(|v| v.detail()).unwrap_or_default();
+        let line = progress_line(&st.world, &row, waiting) + &detail;
         progress.update("impact", st.world.time, case.run.max_time, &line);
         if now_decided {
             if !st.check_stop {
@@ -431,7 +415,7 @@ fn drive(
             if st.fired.is_none() {
                 let init = initial_lookup(&st.initial);
                 st.fired = Some(StopCheck {
-                    rule: rule_name(case).into(),
+                    rule: case.run.stop_rule.name().into(),
                     fired_at_s: Some(st.world.time),
                     fired_at_step: Some(st.world.step),
                     ejected_mass_at_fire_g: Some(row.ejected_g),
@@ -443,7 +427,7 @@ fn drive(
                     "stop rule",
                     &format!(
                     "stop rule `{}` fired at t = {:.4} s (ejected {:.3} g); continuing to run.max_time = {} s to check it",
-                    rule_name(case),
+                    case.run.stop_rule.name(),
                     st.world.time,
                     row.ejected_g,
                     case.run.max_time
@@ -525,8 +509,10 @@ fn finish(
     let w = &st.world;
     let init = initial_lookup(&st.initial);
     let stop_check = st.check_stop.then(|| {
-        let mut chk =
-            st.fired.clone().unwrap_or_else(|| StopCheck { rule: rule_name(case).into(), ..StopCheck::default() });
+        let mut chk = st
+            .fired
+            .clone()
+            .unwrap_or_else(|| StopCheck { rule: case.run.stop_rule.name().into(), ..StopCheck::default() });
         if chk.fired_at_s.is_some() {
             let now = metrics::ejected_ids(&w.particles, &case.container(), &init);
             chk.left_after = now.iter().filter(|i| chk.ejected_at_fire.binary_search(i).is_err()).copied().collect();
