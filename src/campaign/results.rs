@@ -66,6 +66,20 @@ pub struct Collected {
     pub states: Vec<(String, State)>,
     /// The finished members (state done), as runs for [`crate::compare::evaluate`].
     pub runs: Vec<RunData>,
+    /// The members not done whose case file still resolves to the member's hash, with their
+    /// state, for the report to show as such.
+    pub pending: Vec<Unfinished>,
+}
+
+/// A member that is not done, with its resolved case.
+#[derive(Clone, Debug)]
+pub struct Unfinished {
+    /// The member's case.
+    pub case: Case,
+    /// Engine name.
+    pub engine: String,
+    /// Its state (never [`State::Done`]).
+    pub state: State,
 }
 
 /// The axis keys of the members, in order of first appearance.
@@ -96,6 +110,7 @@ pub fn collect(dir: &Path) -> Result<Collected, CampaignError> {
     w.write_record(&header).map_err(csv_err)?;
     let mut states = Vec::new();
     let mut runs = Vec::new();
+    let mut pending = Vec::new();
     for m in &manifest.members {
         let obs = observe(dir, m);
         let mut row: Vec<String> = vec![m.id.clone()];
@@ -114,11 +129,15 @@ pub fn collect(dir: &Path) -> Result<Collected, CampaignError> {
             let case = member_case(dir, m, &run)?;
             let series = rundir::read_series(&run.join("series.csv")).unwrap_or_default();
             runs.push(RunData { case, engine: m.engine.clone(), result, series, dir: run, reused: false });
+        } else if let Ok(case) = Case::from_file(&dir.join(&m.case_file))
+            && case.hash() == m.case_hash
+        {
+            pending.push(Unfinished { case, engine: m.engine.clone(), state: obs.state });
         }
     }
     let bytes =
         w.into_inner().map_err(|e| CampaignError::Format { path: dir.join("results.csv"), message: e.to_string() })?;
-    Ok(Collected { manifest, csv: String::from_utf8_lossy(&bytes).into_owned(), states, runs })
+    Ok(Collected { manifest, csv: String::from_utf8_lossy(&bytes).into_owned(), states, runs, pending })
 }
 
 /// The resolved case of a member: its case file if it still resolves to the member's hash, else

@@ -55,6 +55,11 @@ pub fn run(a: Args) -> Result<Outcome, InputError> {
         ));
     }
     let runs = collected.runs;
+    let pending: Vec<report::Pending> = collected
+        .pending
+        .into_iter()
+        .map(|u| report::Pending { case: u.case, engine: u.engine, state: u.state.name().to_string() })
+        .collect();
     let cases: Vec<_> = runs.iter().map(|r| r.case.clone()).collect();
     let mut evaluation = compare::evaluate(&runs, &refs, &tolerances);
     let mut restitution = Vec::new();
@@ -89,6 +94,7 @@ pub fn run(a: Args) -> Result<Outcome, InputError> {
         restitution,
         wall_time_s: t0.elapsed().as_secs_f64(),
         generated_utc: ejecta::provenance::utc_now(),
+        pending,
     };
     report::write(&report_dir, &input)?;
     let (pass, fail, info) = evaluation.counts();

@@ -314,6 +314,7 @@ pub fn run(a: Args) -> Result<Outcome, InputError> {
         restitution,
         wall_time_s: wall,
         generated_utc: ejecta::provenance::utc_now(),
+        pending: Vec::new(),
     };
     report::write(&report_dir, &input)?;
     if let Some(j) = &a.junit {

@@ -62,6 +62,20 @@ pub struct ReportInput<'a> {
     pub wall_time_s: f64,
     /// When it was generated (UTC).
     pub generated_utc: String,
+    /// Campaign members without a result (not done), drawn as such in the ejected-mass figure.
+    pub pending: Vec<Pending>,
+}
+
+/// A campaign member that has no result yet or failed: drawn in its bar's place with its state,
+/// never as a zero.
+#[derive(Clone, Debug)]
+pub struct Pending {
+    /// The member's resolved case.
+    pub case: crate::case::Case,
+    /// Engine name.
+    pub engine: String,
+    /// Its state (`pending`, `running`, `interrupted`, `failed`).
+    pub state: String,
 }
 
 /// The native rows plus every other engine's realised restitution among the references (recorded
@@ -99,6 +113,9 @@ pub fn write(dir: &Path, inp: &ReportInput) -> Result<Vec<plots::Figure>, Report
         plot("sweeps", plots::sweeps(dir, inp))?,
         plot("parity", plots::parity(dir, inp))?,
     ];
+    if let Some(f) = plots::scatter(dir, inp).transpose() {
+        figs.push(plot("scatter", f)?);
+    }
     for (k, run) in inp.runs.iter().enumerate() {
         let stem = format!("fig-bed-{k:02}-{}-{}", run.case.name, run.engine);
         figs.push(plot(&stem, plots::bed_section(dir, run, &stem))?);

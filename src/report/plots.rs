@@ -126,15 +126,15 @@ fn no_data<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, title: &str, lines
     Ok(())
 }
 
-fn material_label(run: &RunData) -> String {
-    crate::compare::reference::material_name(&run.case).map(str::to_string).unwrap_or_else(|| {
-        let g = &run.case.materials.grain;
+fn material_label(case: &crate::case::Case) -> String {
+    crate::compare::reference::material_name(case).map(str::to_string).unwrap_or_else(|| {
+        let g = &case.materials.grain;
         format!("μs={} εn={} εt={}", g.mu_s, g.eps_n, g.eps_t)
     })
 }
 
-fn bed_label(run: &RunData) -> String {
-    run.case.bed.preset.clone().unwrap_or_else(|| "custom bed".into())
+fn bed_label(case: &crate::case::Case) -> String {
+    case.bed.preset.clone().unwrap_or_else(|| "custom bed".into())
 }
 
 fn fits_projectile(r: &Reference, run: &RunData) -> bool {
@@ -147,32 +147,141 @@ fn projectile_order(name: &str) -> usize {
 
 // ------------------------------------------------------------------------------------------ 1
 
-/// Ejected mass per projectile, grouped bars per (bed, parameter set, engine), with the paper's
-/// values (mean ± σ markers, ranges as bands) wherever an entry describes that group.
+/// Which contact conventions a native run follows, in words, when they are another code's or not
+/// the paper's; empty for the paper's (pkdgrav's) and for external engines, which always run
+/// their own.
+fn conventions_label(case: &crate::case::Case, engine: &str) -> &'static str {
+    use crate::case::Engine;
+    if engine != Engine::Native.name() {
+        return "";
+    }
+    let own = Engine::Native.conventions(case);
+    if own == Engine::Liggghts.conventions(case) {
+        "LIGGGHTS' conventions"
+    } else if own == Engine::Yade.conventions(case) {
+        "YADE's conventions"
+    } else if own.slip == crate::engine::SlipRule::Pkdgrav
+        && own.frame == crate::engine::SpringFrame::Pkdgrav
+        && !own.clip
+        && own.walls == crate::case::WallMesh::Exact
+        && own.kt == crate::case::KtConvention::Ratio
+    {
+        ""
+    } else {
+        "custom conventions"
+    }
+}
+
+/// The series of the ejected-mass figure a run or member belongs to: parameter set, engine and
+/// (for native runs in another code's conventions) the conventions.
+fn mass_series(case: &crate::case::Case, engine: &str) -> String {
+    let mat = material_label(case);
+    match conventions_label(case, engine) {
+        "" => format!("{mat} [{engine}]"),
+        conv => format!("{mat} [{engine}, {conv}]"),
+    }
+}
+
+/// What one bar slot shows: a run's ejected mass (g), or the state of a member without one.
+enum Slot {
+    Mass(f64),
+    Pending(String),
+}
+
+/// One panel (one bed) of the ejected-mass figure.
+struct MassPanel<'a> {
+    bed: String,
+    series: Vec<String>,
+    /// (group, series, what is shown).
+    bars: Vec<(usize, usize, Slot)>,
+    /// (group, series of the run it describes, reference, exact fit).
+    marks: Vec<(usize, Option<usize>, &'a Reference, bool)>,
+}
+
+const XCODE: [(&str, RGBColor); 2] = [("liggghts", RGBColor(200, 80, 0)), ("yade", RGBColor(120, 40, 160))];
+
+fn xcode_color(engine: Option<&str>) -> RGBColor {
+    XCODE.iter().find(|(e, _)| Some(*e) == engine).map_or(GREY, |(_, c)| *c)
+}
+
+/// Ejected mass per projectile, one panel per bed (the layout of S14 Figs. 5 and 6), one bar
+/// per parameter set and engine, with the paper's values (mean ± σ markers, ranges as bands) and
+/// the recorded values of the other codes wherever an entry describes a run of the panel.
+/// Campaign members without a result are drawn as an empty outline labelled with their state.
 pub fn ejected_mass(dir: &Path, inp: &ReportInput) -> Result<Figure, String> {
-    let mut groups: Vec<String> = inp.runs.iter().map(|r| r.case.projectile.name.clone()).collect();
+    let mut groups: Vec<String> = inp
+        .runs
+        .iter()
+        .map(|r| r.case.projectile.name.clone())
+        .chain(inp.pending.iter().map(|p| p.case.projectile.name.clone()))
+        .collect();
     groups.sort_by_key(|g| (projectile_order(g), g.clone()));
     groups.dedup();
-    let mut series: Vec<(String, String, String)> =
-        inp.runs.iter().map(|r| (bed_label(r), material_label(r), r.engine.clone())).collect();
-    series.sort();
-    series.dedup();
+    let mut beds: Vec<String> =
+        inp.runs.iter().map(|r| bed_label(&r.case)).chain(inp.pending.iter().map(|p| bed_label(&p.case))).collect();
+    beds.sort();
+    beds.dedup();
     let refs: Vec<&Reference> = inp
         .references
         .entries()
         .filter(|r| r.quantity == Quantity::EjectedMass && (r.value.is_some() || r.range.is_some()))
         .collect();
-    // (group index, reference) for every entry that describes a run of the group.
-    let mut marks: Vec<(usize, &Reference, bool)> = Vec::new();
-    for (gi, g) in groups.iter().enumerate() {
-        for r in &refs {
-            let runs: Vec<&RunData> = inp.runs.iter().filter(|x| &x.case.projectile.name == g).collect();
-            if let Some(run) = runs.iter().find(|x| fits_projectile(r, x)) {
-                marks.push((gi, r, r.setup.fit(&run.case) == Fit::Exact));
+    let mut panels: Vec<MassPanel> = Vec::new();
+    for bed in &beds {
+        let runs: Vec<&RunData> = inp.runs.iter().filter(|r| &bed_label(&r.case) == bed).collect();
+        let pending: Vec<&super::Pending> = inp.pending.iter().filter(|p| &bed_label(&p.case) == bed).collect();
+        let members: Vec<(&crate::case::Case, &str)> = runs
+            .iter()
+            .map(|r| (&r.case, r.engine.as_str()))
+            .chain(pending.iter().map(|p| (&p.case, p.engine.as_str())))
+            .collect();
+        // Runs of one projectile that share a parameter set, engine and conventions but differ
+        // otherwise (impact point, speed, …) each get their own bar, named by their case.
+        let mut cases_of: std::collections::HashMap<(String, String), std::collections::BTreeSet<String>> =
+            Default::default();
+        for (case, engine) in &members {
+            cases_of
+                .entry((case.projectile.name.clone(), mass_series(case, engine)))
+                .or_default()
+                .insert(case.name.clone());
+        }
+        let series_of = |case: &crate::case::Case, engine: &str| {
+            let base = mass_series(case, engine);
+            let shared = cases_of.get(&(case.projectile.name.clone(), base.clone())).is_some_and(|c| c.len() > 1);
+            if shared { format!("{base} · {}", case.name) } else { base }
+        };
+        let mut series: Vec<String> = members.iter().map(|(c, e)| series_of(c, e)).collect();
+        series.sort();
+        series.dedup();
+        let slot = |case: &crate::case::Case, engine: &str| {
+            let g = groups.iter().position(|g| *g == case.projectile.name).unwrap_or(0);
+            let s = series.iter().position(|s| *s == series_of(case, engine)).unwrap_or(0);
+            (g, s)
+        };
+        let mut bars = Vec::new();
+        for r in &runs {
+            let (g, s) = slot(&r.case, &r.engine);
+            bars.push((g, s, Slot::Mass(r.result.ejected_mass_g)));
+        }
+        for p in &pending {
+            let (g, s) = slot(&p.case, &p.engine);
+            bars.push((g, s, Slot::Pending(p.state.clone())));
+        }
+        let mut marks = Vec::new();
+        for (gi, g) in groups.iter().enumerate() {
+            let in_group: Vec<&&RunData> = runs.iter().filter(|x| &x.case.projectile.name == g).collect();
+            for r in &refs {
+                if let Some(run) = in_group.iter().find(|x| fits_projectile(r, x)) {
+                    let exact = r.setup.fit(&run.case) == Fit::Exact;
+                    let s = (r.kind == Kind::CrossCode).then(|| slot(&run.case, &run.engine).1);
+                    marks.push((gi, s, *r, exact));
+                }
             }
         }
+        panels.push(MassPanel { bed: bed.clone(), series, bars, marks });
     }
-    let size = (1000, 520);
+    let n_panels = panels.len().max(1);
+    let size = (1000, if n_panels == 1 { 520 } else { 60 + 400 * n_panels as u32 });
     let stem = "fig-ejected-mass";
     let title = "Ejected mass per projectile and parameter set";
     let has_data = !groups.is_empty();
@@ -180,123 +289,191 @@ pub fn ejected_mass(dir: &Path, inp: &ReportInput) -> Result<Figure, String> {
         .runs
         .iter()
         .map(|r| r.result.ejected_mass_g)
-        .chain(marks.iter().map(|m| {
-            m.1.range
+        .chain(panels.iter().flat_map(|p| p.marks.iter()).map(|m| {
+            m.2.range
                 .map(|x| x[1])
-                .or(m.1.value.map(|v| v + m.1.uncertainty.as_ref().map_or(0.0, |u| u.sigma)))
+                .or(m.2.value.map(|v| v + m.2.uncertainty.as_ref().map_or(0.0, |u| u.sigma)))
                 .unwrap_or(0.0)
         }))
         .fold(1.0, f64::max)
         * 1.18;
-    let n = groups.len().max(1);
-    let ns = series.len().max(1);
     render!(dir, stem, size, |root| {
         if !has_data {
             return no_data(root, title, &["no runs in this suite".into()]);
         }
-        let mut chart = ChartBuilder::on(root)
-            .caption(title, font(20))
-            .margin(12)
-            .x_label_area_size(40)
-            .y_label_area_size(60)
-            .build_cartesian_2d(-0.5f64..(n as f64 - 0.5), 0.0..ymax)?;
-        let names = groups.clone();
-        chart
-            .configure_mesh()
-            .disable_x_mesh()
-            .x_labels(n + 1)
-            .x_label_formatter(&|x: &f64| {
-                let k = x.round();
-                if (x - k).abs() < 1e-6 && k >= 0.0 {
-                    names.get(k as usize).cloned().unwrap_or_default()
-                } else {
-                    String::new()
-                }
-            })
-            .y_desc("ejected mass (g)")
-            .label_style(font(14))
-            .axis_desc_style(font(15))
-            .draw()?;
-        let width = (0.7 / ns as f64).min(0.3);
-        // Ranges first (behind the bars).
-        let mut range_legend = false;
-        for (gi, r, exact) in &marks {
-            if let Some([lo, hi]) = r.range {
-                let x = *gi as f64;
-                let c = if *exact { RGBColor(120, 170, 120) } else { RGBColor(190, 190, 190) };
-                let s = chart.draw_series(std::iter::once(Rectangle::new(
-                    [(x - 0.45, lo), (x + 0.45, hi)],
-                    c.mix(0.35).filled(),
-                )))?;
-                if !range_legend {
-                    range_legend = true;
-                    s.label(format!("S14 range {lo}–{hi} g ({})", if *exact { "same set-up" } else { "paper scale" }))
-                        .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 18, y + 5)], c.mix(0.35).filled()));
-                }
-            }
+        let body = if n_panels == 1 {
+            root.clone()
+        } else {
+            let (head, body) = root.split_vertically(40);
+            head.draw(&Text::new(
+                title.to_string(),
+                (size.0 as i32 / 2, 20),
+                font(20).pos(Pos::new(HPos::Center, VPos::Center)),
+            ))?;
+            body
+        };
+        let areas = body.split_evenly((n_panels, 1));
+        for (panel, area) in panels.iter().zip(areas.iter()) {
+            let caption = if n_panels == 1 { title.to_string() } else { format!("bed {}", panel.bed) };
+            mass_panel(area, &caption, &groups, panel, ymax)?;
         }
-        for (si, (bed, mat, engine)) in series.iter().enumerate() {
-            let c = color(si);
-            let bars: Vec<Rectangle<(f64, f64)>> = inp
-                .runs
-                .iter()
-                .filter(|r| &bed_label(r) == bed && &material_label(r) == mat && &r.engine == engine)
-                .filter_map(|r| {
-                    let gi = groups.iter().position(|g| *g == r.case.projectile.name)?;
-                    let x0 = gi as f64 - 0.5 * width * ns as f64 - 0.1 + si as f64 * width;
-                    Some(Rectangle::new([(x0, 0.0), (x0 + width * 0.92, r.result.ejected_mass_g)], c.filled()))
-                })
-                .collect();
-            chart
-                .draw_series(bars)?
-                .label(format!("{bed} {mat} [{engine}]"))
-                .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 18, y + 5)], c.filled()));
-        }
-        let mut legend_done = (false, false);
-        for (k, (gi, r, exact)) in marks.iter().enumerate() {
-            let (Some(v), None) = (r.value, r.range) else { continue };
-            let slot = marks[..k].iter().filter(|m| m.0 == *gi && m.1.range.is_none()).count();
-            let x = *gi as f64 + 0.5 * width * ns as f64 - 0.02 + 0.11 * slot as f64;
-            let sigma = r.uncertainty.as_ref().map_or(0.0, |u| u.sigma);
-            let style = if *exact { PAPER.stroke_width(2) } else { GREY.stroke_width(2) };
-            chart.draw_series(std::iter::once(ErrorBar::new_vertical(x, v - sigma, v, v + sigma, style, 10)))?;
-            let tag = r.setup.bed.as_ref().map(|b| b.display().replace("paper-", "")).unwrap_or_default();
-            chart.draw_series(std::iter::once(Text::new(
-                format!(" {tag}"),
-                (x + 0.012, v),
-                font(12).color(if *exact { &PAPER } else { &GREY }).pos(Pos::new(HPos::Left, VPos::Center)),
-            )))?;
-            let s = chart.draw_series(std::iter::once(Circle::new((x, v), 5, style.filled())))?;
-            let k = usize::from(!*exact);
-            let done = if k == 0 { &mut legend_done.0 } else { &mut legend_done.1 };
-            if !*done {
-                *done = true;
-                let lab = if *exact {
-                    "S14 value ± 1σ (same set-up)"
-                } else {
-                    "S14 value ± 1σ (paper scale, not like for like)"
-                };
-                s.label(lab).legend(move |(x, y)| Circle::new((x + 9, y), 5, style.filled()));
-            }
-        }
-        legend(&mut chart, SeriesLabelPosition::UpperLeft, 13)?;
         Ok(())
     })?;
+    let n_paper: usize = panels.iter().flat_map(|p| p.marks.iter()).filter(|m| m.2.kind != Kind::CrossCode).count();
+    let n_xcode: usize = panels.iter().flat_map(|p| p.marks.iter()).filter(|m| m.2.kind == Kind::CrossCode).count();
+    let n_pending = inp.pending.len();
     let exp: Vec<&Reference> = inp
         .references
         .entries()
         .filter(|r| r.kind == Kind::Experiment && r.quantity == Quantity::EjectedMass)
         .collect();
     let mut caption = format!(
-        "Bars: ejected mass (paper criterion) of each run, grouped by projectile; one colour per bed, parameter set and engine. {} paper values drawn; grey markers and bands are paper-scale values shown for orientation only where the run is not the paper's set-up.",
-        marks.len()
+        "Bars: ejected mass (paper criterion) of each run, grouped by projectile{}; one colour per parameter set and engine (and, for native runs in another code's conventions, those conventions). {n_paper} paper values drawn; grey markers and bands are paper-scale values shown for orientation only where the run is not the paper's set-up. {n_xcode} recorded values of the other codes drawn as diamonds on the bar of the case they were recorded for.",
+        if n_panels > 1 { ", one panel per bed" } else { "" }
     );
+    if n_pending > 0 {
+        caption.push_str(&format!(
+            " {n_pending} campaign members without a result are drawn as empty outlines labelled with their state."
+        ));
+    }
     caption.push_str(if exp.is_empty() {
         " No experimental masses are loaded."
     } else {
         " The experimental masses per projectile (Makabe & Yano 2008) are only in S14 Fig. 2 and are not available as numbers, so no experiment range can be drawn; the experiment's ordering (the 90° cone ejects the most) is checked as an ordering verdict."
     });
     Ok(Figure { stem: stem.into(), title: title.into(), caption, size, has_data })
+}
+
+/// Draws one bed's panel of the ejected-mass figure.
+fn mass_panel<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    caption: &str,
+    groups: &[String],
+    panel: &MassPanel,
+    ymax: f64,
+) -> DrawResult<DB> {
+    let n = groups.len().max(1);
+    let ns = panel.series.len().max(1);
+    let mut chart = ChartBuilder::on(area)
+        .caption(caption, font(if caption.starts_with("bed ") { 16 } else { 20 }))
+        .margin(12)
+        .x_label_area_size(40)
+        .y_label_area_size(60)
+        .build_cartesian_2d(-0.5f64..(n as f64 - 0.5), 0.0..ymax)?;
+    let names = groups.to_vec();
+    chart
+        .configure_mesh()
+        .disable_x_mesh()
+        .x_labels(n + 1)
+        .x_label_formatter(&|x: &f64| {
+            let k = x.round();
+            if (x - k).abs() < 1e-6 && k >= 0.0 {
+                names.get(k as usize).cloned().unwrap_or_default()
+            } else {
+                String::new()
+            }
+        })
+        .y_desc("ejected mass (g)")
+        .label_style(font(14))
+        .axis_desc_style(font(15))
+        .draw()?;
+    let width = (0.7 / ns as f64).min(0.3);
+    let bar_x0 = |gi: usize, si: usize| gi as f64 - 0.5 * width * ns as f64 - 0.1 + si as f64 * width;
+    // Ranges first (behind the bars).
+    let mut range_legend = false;
+    for (gi, _, r, exact) in &panel.marks {
+        if let Some([lo, hi]) = r.range {
+            let x = *gi as f64;
+            let c = if *exact { RGBColor(120, 170, 120) } else { RGBColor(190, 190, 190) };
+            let s = chart
+                .draw_series(std::iter::once(Rectangle::new([(x - 0.45, lo), (x + 0.45, hi)], c.mix(0.35).filled())))?;
+            if !range_legend {
+                range_legend = true;
+                s.label(format!("S14 range {lo}–{hi} g ({})", if *exact { "same set-up" } else { "paper scale" }))
+                    .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 18, y + 5)], c.mix(0.35).filled()));
+            }
+        }
+    }
+    for (si, name) in panel.series.iter().enumerate() {
+        let c = color(si);
+        let bars: Vec<Rectangle<(f64, f64)>> = panel
+            .bars
+            .iter()
+            .filter(|b| b.1 == si)
+            .filter_map(|(gi, _, slot)| match slot {
+                Slot::Mass(m) => {
+                    let x0 = bar_x0(*gi, si);
+                    Some(Rectangle::new([(x0, 0.0), (x0 + width * 0.92, *m)], c.filled()))
+                }
+                Slot::Pending(_) => None,
+            })
+            .collect();
+        chart
+            .draw_series(bars)?
+            .label(name.clone())
+            .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 18, y + 5)], c.filled()));
+        for (gi, _, slot) in panel.bars.iter().filter(|b| b.1 == si) {
+            let Slot::Pending(state) = slot else { continue };
+            let x0 = bar_x0(*gi, si);
+            let h = 0.06 * ymax;
+            chart
+                .draw_series(std::iter::once(Rectangle::new([(x0, 0.0), (x0 + width * 0.92, h)], c.stroke_width(2))))?;
+            chart.draw_series(std::iter::once(Text::new(
+                state.clone(),
+                (x0 + width * 0.46, h * 1.15),
+                font(12).color(&c).transform(FontTransform::Rotate270).pos(Pos::new(HPos::Left, VPos::Center)),
+            )))?;
+        }
+    }
+    let mut legend_done = (false, false);
+    let mut xcode_legend: Vec<String> = Vec::new();
+    for (k, (gi, series, r, exact)) in panel.marks.iter().enumerate() {
+        let (Some(v), None) = (r.value, r.range) else { continue };
+        if r.kind == Kind::CrossCode {
+            // On the bar of the case it was recorded for.
+            let x = bar_x0(*gi, series.unwrap_or(0)) + width * 0.46;
+            let c = xcode_color(r.engine.as_deref());
+            let engine = r.engine.clone().unwrap_or_else(|| "other code".into());
+            let s = chart.draw_series(std::iter::once(
+                EmptyElement::at((x, v)) + Polygon::new(vec![(0, -7), (6, 0), (0, 7), (-6, 0)], c.filled()),
+            ))?;
+            if !xcode_legend.contains(&engine) {
+                s.label(format!("{engine}, recorded on the same case")).legend(move |(x, y)| {
+                    Polygon::new(vec![(x + 9, y - 6), (x + 14, y), (x + 9, y + 6), (x + 4, y)], c.filled())
+                });
+                xcode_legend.push(engine);
+            }
+            continue;
+        }
+        let slot = panel.marks[..k]
+            .iter()
+            .filter(|m| m.0 == *gi && m.2.range.is_none() && m.2.kind != Kind::CrossCode)
+            .count();
+        let x = *gi as f64 + 0.5 * width * ns as f64 - 0.02 + 0.11 * slot as f64;
+        let sigma = r.uncertainty.as_ref().map_or(0.0, |u| u.sigma);
+        let style = if *exact { PAPER.stroke_width(2) } else { GREY.stroke_width(2) };
+        chart.draw_series(std::iter::once(ErrorBar::new_vertical(x, v - sigma, v, v + sigma, style, 10)))?;
+        let tag = r.setup.bed.as_ref().map(|b| b.display().replace("paper-", "")).unwrap_or_default();
+        chart.draw_series(std::iter::once(Text::new(
+            format!(" {tag}"),
+            (x + 0.012, v),
+            font(12).color(if *exact { &PAPER } else { &GREY }).pos(Pos::new(HPos::Left, VPos::Center)),
+        )))?;
+        let s = chart.draw_series(std::iter::once(Circle::new((x, v), 5, style.filled())))?;
+        let k = usize::from(!*exact);
+        let done = if k == 0 { &mut legend_done.0 } else { &mut legend_done.1 };
+        if !*done {
+            *done = true;
+            let lab = if *exact {
+                "S14 value ± 1σ (same set-up)"
+            } else {
+                "S14 value ± 1σ (paper scale, not like for like)"
+            };
+            s.label(lab).legend(move |(x, y)| Circle::new((x + 9, y), 5, style.filled()));
+        }
+    }
+    legend(&mut chart, SeriesLabelPosition::UpperLeft, 13)?;
+    Ok(())
 }
 
 // ------------------------------------------------------------------------------------------ 2
@@ -458,7 +635,7 @@ pub fn sweeps(dir: &Path, inp: &ReportInput) -> Result<Figure, String> {
         inp.runs.iter().map(|r| r.result.ejected_mass_g).chain(paper.iter().map(|p| p.2 + p.3)).fold(1.0, f64::max)
             * 1.15;
     let mut projs: Vec<String> =
-        inp.runs.iter().map(|r| format!("{} {}", r.case.projectile.name, bed_label(r))).collect();
+        inp.runs.iter().map(|r| format!("{} {}", r.case.projectile.name, bed_label(&r.case))).collect();
     projs.sort();
     projs.dedup();
     render!(dir, stem, size, |root| {
@@ -488,7 +665,7 @@ pub fn sweeps(dir: &Path, inp: &ReportInput) -> Result<Figure, String> {
                 let mut pts: Vec<(f64, f64)> = inp
                     .runs
                     .iter()
-                    .filter(|r| &format!("{} {}", r.case.projectile.name, bed_label(r)) == p)
+                    .filter(|r| &format!("{} {}", r.case.projectile.name, bed_label(&r.case)) == p)
                     .map(|r| (x_of(r), r.result.ejected_mass_g))
                     .collect();
                 pts.sort_by(|a, b| a.0.total_cmp(&b.0));
@@ -912,4 +1089,202 @@ pub fn restitution(dir: &Path, inp: &ReportInput) -> Result<Figure, String> {
         engines.join(", ")
     );
     Ok(Figure { stem: stem.into(), title: title.into(), caption, size, has_data })
+}
+
+// ------------------------------------------------------------------------------------------ 7
+
+/// One statistical comparison drawn by [`scatter`]: the runs' values, their mean ± σ and the
+/// paper's mean ± σ.
+struct ScatterPanel {
+    title: String,
+    quantity: String,
+    /// The runs are an analogue of the reference's set-up (another bed or k_n).
+    analogue: bool,
+    unit: String,
+    values: Vec<f64>,
+    reference: (f64, f64),
+    reference_text: String,
+    /// Short name of the reference on the axis: `S14` for the paper's entries.
+    ref_label: String,
+    test: String,
+    outcome: String,
+}
+
+/// Whether a verdict is a statistical test of several runs against a published mean ± σ.
+fn is_statistical(v: &crate::compare::Verdict) -> bool {
+    v.tolerance.starts_with("p ≥") && v.cases.len() >= 2
+}
+
+/// Impact-point scatters (several runs tested against a published mean ± σ, e.g. S14's 9 impact
+/// points): each run's value, their mean ± 1σ and the paper's mean ± 1σ, with the test's
+/// statistics and p-values. `None` when the validation has no such test.
+pub fn scatter(dir: &Path, inp: &ReportInput) -> Result<Option<Figure>, String> {
+    let mut panels = Vec::new();
+    for v in inp.evaluation.verdicts.iter().filter(|v| is_statistical(v)) {
+        let Some(r) = inp.references.get(&v.reference_id) else { continue };
+        let (Some(mu), Some(u)) = (r.value, r.uncertainty.as_ref()) else { continue };
+        let values: Vec<f64> = v
+            .cases
+            .iter()
+            .filter_map(|c| inp.runs.iter().find(|x| &x.case.name == c && x.engine == v.engine))
+            .filter_map(|x| crate::compare::measure(x, r.quantity, r.at_time_s).ok())
+            .collect();
+        if values.len() < 2 {
+            continue;
+        }
+        panels.push(ScatterPanel {
+            title: format!("{}, {} runs [{}] against {}", v.quantity, values.len(), v.engine, v.reference_id),
+            quantity: v.quantity.clone(),
+            analogue: v.fit == Fit::Analogue,
+            unit: v.unit.clone(),
+            values,
+            reference: (mu, u.sigma),
+            reference_text: v.reference_text.clone(),
+            ref_label: if r.id.starts_with("s14.") { "S14".into() } else { "reference".into() },
+            test: v.detail.find("Welch").map_or(v.detail.as_str(), |k| &v.detail[k..]).to_string(),
+            outcome: v.outcome_label().to_string(),
+        });
+    }
+    if panels.is_empty() {
+        return Ok(None);
+    }
+    let stem = "fig-scatter";
+    let title = "Impact-point scatter against the published mean";
+    let cols = panels.len().min(2);
+    let rows = panels.len().div_ceil(cols);
+    let size = (600 * cols as u32, 40 + 500 * rows as u32);
+    render!(dir, stem, size, |root| {
+        let (head, body) = root.split_vertically(40);
+        head.draw(&Text::new(
+            title.to_string(),
+            (size.0 as i32 / 2, 20),
+            font(20).pos(Pos::new(HPos::Center, VPos::Center)),
+        ))?;
+        let areas = body.split_evenly((rows, cols));
+        for (p, area) in panels.iter().zip(areas.iter()) {
+            scatter_panel(area, p)?;
+        }
+        Ok(())
+    })?;
+    let caption = format!(
+        "Dots: the value of each run of the scatter; blue: their mean ± 1σ (sample standard deviation); black: the reference's mean ± 1σ over its own runs (S14: the paper's). Below each panel: the statistical test of the runs against it (Welch's t on the means, the F-test on the variances, two-sided p-values) and its outcome. {} test{} drawn.",
+        panels.len(),
+        if panels.len() == 1 { "" } else { "s" }
+    );
+    Ok(Some(Figure { stem: stem.into(), title: title.into(), caption, size, has_data: true }))
+}
+
+fn scatter_panel<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, p: &ScatterPanel) -> DrawResult<DB> {
+    let s = crate::compare::stats::Sample::of(&p.values);
+    let (mu, sigma) = p.reference;
+    let n = p.values.len();
+    let lo = p.values.iter().copied().chain([s.mean - s.sd, mu - sigma]).fold(f64::INFINITY, f64::min);
+    let hi = p.values.iter().copied().chain([s.mean + s.sd, mu + sigma]).fold(f64::NEG_INFINITY, f64::max);
+    let pad = 0.15 * (hi - lo).max(1e-9);
+    let lines: Vec<&str> = p.test.split("; ").collect();
+    let (area, foot) = area.split_vertically(area.dim_in_pixel().1 as i32 - 30 - 17 * lines.len() as i32);
+    let mut chart = ChartBuilder::on(&area)
+        .caption(&p.title, font(13))
+        .margin(12)
+        .x_label_area_size(36)
+        .y_label_area_size(64)
+        .build_cartesian_2d(0.3f64..(n as f64 + 2.7), (lo - pad)..(hi + pad))?;
+    chart
+        .configure_mesh()
+        .disable_x_mesh()
+        .x_labels(n + 3)
+        .x_label_formatter(&|x: &f64| {
+            let k = x.round();
+            if (x - k).abs() > 1e-6 || k < 1.0 {
+                String::new()
+            } else if (k as usize) <= n {
+                format!("{k}")
+            } else if k as usize == n + 1 {
+                "mean".into()
+            } else if k as usize == n + 2 {
+                p.ref_label.clone()
+            } else {
+                String::new()
+            }
+        })
+        .x_desc("run")
+        .y_desc(if p.unit == "1" { p.quantity.clone() } else { format!("{} ({})", p.quantity, p.unit) })
+        .label_style(font(13))
+        .axis_desc_style(font(14))
+        .draw()?;
+    let blue = color(0);
+    chart.draw_series(p.values.iter().enumerate().map(|(k, v)| Circle::new(((k + 1) as f64, *v), 4, blue.filled())))?;
+    let xm = n as f64 + 1.0;
+    chart.draw_series(std::iter::once(ErrorBar::new_vertical(
+        xm,
+        s.mean - s.sd,
+        s.mean,
+        s.mean + s.sd,
+        blue.stroke_width(2),
+        12,
+    )))?;
+    chart.draw_series(std::iter::once(Circle::new((xm, s.mean), 5, blue.filled())))?;
+    let xp = n as f64 + 2.0;
+    chart.draw_series(std::iter::once(ErrorBar::new_vertical(
+        xp,
+        mu - sigma,
+        mu,
+        mu + sigma,
+        PAPER.stroke_width(2),
+        12,
+    )))?;
+    chart.draw_series(std::iter::once(Circle::new((xp, mu), 5, PAPER.filled())))?;
+    let (w, _) = foot.dim_in_pixel();
+    let unit = if p.unit == "1" { String::new() } else { format!(" {}", p.unit) };
+    foot.draw(&Text::new(
+        format!(
+            "runs {} ± {}{unit} (n = {n}); {} {}{}",
+            fmt_num(s.mean),
+            fmt_num(s.sd),
+            p.ref_label,
+            p.reference_text,
+            if p.analogue { " — an analogue, for orientation" } else { "" }
+        ),
+        (w as i32 / 2, 10),
+        font(12).pos(Pos::new(HPos::Center, VPos::Center)),
+    ))?;
+    for (k, l) in lines.iter().enumerate() {
+        let last = k + 1 == lines.len();
+        foot.draw(&Text::new(
+            if last { format!("{l} → {}", p.outcome) } else { l.to_string() },
+            (w as i32 / 2, 28 + 17 * k as i32),
+            font(11).color(&GREY).pos(Pos::new(HPos::Center, VPos::Center)),
+        ))?;
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::case::{Case, Engine, WallMesh};
+    use crate::engine::{SlipRule, SpringFrame};
+
+    fn ci_cone() -> Case {
+        Case::from_file(&Path::new(env!("CARGO_MANIFEST_DIR")).join("cases/ci/cone90-ps2.toml")).unwrap()
+    }
+
+    /// The ejected-mass figure gives native runs in another code's conventions their own series,
+    /// named by those conventions, so that the CI suite's three cone cases do not share one bar.
+    #[test]
+    fn native_runs_in_another_codes_conventions_are_their_own_series() {
+        let paper = ci_cone();
+        assert_eq!(mass_series(&paper, "native"), "PS2 [native]");
+        let mut lig = paper.clone();
+        lig.options.slip_rule = SlipRule::Truncate;
+        lig.spring_frame = SpringFrame::Project;
+        lig.options.clip_tensile = true;
+        lig.wall_mesh = WallMesh::Facets;
+        assert_eq!(Engine::Native.conventions(&lig), Engine::Liggghts.conventions(&lig));
+        assert_eq!(mass_series(&lig, "native"), "PS2 [native, LIGGGHTS' conventions]");
+        assert_eq!(mass_series(&lig, "liggghts"), "PS2 [liggghts]", "an external engine runs its own");
+        let mut custom = paper.clone();
+        custom.options.clip_tensile = true;
+        assert_eq!(mass_series(&custom, "native"), "PS2 [native, custom conventions]");
+    }
 }

@@ -100,6 +100,7 @@ fn html_of(verdicts: Vec<Verdict>) -> String {
         restitution: Vec::new(),
         wall_time_s: 1.0,
         generated_utc: "2025-01-01T00:00:00Z".into(),
+        pending: Vec::new(),
     };
     let fig = |stem: &str| Figure {
         stem: stem.into(),

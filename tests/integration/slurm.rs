@@ -5,8 +5,9 @@
 //! `EJECTA_NO_SKIP=1`) when `sinfo` does not answer.
 //!
 //! The campaigns are the tiny lattice-bed cases of `sweep.rs`: a few milliseconds of impact
-//! (about a second of wall time per member) for the submission test, 100 ms (10–20 seconds) for
-//! the members that are signalled or cancelled while they run.
+//! (about a second of wall time per member) for the submission test, 300 ms (10–20 seconds) for
+//! the members that are signalled or cancelled while they run, 1.5 s for the one that Slurm's
+//! own time limit cuts into segments.
 
 use super::common::{assert_resumed_like, ejecta, skip};
 use super::sweep::{collect, csv_rows, fixture_with, manifest, result, sweep, text};
@@ -22,8 +23,8 @@ use std::time::{Duration, Instant};
 const LONG: f64 = 0.3;
 
 /// Longest wait for a member or job to reach a state: the node has 2 CPUs, shared with the rest
-/// of the test suite.
-const PATIENCE: Duration = Duration::from_secs(240);
+/// of the test suite (the time-limit test's member alone runs for some 2 minutes).
+const PATIENCE: Duration = Duration::from_secs(420);
 
 /// True if a Slurm controller answers `sinfo` with a node that can run jobs (at most 20 s);
 /// otherwise the test is skipped with the reason.
@@ -410,4 +411,70 @@ fn slurm_bed_job_prepares_the_bed_once_for_every_array_that_needs_it() {
     assert_eq!(result(&camp, "tiny-v2")["provenance"]["bed_content_hash"], content);
     assert!(scontrol_job(&bed_job).contains("JobState=COMPLETED"), "{}", scontrol_job(&bed_job));
     eprintln!("slurm bed job and two arrays: submitted to done in {:.1} s", t0.elapsed().as_secs_f64());
+}
+
+/// A task that reaches its time limit: Slurm sends the warning signal `--signal-lead` seconds
+/// before the 1-minute limit (up to 30 s later: it checks limits every 30 s), the run stops with a checkpoint, the task requeues itself, and
+/// every further segment does the same until the member finishes — as the run never
+/// interrupted did (final state and series). About 2 minutes: Slurm's limits are in minutes.
+#[test]
+fn slurm_task_at_its_time_limit_is_checkpointed_requeued_and_finishes() {
+    let test = "slurm_task_at_its_time_limit_is_checkpointed_requeued_and_finishes";
+    if !slurm_available(test) {
+        return;
+    }
+    let t0 = Instant::now();
+    // Slurm checks time limits every 30 s, so the warning comes 5–35 s into each segment; the run
+    // takes longer than that (about a minute of wall time: its rest speed is so low that the stop
+    // rule fires late), so at least one segment is cut.
+    let sim = 1.2;
+    let tmp = tempfile::tempdir().unwrap();
+    let (_, beds) = fixture_with(tmp.path(), sim, &[9.0]);
+    let suite = tmp.path().join("endless.toml");
+    let suite_text = "version = 1\nname = \"tiny\"\ndescription = \"a run to its maximum time\"\nbase = \"base.toml\"\n\n\
+                      [[axis]]\nkey = \"run.rest_speed\"\nvalues = [1e-9]\nlabels = [\"endless\"]\n";
+    std::fs::write(&suite, suite_text).unwrap();
+    let camp = tmp.path().join("camp");
+    let (out, _) =
+        sweep(&suite, &camp, &beds, &["--executor", "slurm", "--time", "00:01:00", "--signal-lead", "55", "--quiet"]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    // The uninterrupted run, meanwhile, by the local executor.
+    let straight_dir = tmp.path().join("straight");
+    std::fs::create_dir_all(&straight_dir).unwrap();
+    let (_, s_beds) = fixture_with(&straight_dir, sim, &[9.0]);
+    std::fs::write(straight_dir.join("endless.toml"), suite_text).unwrap();
+    let (out, _) =
+        sweep(&straight_dir.join("endless.toml"), &straight_dir.join("camp"), &s_beds, &["--jobs", "1", "--quiet"]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+
+    let id = "tiny-endless";
+    let job = job_id(&camp, id);
+    let mut states: BTreeSet<String> = BTreeSet::new();
+    let rows = wait_status(
+        &camp,
+        &format!("{id} done after its time-limit requeues"),
+        |rows| {
+            states.insert(row(rows, id)["job_state"].as_str().unwrap_or("-").to_string());
+        },
+        |rows| row(rows, id)["state"] == "done",
+    );
+    assert_eq!(row(&rows, id)["job_id"], job.as_str(), "the same task, requeued");
+    assert!(!states.contains("TIMEOUT"), "no segment ran into its limit: {states:?}");
+    let log = std::fs::read_to_string(camp.join(format!("logs/slurm-{job}.log"))).unwrap();
+    let signals = log.matches("SIGUSR1: stopping after the current step with a checkpoint").count();
+    assert!(signals >= 1, "Slurm's warning signal stopped the run: {log}");
+    let restarts: u32 = scontrol_job(&job)
+        .split_whitespace()
+        .find_map(|w| w.strip_prefix("Restarts="))
+        .and_then(|n| n.parse().ok())
+        .unwrap_or_else(|| panic!("no restart count for {job}"));
+    assert_eq!(restarts as usize, signals, "each signal requeued the task once: {log}");
+    let run = camp.join("runs").join(id).join("native");
+    assert_eq!(result(&camp, id)["status"], "ok");
+    assert_resumed_like(&run, &straight_dir.join("camp/runs").join(id).join("native"));
+    assert!(!run.join("checkpoint.bin").exists(), "the checkpoint is removed at the end");
+    eprintln!(
+        "slurm time limit: {signals} warning signals and requeues, submitted to done in {:.1} s",
+        t0.elapsed().as_secs_f64()
+    );
 }

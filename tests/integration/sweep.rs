@@ -6,36 +6,15 @@ use super::common::{ejecta, lattice_bed};
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant, SystemTime};
 
-/// The tiny base case; `max_time` in seconds.
+/// The tiny base case: the tiny cross-code case (`tests/cases/cross-tiny.toml`) named `tiny`,
+/// on a lattice bed, for `max_time` seconds.
 pub(super) fn base_case(max_time: f64) -> String {
-    format!(
-        r#"version = 1
-name = "tiny"
-description = "90° cone into a 50 mm cup of 5-mm beads (lattice), PS2, k_n = 1e6 N/m"
-
-[bed]
-grain_diameter = 0.005
-grain_mass = 0.163e-3
-container_radius = 0.025
-container_height = 0.04
-
-[material]
-preset = "PS2"
-
-[contact]
-kn = 1.0e6
-
-[projectile]
-preset = "cone90"
-
-[impact]
-speed = 11.0
-
-[run]
-max_time = {max_time}
-series_interval = 1e-4
-"#
-    )
+    let path = super::common::root().join("tests/cases/cross-tiny.toml");
+    let mut case: toml::Table = std::fs::read_to_string(&path).unwrap().parse().unwrap();
+    case.insert("name".into(), "tiny".into());
+    case.insert("description".into(), "90° cone into a 50 mm cup of 5-mm beads (lattice), PS2, k_n = 1e6 N/m".into());
+    case["run"].as_table_mut().unwrap().insert("max_time".into(), max_time.into());
+    toml::to_string(&case).unwrap()
 }
 
 /// The suite: the impact speeds, labelled `v1`, `v2`, … so that an edited value keeps its member
@@ -299,6 +278,15 @@ fn sweep_interrupted_by_sigterm_resumes_and_unfinished_members_are_marked() {
         assert!(r[state + 1..].iter().all(|c| c.is_empty()), "unfinished members have empty metrics: {r:?}");
     }
     assert!(rows[1][mass].is_empty());
+    // The report draws the unfinished members as such, never as zero.
+    let html = std::fs::read_to_string(camp.join("report/index.html")).unwrap();
+    assert!(html.contains("4 campaign members without a result are drawn as empty outlines"), "{html}");
+    let svg = std::fs::read_to_string(camp.join("report/fig-ejected-mass.svg")).unwrap();
+    let states_drawn: Vec<&str> = svg.lines().filter(|l| ["interrupted", "pending"].contains(&l.trim())).collect();
+    assert_eq!(states_drawn.len(), 4, "each member's state is in the figure");
+    for id in IDS {
+        assert!(svg.contains(&format!("PS2 [native] · {id}")), "{id} has its own bar");
+    }
 
     // The next sweep resumes the interrupted member and runs the others.
     let (again, _) = sweep(&suite, &camp, &beds, &["--jobs", "2", "--quiet"]);
@@ -321,4 +309,72 @@ fn sweep_interrupted_by_sigterm_resumes_and_unfinished_members_are_marked() {
         serde_json::from_str(&std::fs::read_to_string(straight.join("result.json")).unwrap()).unwrap();
     assert_eq!(r["final_state_hash"], s["final_state_hash"], "resumed member vs a run never stopped");
     assert_eq!(r["provenance"]["case_hash"], s["provenance"]["case_hash"], "the case file gives the member's hash");
+}
+
+/// `collect` draws a scatter that is tested against a published mean ± σ as its own figure
+/// (each run, their mean ± 1σ, the reference, the test), and a campaign without such a test has
+/// no scatter figure.
+#[test]
+fn collect_draws_the_impact_point_scatter_tested_against_a_reference() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path();
+    let (_, beds) = fixture_with(dir, 0.004, &[11.0]);
+    let suite = dir.join("scatter.toml");
+    std::fs::write(
+        &suite,
+        "version = 1\nname = \"tiny-scatter\"\ndescription = \"three impact points\"\nbase = \"base.toml\"\n\n\
+         [[axis]]\nkey = \"impact.scatter_point\"\nvalues = [0, 1, 2]\nlabels = [\"p0\", \"p1\", \"p2\"]\n",
+    )
+    .unwrap();
+    let camp = dir.join("camp");
+    let (out, _) = sweep(&suite, &camp, &beds, &["--jobs", "2", "--quiet"]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    std::fs::write(
+        dir.join("lab.toml"),
+        "version = 1\nname = \"lab\"\ntitle = \"a laboratory's scatter\"\n\n[[reference]]\n\
+         id = \"lab.tiny.depth\"\nquantity = \"penetration_depth_final\"\nunit = \"mm\"\nkind = \"experiment\"\n\
+         source = \"test\"\nvalue = 5.0\nuncertainty = { sigma = 0.5, n = 9, meaning = \"1σ over 9 impacts\" }\n\
+         setup = { projectile = \"cone90\", material = \"PS2\" }\n",
+    )
+    .unwrap();
+    std::fs::write(
+        dir.join("tol.toml"),
+        "version = 1\n\n[[check]]\nid = \"lab.scatter\"\nreferences = [\"lab.*\"]\n\
+         tolerance = { type = \"statistical\", alpha = 0.05 }\ngate = false\nreason = \"a test\"\n",
+    )
+    .unwrap();
+    let empty = dir.join("no-refs");
+    std::fs::create_dir_all(&empty).unwrap();
+    let out = ejecta()
+        .arg("collect")
+        .arg(&camp)
+        .args(["--quiet", "--no-restitution", "--tolerances"])
+        .arg(dir.join("tol.toml"))
+        .arg("--references")
+        .arg(&empty)
+        .arg("--reference")
+        .arg(dir.join("lab.toml"))
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}\n{}", text(&out.stdout), text(&out.stderr));
+    let html = std::fs::read_to_string(camp.join("report/index.html")).unwrap();
+    assert!(html.contains("Impact-point scatter against the published mean"), "{html}");
+    let svg = std::fs::read_to_string(camp.join("report/fig-scatter.svg")).unwrap();
+    for word in ["over 3 runs [native]", "mean", "reference", "Welch", "n = 3"] {
+        assert!(svg.contains(word), "{word} not in the scatter figure");
+    }
+
+    // Without the reference there is no statistical test and no scatter figure.
+    let out = ejecta()
+        .arg("collect")
+        .arg(&camp)
+        .args(["--quiet", "--no-restitution", "--tolerances"])
+        .arg(dir.join("tol.toml"))
+        .arg("--references")
+        .arg(&empty)
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    assert!(!camp.join("report/fig-scatter.svg").exists());
+    assert!(!std::fs::read_to_string(camp.join("report/index.html")).unwrap().contains("Impact-point scatter"));
 }
