@@ -190,6 +190,9 @@ pub struct SuiteOptions {
     pub rerun: bool,
     /// Command line, for the provenance.
     pub command: String,
+    /// A request to stop: the native run in progress stops with a checkpoint (status
+    /// interrupted), an external code is stopped, and no further case starts.
+    pub stop: crate::stop::StopRequest,
 }
 
 /// Run key of an external run by engine and deck fingerprint → (case name, run directory).
@@ -245,8 +248,14 @@ pub fn run_all<E: From<RunError>>(
     let n = suite.cases.len() * engines.len();
     let mut k = 0;
     for case in &suite.cases {
+        if opts.stop.is_requested() {
+            break;
+        }
         let bed = load_bed(case)?;
         for &engine in engines {
+            if opts.stop.is_requested() {
+                break;
+            }
             let dir = opts.runs.join(&case.name).join(engine.name());
             progress.start_case(k, n, &format!("{} [{engine}]", case.name));
             let reused = if opts.rerun { None } else { reusable(&dir, case, &bed.meta.content_hash) };
@@ -265,13 +274,19 @@ pub fn run_all<E: From<RunError>>(
             } else {
                 let command = opts.command.clone();
                 let result = if engine == Engine::Native {
-                    let o = native::Options { threads: opts.threads, command, ..Default::default() };
+                    let o = native::Options {
+                        threads: opts.threads,
+                        command,
+                        stop: opts.stop.clone(),
+                        ..Default::default()
+                    };
                     Ok(native::run(case, &bed, &dir, &o, progress)?)
                 } else {
                     let ropts = external::RunOptions {
                         deck: external::DeckOptions { threads: opts.threads.max(1), ..Default::default() },
                         wall_limit: external::RunOptions::default().wall_limit,
                         command,
+                        stop: opts.stop.clone(),
                     };
                     external::locate(engine).and_then(|_| external::deck(engine, case, &bed, &ropts.deck)).and_then(
                         |deck| {

@@ -280,6 +280,12 @@ pub fn run(
                     ),
                 ),
                 _ if obs.checkpoint => (State::Interrupted, format!("{} with a checkpoint", exit_words(status))),
+                // A run stopped by SIGINT or SIGTERM without a checkpoint (an external code, which
+                // cannot be resumed): it starts again on the next sweep.
+                _ if matches!(status.code(), Some(130 | 143)) => (
+                    State::Pending,
+                    format!("{} without a result: stopped; the next sweep runs it again", exit_words(status)),
+                ),
                 _ => (
                     State::Failed,
                     format!(

@@ -87,7 +87,7 @@ pub fn prepare_into_cache(
 }
 
 pub fn run(a: Args) -> Result<Outcome, InputError> {
-    let stop = signals::install(a.signals.checkpoint_signal)?;
+    let stop = signals::install(a.signals.checkpoint_signal, signals::CHECKPOINT)?;
     let case = Case::from_file(&a.case)?;
     let dir = a.beds.unwrap_or_else(bed::cache_dir);
     let (plain, _) = bed::cache_paths(&dir, &case.bed);

@@ -3,7 +3,8 @@
 //! Exit codes ([`EXIT_CODES`]): 0 success; 1 a check, gate or run failed (and a failed
 //! `run --check-stop`); 2 bad input or usage (including a damaged, truncated or foreign checkpoint); 3
 //! interrupted by SIGINT, SIGTERM, the `--checkpoint-signal` warning signal or `--wall-limit`, with a checkpoint
-//! written to continue from (`sweep`: forwarded to its runs); 128 + N killed at once by a second SIGINT (130) or SIGTERM (143).
+//! written to continue from (`sweep`: forwarded to its runs); 128 + N killed at once by a second SIGINT (130) or SIGTERM (143),
+//! or an external run or a validation stopped by one, with nothing to resume.
 
 mod bed;
 mod bench;
@@ -84,7 +85,9 @@ Exit codes:
        \"interrupted\" were written; continue with `ejecta run --resume DIR` or the same
        `ejecta bed` command. `sweep`: SIGINT or SIGTERM was forwarded to its runs, which
        stopped so; the same `ejecta sweep` resumes them
-  130  a second SIGINT while stopping: exited at once (143 for a second SIGTERM)";
+  130  a second SIGINT while stopping: exited at once (143 for a second SIGTERM); also `run`
+       of an external engine and `validate` stopped by SIGINT (143: SIGTERM): the code was
+       stopped, and there is nothing to resume (run the case again)";
 
 /// Outcome of a subcommand, mapped to the exit code.
 pub enum Outcome {
@@ -94,6 +97,9 @@ pub enum Outcome {
     Failed,
     /// Stopped by a signal with a checkpoint to continue from (exit 3).
     Interrupted,
+    /// Stopped by a signal with nothing to continue from (an external code, a validation): exit
+    /// with this code, 128 + the signal's number.
+    Stopped(u8),
 }
 
 /// Exit code of [`Outcome::Interrupted`].
@@ -137,6 +143,7 @@ pub fn main() -> ExitCode {
         Ok(Outcome::Ok) => ExitCode::SUCCESS,
         Ok(Outcome::Failed) => ExitCode::from(1),
         Ok(Outcome::Interrupted) => ExitCode::from(EXIT_INTERRUPTED),
+        Ok(Outcome::Stopped(code)) => ExitCode::from(code),
         Err(InputError(e)) => {
             eprintln!("error: {e:#}");
             ExitCode::from(2)

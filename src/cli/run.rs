@@ -102,11 +102,18 @@ pub fn load_bed(
 }
 
 pub fn run(a: Args) -> Result<Outcome, InputError> {
-    // Native runs (and their bed preparation) stop with a checkpoint on a signal; an external
-    // engine's run keeps the default actions (the signal ends ejecta and its code at once).
+    // Native runs (and the bed preparation of any run) stop with a checkpoint on a signal; an
+    // external code is stopped (its process group: it never outlives ejecta) and the run exits
+    // with 128 + the signal's number, leaving no result.
     let external_engine = Engine::from_name(&a.engine).filter(|e| e.is_external());
     let native_run = a.resume.is_some() || external_engine.is_none();
-    let stop = if native_run { signals::install(a.signals.checkpoint_signal)? } else { StopRequest::new() };
+    let what = match external_engine {
+        Some(e) if !native_run => format!(
+            "stopping {e} (its bed preparation: with a checkpoint); an external run cannot be resumed (again to exit at once)"
+        ),
+        _ => signals::CHECKPOINT.to_string(),
+    };
+    let stop = signals::install(a.signals.checkpoint_signal, &what)?;
     let opts = native::Options {
         threads: a.threads,
         checkpoint_every: secs("--checkpoint-every", a.checkpoint_every)?,
@@ -139,11 +146,22 @@ pub fn run(a: Args) -> Result<Outcome, InputError> {
                     deck: external::DeckOptions { threads: a.threads.max(1), ..Default::default() },
                     wall_limit: opts.wall_limit.unwrap_or(external::RunOptions::default().wall_limit),
                     command: opts.command.clone(),
+                    stop: stop.clone(),
                 };
                 if !a.quiet {
                     eprintln!("running {} in {}", engine.name(), dir.display());
                 }
-                external::run(engine, &case, &bed, &dir, &ropts)?
+                match external::run(engine, &case, &bed, &dir, &ropts) {
+                    Err(external::ExternalError::Stopped { signal, .. }) => {
+                        eprintln!(
+                            "{engine} stopped by {}; {} holds no result (an external run cannot be resumed: run it again)",
+                            ejecta::stop::describe_cause(signal),
+                            dir.display()
+                        );
+                        return Ok(Outcome::Stopped(signals::exit_code(signal)));
+                    }
+                    r => r?,
+                }
             }
         };
         (result, dir)

@@ -1,10 +1,12 @@
-//! Signals of the long subcommands (`run`, `bed`). SIGINT (Ctrl-C), SIGTERM (what Slurm sends at
-//! a job's time limit, SIGKILL following after its KillWait) and the warning signal of
-//! `--checkpoint-signal` (Slurm's `--signal`) make a stop request: the run or preparation
+//! Signals of the long subcommands (`run`, `bed`, `validate`). SIGINT (Ctrl-C), SIGTERM (what
+//! Slurm sends at a job's time limit, SIGKILL following after its KillWait) and the warning signal
+//! of `--checkpoint-signal` (Slurm's `--signal`) make a stop request: a native run or preparation
 //! finishes the step it is in, writes its checkpoint (and, for a run, an interim result.json with
-//! status `interrupted`) and the command exits with code 3. A SIGINT or SIGTERM after the first
-//! signal exits at once (130, 143): checkpoint files are written atomically, so the previous one
-//! survives.
+//! status `interrupted`) and the command exits with code 3. An external code (LIGGGHTS, YADE) is
+//! stopped instead (SIGTERM to its process group, SIGKILL 5 s later): it cannot be resumed, so
+//! `run` exits with 128 + the signal's number (130, 143) and leaves no result; so does `validate`,
+//! without a report, whatever it was running. A SIGINT or SIGTERM after the first signal exits at
+//! once (130, 143): checkpoint files are written atomically, so the previous one survives.
 
 use anyhow::{Context, anyhow};
 use ejecta::stop::StopRequest;
@@ -49,10 +51,15 @@ fn describe(sig: i32) -> String {
     ejecta::stop::describe_cause(sig as usize)
 }
 
+/// What the first signal does, in the message it prints: a native run's or preparation's.
+pub const CHECKPOINT: &str = "stopping after the current step with a checkpoint (again to exit at once)";
+
 /// Installs the handlers (SIGINT, SIGTERM and `warning`) and returns the stop request they make.
-/// A thread of its own takes the signals one at a time: the first makes the request; a SIGINT or
-/// SIGTERM after that exits at once with 128 + its number.
-pub fn install(warning: Option<i32>) -> anyhow::Result<StopRequest> {
+/// A thread of its own takes the signals one at a time: the first makes the request and prints
+/// `what` it does (e.g. [`CHECKPOINT`]); a SIGINT or SIGTERM after that exits at once with 128 +
+/// its number.
+pub fn install(warning: Option<i32>, what: &str) -> anyhow::Result<StopRequest> {
+    let what = what.to_string();
     let mut sigs = vec![SIGINT, SIGTERM];
     sigs.extend(warning.filter(|w| !sigs.contains(w)));
     let mut signals = Signals::new(&sigs).map_err(|e| {
@@ -72,16 +79,19 @@ pub fn install(warning: Option<i32>) -> anyhow::Result<StopRequest> {
                     std::process::exit(128 + sig);
                 }
                 if !request.is_requested() {
-                    eprintln!(
-                        "{}: stopping after the current step with a checkpoint (again to exit at once)",
-                        describe(sig)
-                    );
+                    eprintln!("{}: {what}", describe(sig));
                 }
                 request.request(sig as usize);
             }
         })
         .context("cannot start the signal thread")?;
     Ok(stop)
+}
+
+/// The exit code of a command that a stop request ended without a checkpoint to continue from:
+/// 128 + the signal's number (130 for SIGINT, 143 for SIGTERM), 1 for another cause.
+pub fn exit_code(cause: usize) -> u8 {
+    u8::try_from(cause).ok().filter(|&s| s < 128).map_or(1, |s| 128 + s)
 }
 
 #[cfg(test)]

@@ -122,7 +122,7 @@ pub fn run(a: Args) -> Result<Outcome, InputError> {
 
 fn sweep_local(a: &Args, c: &mut Campaign, todo: &[(usize, Action)]) -> Result<Outcome, InputError> {
     let t0 = Instant::now();
-    let stop = signals::install(None)?;
+    let stop = signals::install(None, signals::CHECKPOINT)?;
     let jobs = a.jobs.unwrap_or(1);
     let threads = jobs * a.threads_per_job;
     // Each distinct bed once, before any member runs (preparation uses every thread of the

@@ -245,18 +245,33 @@ pub fn run(a: Args) -> Result<Outcome, InputError> {
     notes.extend(refs.notes.iter().cloned());
     let report_dir = a.report.clone().unwrap_or_else(|| PathBuf::from("reports").join(&suite.name));
 
+    // A signal stops the run in progress (a native one with its checkpoint, an external code at
+    // once) and the validation, without a report.
+    let stop = super::signals::install(
+        None,
+        "stopping the current run; validate then exits without a report (again to exit at once)",
+    )?;
     let opts = orchestrate::SuiteOptions {
         runs: a.runs.clone(),
         beds: a.beds.clone(),
         threads: a.threads,
         rerun: a.rerun,
         command: std::env::args().collect::<Vec<_>>().join(" "),
+        stop: stop.clone(),
     };
     let mut bar = SuiteBar::new(suite.cases.len() * engines.len(), a.quiet);
-    let runs = orchestrate::run_all(&opts, &suite, &engines, &mut notes, &mut bar, |case| {
-        super::run::load_bed(case, None, a.beds.as_deref(), a.threads, a.quiet, &Default::default())
-            .map(|b| b.unwrap_or_else(|_| unreachable!("validate sets neither a wall limit nor a stop request")))
-    })?;
+    let runs =
+        orchestrate::run_all(&opts, &suite, &engines, &mut notes, &mut bar, |case| {
+            match super::run::load_bed(case, None, a.beds.as_deref(), a.threads, a.quiet, &stop)? {
+                Ok(bed) => Ok(bed),
+                Err(_) => Err(InputError(anyhow!("the preparation of the bed of {} was stopped", case.name))),
+            }
+        });
+    if let Some(cause) = stop.requested() {
+        eprintln!("validate stopped by {}: no report written", ejecta::stop::describe_cause(cause));
+        return Ok(Outcome::Stopped(super::signals::exit_code(cause)));
+    }
+    let runs = runs?;
     let mut restitution = orchestrate::restitution(&suite, &engines, &a.runs, &mut notes);
     // Other engines run in this validation are compared with the native runs like recorded values.
     let mut live = compare::records_from_runs(&runs, 400);

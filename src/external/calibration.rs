@@ -185,7 +185,7 @@ fn run_in(
 ) -> Result<String, ExternalError> {
     let log = dir.join("log");
     cmd.current_dir(dir);
-    let end = run_process(&mut cmd, &log, limit)?;
+    let end = run_process(&mut cmd, &log, limit, &crate::stop::StopRequest::new())?;
     let text = std::fs::read_to_string(&log).unwrap_or_default();
     if end.code != Some(0) || end.timed_out {
         return Err(ExternalError::Parse {

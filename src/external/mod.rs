@@ -60,6 +60,17 @@ pub enum ExternalError {
         /// What is unsupported and why.
         what: String,
     },
+    /// The run was asked to stop (a signal to ejecta): the code was stopped and left no result.
+    /// External runs cannot be resumed; run the case again.
+    #[error("{engine} stopped by {cause}: external runs cannot be resumed, run the case again")]
+    Stopped {
+        /// Engine name.
+        engine: String,
+        /// What asked, e.g. `SIGINT`.
+        cause: String,
+        /// The stop request's cause ([`crate::stop::StopRequest::requested`]): the signal number.
+        signal: usize,
+    },
     /// A file could not be written or read.
     #[error("{path}")]
     Io {
@@ -343,11 +354,20 @@ pub struct RunOptions {
     pub wall_limit: Duration,
     /// Command line, for the provenance.
     pub command: String,
+    /// Stops the code (SIGTERM to its process group, SIGKILL after
+    /// [`process::STOP_GRACE_S`]) when requested; the run then ends with
+    /// [`ExternalError::Stopped`].
+    pub stop: crate::stop::StopRequest,
 }
 
 impl Default for RunOptions {
     fn default() -> Self {
-        Self { deck: DeckOptions::default(), wall_limit: Duration::from_secs(6 * 3600), command: String::new() }
+        Self {
+            deck: DeckOptions::default(),
+            wall_limit: Duration::from_secs(6 * 3600),
+            command: String::new(),
+            stop: crate::stop::StopRequest::new(),
+        }
     }
 }
 
@@ -519,7 +539,14 @@ pub fn execute(
         Engine::Native => unreachable!("locate refuses the native engine"),
     };
     cmd.current_dir(&deck_dir);
-    let end = run_process(&mut cmd, &log, opts.wall_limit)?;
+    let end = run_process(&mut cmd, &log, opts.wall_limit, &opts.stop)?;
+    if let Some(signal) = end.stopped_by {
+        return Err(ExternalError::Stopped {
+            engine: engine.name().to_string(),
+            cause: crate::stop::describe_cause(signal),
+            signal,
+        });
+    }
     collect(engine, case, bed, deck, dir, opts, &end, started)
 }
 
@@ -555,6 +582,7 @@ pub fn execute_from(
     let end = ProcessEnd {
         code: Some(0),
         timed_out: false,
+        stopped_by: None,
         wall_s: earlier.wall_time_s,
         peak_rss_bytes: earlier.peak_rss_bytes,
     };

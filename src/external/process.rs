@@ -2,6 +2,7 @@
 //! process group with a wall-clock limit and its output in a log, and sampling its peak memory.
 
 use super::{ExternalError, io_err};
+use crate::stop::StopRequest;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::{Duration, Instant};
@@ -22,6 +23,8 @@ pub struct ProcessEnd {
     pub code: Option<i32>,
     /// True if the wall-clock limit killed it.
     pub timed_out: bool,
+    /// The cause of the stop request that ended it ([`StopRequest::requested`]), if one did.
+    pub stopped_by: Option<usize>,
     /// Wall-clock time (s).
     pub wall_s: f64,
     /// Peak resident memory of the run's processes (bytes): the largest sum, over the processes
@@ -56,9 +59,26 @@ pub fn group_peak_rss(pgid: u32) -> Option<u64> {
     total
 }
 
+/// Seconds a stopped code gets between SIGTERM to its process group and SIGKILL.
+pub const STOP_GRACE_S: f64 = 5.0;
+
+/// Sends `signal` (a `kill` name: `TERM`, `KILL`) to the process group `pgid`.
+fn signal_group(pgid: u32, signal: &str) {
+    let _ = Command::new("kill")
+        .args([&format!("-{signal}"), "--", &format!("-{pgid}")])
+        .stderr(std::process::Stdio::null())
+        .status();
+}
+
 /// Runs `cmd` in its own process group with stdout and stderr appended to `log`, killing the
-/// whole group when `limit` passes.
-pub fn run_process(cmd: &mut Command, log: &Path, limit: Duration) -> Result<ProcessEnd, ExternalError> {
+/// whole group when `limit` passes. When `stop` is requested the group gets SIGTERM, and SIGKILL
+/// [`STOP_GRACE_S`] later if it is still there: the code never outlives the run that started it.
+pub fn run_process(
+    cmd: &mut Command,
+    log: &Path,
+    limit: Duration,
+    stop: &StopRequest,
+) -> Result<ProcessEnd, ExternalError> {
     use std::os::unix::process::CommandExt;
     let f = std::fs::File::create(log).map_err(io_err(log))?;
     let f2 = f.try_clone().map_err(io_err(log))?;
@@ -73,15 +93,40 @@ pub fn run_process(cmd: &mut Command, log: &Path, limit: Duration) -> Result<Pro
         }
         if let Some(st) = child.try_wait().map_err(io_err(log))? {
             let wall_s = t0.elapsed().as_secs_f64();
-            return Ok(ProcessEnd { code: st.code(), timed_out: false, wall_s, peak_rss_bytes: peak });
+            return Ok(ProcessEnd {
+                code: st.code(),
+                timed_out: false,
+                stopped_by: None,
+                wall_s,
+                peak_rss_bytes: peak,
+            });
+        }
+        if let Some(cause) = stop.requested() {
+            let pgid = child.id();
+            signal_group(pgid, "TERM");
+            let t1 = Instant::now();
+            while child.try_wait().map_err(io_err(log))?.is_none() && t1.elapsed().as_secs_f64() < STOP_GRACE_S {
+                std::thread::sleep(Duration::from_millis(20));
+            }
+            // Whatever else of the group is left (mpirun's ranks) goes too.
+            signal_group(pgid, "KILL");
+            let _ = child.kill();
+            let st = child.wait().map_err(io_err(log))?;
+            let wall_s = t0.elapsed().as_secs_f64();
+            return Ok(ProcessEnd {
+                code: st.code(),
+                timed_out: false,
+                stopped_by: Some(cause),
+                wall_s,
+                peak_rss_bytes: peak,
+            });
         }
         if t0.elapsed() >= limit {
-            let pgid = child.id();
-            let _ = Command::new("kill").args(["-KILL", "--", &format!("-{pgid}")]).status();
+            signal_group(child.id(), "KILL");
             let _ = child.kill();
             let _ = child.wait();
             let wall_s = t0.elapsed().as_secs_f64();
-            return Ok(ProcessEnd { code: None, timed_out: true, wall_s, peak_rss_bytes: peak });
+            return Ok(ProcessEnd { code: None, timed_out: true, stopped_by: None, wall_s, peak_rss_bytes: peak });
         }
         std::thread::sleep(Duration::from_millis(50));
     }
@@ -114,7 +159,7 @@ mod process_tests {
         let tmp = tempfile::tempdir().unwrap();
         let mut cmd = Command::new("sleep");
         cmd.arg("0.3");
-        let end = run_process(&mut cmd, &tmp.path().join("log"), Duration::from_secs(10)).unwrap();
+        let end = run_process(&mut cmd, &tmp.path().join("log"), Duration::from_secs(10), &StopRequest::new()).unwrap();
         assert_eq!(end.code, Some(0));
         let b = end.peak_rss_bytes.expect("sampled while sleeping");
         assert!(b > 100 << 10 && b < 1 << 30, "sleep's resident memory: {b} B");

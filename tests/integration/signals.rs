@@ -306,3 +306,101 @@ fn sigint_mid_preparation_checkpoints_and_the_bed_continues_bit_identically() {
     assert_eq!(x.content_hash, y.content_hash, "the continued preparation differs from the uninterrupted one");
     assert!(y.notes.iter().any(|n| n.contains("prepared in 2 invocations")), "{:?}", y.notes);
 }
+
+/// Processes whose working directory is `dir` (an external code runs in its deck directory).
+fn processes_in(dir: &Path) -> Vec<u32> {
+    let dir = dir.canonicalize().unwrap_or_else(|_| dir.to_path_buf());
+    std::fs::read_dir("/proc")
+        .unwrap()
+        .flatten()
+        .filter_map(|e| e.file_name().to_str().and_then(|s| s.parse::<u32>().ok()))
+        .filter(|pid| std::fs::read_link(format!("/proc/{pid}/cwd")).is_ok_and(|c| c == dir))
+        .collect()
+}
+
+/// SIGINT to `ejecta run --engine liggghts` stops the code (its whole process group, which a
+/// terminal's Ctrl-C does not reach) within seconds; the run exits 130 and leaves no result.json,
+/// since an external run cannot be resumed.
+#[test]
+fn sigint_stops_an_external_code_and_its_run_leaves_no_result() {
+    let test = "sigint_stops_an_external_code_and_its_run_leaves_no_result";
+    if let Err(e) = ejecta::external::locate(ejecta::case::Engine::Liggghts) {
+        super::common::skip(test, &e.to_string());
+        return;
+    }
+    let tmp = tempfile::tempdir().unwrap();
+    let text = std::fs::read_to_string(root().join("tests/cases/cross-tiny.toml"))
+        .unwrap()
+        .replace("max_time = 0.004", "max_time = 0.5");
+    let case_file = tmp.path().join("tiny.toml");
+    std::fs::write(&case_file, &text).unwrap();
+    let case = ejecta::case::Case::from_file(&case_file).unwrap();
+    let mut bed = super::common::lattice_bed(&case, 4);
+    let (bed_csv, bed_json) = (tmp.path().join("bed.csv"), tmp.path().join("bed.json"));
+    bed.write(&bed_csv, &bed_json).unwrap();
+    let out = tmp.path().join("run");
+    let child = ejecta_process(
+        &[
+            "run".as_ref(),
+            case_file.as_os_str(),
+            "--engine".as_ref(),
+            "liggghts".as_ref(),
+            "--threads".as_ref(),
+            "1".as_ref(),
+            "--quiet".as_ref(),
+            "--bed".as_ref(),
+            bed_csv.as_os_str(),
+            "--out".as_ref(),
+            out.as_os_str(),
+        ],
+        &[],
+    );
+    let deck = out.join("deck");
+    let t0 = Instant::now();
+    while processes_in(&deck).is_empty() {
+        assert!(t0.elapsed() < Duration::from_secs(60), "LIGGGHTS did not start in {}", deck.display());
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    std::thread::sleep(Duration::from_millis(500));
+    signal(&child, libc::SIGINT);
+    let (status, err, took) = wait_for(child, Duration::from_secs(20));
+    assert_eq!(status.code(), Some(130), "{err}");
+    assert!(err.contains("liggghts stopped by SIGINT"), "{err}");
+    assert!(took < Duration::from_secs(8), "stopped in {took:?}");
+    assert!(processes_in(&deck).is_empty(), "LIGGGHTS outlived its run: {:?}", processes_in(&deck));
+    assert!(!out.join("result.json").exists(), "a stopped external run has no result");
+}
+
+/// SIGINT to `ejecta validate` stops the native run in progress with its checkpoint (status
+/// interrupted) and the validation without a report, exit 130.
+#[test]
+fn sigint_stops_a_validation_without_a_report() {
+    let tmp = tempfile::tempdir().unwrap();
+    let case = short_case(tmp.path(), 0.02);
+    let (runs, report) = (tmp.path().join("runs"), tmp.path().join("report"));
+    let beds = ci_bed().parent().unwrap().to_path_buf();
+    let child = ejecta_process(
+        &[
+            "validate".as_ref(),
+            case.as_os_str(),
+            "--threads".as_ref(),
+            "1".as_ref(),
+            "--quiet".as_ref(),
+            "--runs".as_ref(),
+            runs.as_os_str(),
+            "--report".as_ref(),
+            report.as_os_str(),
+            "--beds".as_ref(),
+            beds.as_os_str(),
+        ],
+        &[],
+    );
+    let run = runs.join("ci-cone90-ps2").join("native");
+    wait_until_exists(&run.join("snapshots/initial.vtk"), Duration::from_millis(500));
+    signal(&child, libc::SIGINT);
+    let (status, err, _) = wait_for(child, Duration::from_secs(30));
+    assert_eq!(status.code(), Some(130), "{err}");
+    assert!(err.contains("validate stopped by SIGINT: no report written"), "{err}");
+    assert!(!report.join("index.html").exists());
+    assert_eq!(result(&run)["status"], "interrupted");
+}
