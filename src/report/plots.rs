@@ -295,8 +295,25 @@ pub fn ejected_mass(dir: &Path, inp: &ReportInput) -> Result<Figure, String> {
                 .or(m.2.value.map(|v| v + m.2.uncertainty.as_ref().map_or(0.0, |u| u.sigma)))
                 .unwrap_or(0.0)
         }))
-        .fold(1.0, f64::max)
-        * 1.18;
+        .fold(1.0, f64::max);
+    // Headroom above the tallest bar for the legend in the upper left (about 7 % of the axis per
+    // legend entry).
+    let entries = panels
+        .iter()
+        .map(|p| {
+            let mut engines: Vec<Option<&str>> =
+                p.marks.iter().filter(|m| m.2.kind == Kind::CrossCode).map(|m| m.2.engine.as_deref()).collect();
+            engines.sort();
+            engines.dedup();
+            let paper: Vec<bool> =
+                p.marks.iter().filter(|m| m.2.kind != Kind::CrossCode && m.2.range.is_none()).map(|m| m.3).collect();
+            let kinds = usize::from(paper.contains(&true)) + usize::from(paper.contains(&false));
+            let ranges = usize::from(p.marks.iter().any(|m| m.2.range.is_some()));
+            p.series.len() + engines.len() + kinds + ranges
+        })
+        .max()
+        .unwrap_or(1);
+    let ymax = ymax * (1.12 + 0.07 * entries as f64);
     render!(dir, stem, size, |root| {
         if !has_data {
             return no_data(root, title, &["no runs in this suite".into()]);
