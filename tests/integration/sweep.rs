@@ -360,7 +360,7 @@ fn collect_draws_the_impact_point_scatter_tested_against_a_reference() {
     let html = std::fs::read_to_string(camp.join("report/index.html")).unwrap();
     assert!(html.contains("Impact-point scatter against the published mean"), "{html}");
     let svg = std::fs::read_to_string(camp.join("report/fig-scatter.svg")).unwrap();
-    for word in ["over 3 runs [native]", "mean", "reference", "Welch", "n = 3"] {
+    for word in ["3 runs [native] against lab.tiny.depth", "mean", "reference", "Welch", "n = 3"] {
         assert!(svg.contains(word), "{word} not in the scatter figure");
     }
 
