@@ -1166,7 +1166,7 @@ pub fn scatter(dir: &Path, inp: &ReportInput) -> Result<Option<Figure>, String> 
         return Ok(None);
     }
     let stem = "fig-scatter";
-    let title = "Impact-point scatter against the published mean";
+    let title = "Runs tested as a sample against a published mean";
     let cols = panels.len().min(2);
     let rows = panels.len().div_ceil(cols);
     let size = (600 * cols as u32, 40 + 500 * rows as u32);
@@ -1184,7 +1184,7 @@ pub fn scatter(dir: &Path, inp: &ReportInput) -> Result<Option<Figure>, String> 
         Ok(())
     })?;
     let caption = format!(
-        "Dots: the value of each run of the scatter; blue: their mean ± 1σ (sample standard deviation); black: the reference's mean ± 1σ over its own runs (S14: the paper's). Below each panel: the statistical test of the runs against it (Welch's t on the means, the F-test on the variances, two-sided p-values) and its outcome. {} test{} drawn.",
+        "Runs that match one published mean ± σ (e.g. S14's 9 impact points) are tested as one sample; every run so matched is drawn, whatever else tells them apart (an analogue sample may mix conventions). Dots: the value of each run; blue: their mean ± 1σ (sample standard deviation); black: the reference's mean ± 1σ over its own runs (S14: the paper's). Below each panel: the statistical test of the runs against it (Welch's t on the means, the F-test on the variances, two-sided p-values) and its outcome. {} test{} drawn.",
         panels.len(),
         if panels.len() == 1 { "" } else { "s" }
     );

@@ -358,7 +358,7 @@ fn collect_draws_the_impact_point_scatter_tested_against_a_reference() {
         .unwrap();
     assert!(out.status.success(), "{}\n{}", text(&out.stdout), text(&out.stderr));
     let html = std::fs::read_to_string(camp.join("report/index.html")).unwrap();
-    assert!(html.contains("Impact-point scatter against the published mean"), "{html}");
+    assert!(html.contains("Runs tested as a sample against a published mean"), "{html}");
     let svg = std::fs::read_to_string(camp.join("report/fig-scatter.svg")).unwrap();
     for word in ["3 runs [native] against lab.tiny.depth", "mean", "reference", "Welch", "n = 3"] {
         assert!(svg.contains(word), "{word} not in the scatter figure");
@@ -376,5 +376,5 @@ fn collect_draws_the_impact_point_scatter_tested_against_a_reference() {
         .unwrap();
     assert!(out.status.success(), "{}", text(&out.stderr));
     assert!(!camp.join("report/fig-scatter.svg").exists());
-    assert!(!std::fs::read_to_string(camp.join("report/index.html")).unwrap().contains("Impact-point scatter"));
+    assert!(!std::fs::read_to_string(camp.join("report/index.html")).unwrap().contains("Runs tested as a sample"));
 }
