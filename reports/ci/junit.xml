@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<testsuites name="ejecta validate ci" tests="120" skipped="0" failures="0" errors="0" time="685.281">
+<testsuites name="ejecta validate ci" tests="120" skipped="0" failures="0" errors="0" time="0.036">
     <testsuite name="ci.invariant" tests="32" skipped="0" errors="0" failures="0">
         <testcase name="run.status / ci-cone90-ps2 [native]" classname="run.status">
             <properties>
@@ -636,7 +636,7 @@ conventions differ (slip rule: native pkdgrav, liggghts truncate; spring frame: 
                 <property name="measured" value="25.582 mm"/>
                 <property name="reference" value="25.00824 mm"/>
                 <property name="tolerance" value="±2.5 mm"/>
-                <property name="gap" value="0.5738631498128548 mm"/>
+                <property name="gap" value="0.5738631498128512 mm"/>
             </properties>
             <system-out>info: within: measured 25.582 mm vs reference 25.00824 mm, gap +0.5739 mm; tolerance ±2.5 mm
 conventions differ (slip rule: native pkdgrav, liggghts truncate; spring frame: native pkdgrav, liggghts project; walls: native exact, liggghts facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
@@ -660,7 +660,7 @@ conventions differ (slip rule: native pkdgrav, liggghts truncate; spring frame: 
                 <property name="measured" value="25.582 mm"/>
                 <property name="reference" value="25.00824 mm"/>
                 <property name="tolerance" value="±5%"/>
-                <property name="gap" value="0.5738631498128548 mm"/>
+                <property name="gap" value="0.5738631498128512 mm"/>
             </properties>
             <system-out>info: within: measured 25.582 mm vs reference 25.00824 mm, gap +0.5739 mm; tolerance ±5%
 conventions differ (slip rule: native pkdgrav, liggghts truncate; spring frame: native pkdgrav, liggghts project; walls: native exact, liggghts facets): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
@@ -720,7 +720,7 @@ conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: 
                 <property name="measured" value="25.582 mm"/>
                 <property name="reference" value="24.53803 mm"/>
                 <property name="tolerance" value="±2.5 mm"/>
-                <property name="gap" value="1.0440742552906457 mm"/>
+                <property name="gap" value="1.0440742552906421 mm"/>
             </properties>
             <system-out>info: within: measured 25.582 mm vs reference 24.53803 mm, gap +1.0441 mm; tolerance ±2.5 mm
 conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on; walls: native exact, yade facets; tangential stiffness: native ratio, yade yade): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
@@ -744,7 +744,7 @@ conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: 
                 <property name="measured" value="25.582 mm"/>
                 <property name="reference" value="24.53803 mm"/>
                 <property name="tolerance" value="±5%"/>
-                <property name="gap" value="1.0440742552906457 mm"/>
+                <property name="gap" value="1.0440742552906421 mm"/>
             </properties>
             <system-out>info: within: measured 25.582 mm vs reference 24.53803 mm, gap +1.0441 mm; tolerance ±5%
 conventions differ (slip rule: native pkdgrav, yade truncate; tensile clipping: native off, yade on; walls: native exact, yade facets; tangential stiffness: native ratio, yade yade): a model difference, not a code disagreement; switch the native case to the other code&apos;s convention to compare the codes</system-out>
