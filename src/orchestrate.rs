@@ -287,6 +287,7 @@ pub fn run_all<E: From<RunError>>(
                         wall_limit: external::RunOptions::default().wall_limit,
                         command,
                         stop: opts.stop.clone(),
+                        ..Default::default()
                     };
                     external::locate(engine).and_then(|_| external::deck(engine, case, &bed, &ropts.deck)).and_then(
                         |deck| {

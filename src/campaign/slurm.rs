@@ -4,7 +4,8 @@
 //! the manifest.
 //!
 //! Each task runs `ejecta run` as a job step (`srun`), resuming from the member's checkpoint if
-//! there is one. `--signal=USR1@<lead>` makes Slurm send SIGUSR1 to the step `<lead>` seconds
+//! there is one. A LIGGGHTS member's task is `--ntasks` one-CPU tasks instead: ejecta runs in the
+//! batch step and starts the code's MPI ranks as a job step (`run --launcher srun`). `--signal=USR1@<lead>` makes Slurm send SIGUSR1 to the step `<lead>` seconds
 //! before the time limit; `ejecta run --checkpoint-signal USR1` then stops with a checkpoint
 //! (exit 3) and the task requeues itself (`scontrol requeue`, allowed by `--requeue`), so its next
 //! start resumes the run. Bed jobs do the same with `ejecta bed`, which continues a preparation
@@ -23,7 +24,8 @@ pub struct SlurmOptions {
     pub exe: PathBuf,
     /// Working directory of the jobs (`--chdir`), absolute: where relative paths resolve.
     pub workdir: PathBuf,
-    /// CPUs per task, also each run's `--threads`.
+    /// CPUs per task, also each run's `--threads`; for LIGGGHTS members, the tasks (MPI ranks,
+    /// one CPU each) of each array task's allocation.
     pub cpus_per_task: usize,
     /// Time limit of each task (`--time`, e.g. `1-00:00:00`).
     pub time: String,
@@ -182,6 +184,18 @@ pub fn scripts(c: &Campaign, todo: &[(usize, Action)], beds_to_prepare: &[String
                 "srun {} \"${{args[@]}}\" --threads \"$SLURM_CPUS_PER_TASK\" --checkpoint-every {} --checkpoint-signal USR1 --quiet\n",
                 path_word(&opts.exe),
                 opts.checkpoint_every_s
+            );
+        } else if engine == "liggghts" {
+            // LIGGGHTS' ranks are tasks of the allocation, one CPU each, started by the run itself
+            // as a job step (`--launcher srun`); ejecta runs in the batch step.
+            t = t.replacen(
+                &format!("#SBATCH --cpus-per-task={}\n", opts.cpus_per_task.max(1)),
+                &format!("#SBATCH --ntasks={}\n#SBATCH --cpus-per-task=1\n", opts.cpus_per_task.max(1)),
+                1,
+            );
+            t += &format!(
+                "{} run \"$campaign/cases/$id.toml\" --engine {engine} --out \"$run\"{beds_arg} --threads \"$SLURM_NTASKS\" --launcher srun --quiet\n",
+                path_word(&opts.exe)
             );
         } else {
             t += &format!(
@@ -401,6 +415,28 @@ mod tests {
         assert_eq!(states.len(), 3);
         assert_eq!(states["12_0"], "RUNNING");
         assert_eq!(states["7"], "COMPLETED");
+    }
+
+    /// A LIGGGHTS member's task is an allocation of `--ntasks` one-CPU tasks, and the run starts
+    /// its ranks in it as a job step (`--launcher srun`); ejecta itself runs in the batch step.
+    #[test]
+    fn liggghts_members_start_their_ranks_as_a_job_step() {
+        let tmp = tempfile::tempdir().unwrap();
+        let camp = tmp.path().join("camp");
+        let mut c = campaign(tmp.path());
+        c.manifest.engine = "liggghts".into();
+        let opts = SlurmOptions { exe: "/opt/ejecta/bin/ejecta".into(), cpus_per_task: 2, ..Default::default() };
+        let s = scripts(&c, &[(0, Action::Run)], &[], &opts);
+        let t = &s.array.as_ref().unwrap().text;
+        for line in [
+            "#SBATCH --ntasks=2\n#SBATCH --cpus-per-task=1\n",
+            "\n/opt/ejecta/bin/ejecta run \"$campaign/cases/$id.toml\" --engine liggghts --out \"$run\" --threads \"$SLURM_NTASKS\" --launcher srun --quiet\n",
+            "run=\"$campaign/runs/$id/liggghts\"\n",
+        ] {
+            assert!(t.contains(line), "{line:?} missing from\n{t}");
+        }
+        assert!(!t.contains("srun /opt") && !t.contains("--cpus-per-task=2"), "{t}");
+        assert!(t.contains(&format!("campaign={}\n", camp.display())), "{t}");
     }
 
     /// Submitting runs `sbatch --parsable` for the bed, then the array with `--dependency=afterok`

@@ -1,6 +1,7 @@
 //! `ejecta run CASE [--engine native|liggghts|yade] [--out DIR] [--threads N] [--json]` and
 //! `ejecta run --resume DIR` (native). External engines: `--threads` is the MPI ranks (LIGGGHTS)
-//! or OpenMP threads (YADE), `--wall-limit` the hard wall-clock limit (default 6 h).
+//! or OpenMP threads (YADE), `--wall-limit` the hard wall-clock limit (default 6 h), `--launcher
+//! srun` starts LIGGGHTS' ranks as a Slurm job step.
 //!
 //! A native run stopped by SIGINT, SIGTERM or `--checkpoint-signal` ([`super::signals`]) writes
 //! a checkpoint and an interim result.json (status `interrupted`) and exits 3; `--resume`
@@ -61,6 +62,10 @@ pub struct Args {
     /// did or if the rule never fired.
     #[arg(long)]
     check_stop: bool,
+    /// How LIGGGHTS' ranks are started: `mpirun -np N`, or `srun --ntasks N` as a job step of the
+    /// Slurm allocation this run is in (the Slurm executor's choice for LIGGGHTS members).
+    #[arg(long, default_value = "mpirun", value_parser = ["mpirun", "srun"])]
+    launcher: String,
     #[command(flatten)]
     signals: SignalArgs,
 }
@@ -147,6 +152,7 @@ pub fn run(a: Args) -> Result<Outcome, InputError> {
                     wall_limit: opts.wall_limit.unwrap_or(external::RunOptions::default().wall_limit),
                     command: opts.command.clone(),
                     stop: stop.clone(),
+                    launcher: external::Launcher::from_name(&a.launcher).expect("clap checked the launcher"),
                 };
                 if !a.quiet {
                     eprintln!("running {} in {}", engine.name(), dir.display());

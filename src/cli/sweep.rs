@@ -41,9 +41,9 @@ pub struct Args {
     /// Members running at once (local: default 1; slurm: the array's `%N` limit, default none).
     #[arg(long, value_name = "N")]
     jobs: Option<usize>,
-    /// Threads of each member's run: native threads, LIGGGHTS MPI ranks (`mpirun -np T`), YADE
-    /// OpenMP threads (slurm: also `--cpus-per-task`).
-    #[arg(long, value_name = "T", default_value_t = 1)]
+    /// Threads of each member's run: native threads, LIGGGHTS MPI ranks (`mpirun -np T`; slurm:
+    /// `--ntasks`, started with `srun`), YADE OpenMP threads (slurm: also `--cpus-per-task`).
+    #[arg(long, visible_alias = "ranks", value_name = "T", default_value_t = 1)]
     threads_per_job: usize,
     /// Wall-clock seconds between each run's checkpoints.
     #[arg(long, value_name = "S", default_value_t = 60.0)]

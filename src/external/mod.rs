@@ -358,6 +358,30 @@ pub struct RunOptions {
     /// [`process::STOP_GRACE_S`]) when requested; the run then ends with
     /// [`ExternalError::Stopped`].
     pub stop: crate::stop::StopRequest,
+    /// How LIGGGHTS' MPI ranks are started (YADE ignores it).
+    pub launcher: Launcher,
+}
+
+/// How the MPI ranks of a LIGGGHTS run are started.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Launcher {
+    /// `mpirun -np N` for N > 1 ranks, the binary itself for one: on any machine.
+    #[default]
+    Mpirun,
+    /// `srun --ntasks N`: a job step of the Slurm allocation the run is in, its ranks placed and
+    /// accounted by Slurm.
+    Srun,
+}
+
+impl Launcher {
+    /// The launcher named `mpirun` or `srun`.
+    pub fn from_name(name: &str) -> Option<Launcher> {
+        match name {
+            "mpirun" => Some(Launcher::Mpirun),
+            "srun" => Some(Launcher::Srun),
+            _ => None,
+        }
+    }
 }
 
 impl Default for RunOptions {
@@ -367,6 +391,7 @@ impl Default for RunOptions {
             wall_limit: Duration::from_secs(6 * 3600),
             command: String::new(),
             stop: crate::stop::StopRequest::new(),
+            launcher: Launcher::default(),
         }
     }
 }
@@ -534,12 +559,17 @@ pub fn execute(
     let log = dir.join("log");
     let started = crate::provenance::utc_now();
     let mut cmd = match engine {
-        Engine::Liggghts => liggghts::run::command(&binary, &deck.manifest, opts.deck.threads),
+        Engine::Liggghts => liggghts::run::command(&binary, &deck.manifest, opts.deck.threads, opts.launcher),
         Engine::Yade => yade::run::command(&binary, &deck.manifest, opts.deck.threads),
         Engine::Native => unreachable!("locate refuses the native engine"),
     };
     cmd.current_dir(&deck_dir);
-    let end = run_process(&mut cmd, &log, opts.wall_limit, &opts.stop)?;
+    let mut end = run_process(&mut cmd, &log, opts.wall_limit, &opts.stop)?;
+    if engine == Engine::Liggghts && opts.launcher == Launcher::Srun {
+        // Ranks started by srun are processes of Slurm's step daemon, not of the run's process
+        // group: their memory is not measured (what was sampled is srun's own).
+        end.peak_rss_bytes = None;
+    }
     if let Some(signal) = end.stopped_by {
         return Err(ExternalError::Stopped {
             engine: engine.name().to_string(),

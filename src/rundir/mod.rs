@@ -177,7 +177,8 @@ pub struct RunResult {
     pub final_state_hash: String,
     /// Peak resident memory (bytes) of an external code's processes during the run
     /// ([`crate::external::ProcessEnd::peak_rss_bytes`]); `None` for native runs, whose memory
-    /// `ejecta bench` reports by component, and for results written before the field existed.
+    /// `ejecta bench` reports by component, for LIGGGHTS ranks started by `srun` (processes of
+    /// Slurm's step daemon), and for results written before the field existed.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub peak_rss_bytes: Option<u64>,
     /// The stop-rule check of a run continued past the moment its stop rule fired

@@ -478,3 +478,48 @@ fn slurm_task_at_its_time_limit_is_checkpointed_requeued_and_finishes() {
         t0.elapsed().as_secs_f64()
     );
 }
+
+/// A LIGGGHTS member submitted with `--threads-per-job 2` is an allocation of two one-CPU tasks,
+/// and its run starts the code's two MPI ranks in it as a job step (`run --launcher srun`, under
+/// PMIx): LIGGGHTS' log says 2 procs, and the member's result equals that of the same member run
+/// by the local executor under `mpirun -np 2` (timing and provenance aside).
+#[test]
+fn slurm_liggghts_member_runs_its_ranks_as_a_job_step() {
+    let test = "slurm_liggghts_member_runs_its_ranks_as_a_job_step";
+    if !slurm_available(test) {
+        return;
+    }
+    if let Err(e) = ejecta::external::locate(ejecta::case::Engine::Liggghts) {
+        skip(test, &e.to_string());
+        return;
+    }
+    let tmp = tempfile::tempdir().unwrap();
+    let (suite, beds) = fixture_with(tmp.path(), 0.004, &[10.0]);
+    let run_of = |camp: &Path| camp.join("runs/tiny-v1/liggghts");
+    let read = |camp: &Path| -> serde_json::Value {
+        serde_json::from_str(&std::fs::read_to_string(run_of(camp).join("result.json")).unwrap()).unwrap()
+    };
+    let opts = ["--engine", "liggghts", "--threads-per-job", "2"];
+    let camp = tmp.path().join("slurm");
+    let (array, _) = submit(&suite, &camp, &beds, 1, &opts);
+    let script = std::fs::read_to_string(camp.join("slurm/array.sh")).unwrap();
+    assert!(script.contains("#SBATCH --ntasks=2\n") && script.contains("--launcher srun"), "{script}");
+    wait_status(&camp, "the LIGGGHTS member done", |_| {}, |rows| row(rows, "tiny-v1")["state"] == "done");
+    let log = std::fs::read_to_string(run_of(&camp).join("deck/log.liggghts")).unwrap();
+    assert!(log.contains(" on 2 procs for "), "LIGGGHTS ran on 2 ranks: {log}");
+    let s = read(&camp);
+    assert_eq!(s["status"], "ok", "{s}\n{}", logs(&camp));
+    assert!(s["provenance"]["command"].as_str().unwrap().contains("--launcher srun"), "{s}");
+    let job = scontrol_job(&format!("{array}_0"));
+    assert!(job.is_empty() || job.contains("NumTasks=2"), "the task's allocation has 2 tasks: {job}");
+
+    let local = tmp.path().join("local");
+    let (out, _) = sweep(&suite, &local, &beds, &[&opts[..], &["--quiet"]].concat());
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let mut l = read(&local);
+    assert_eq!(l["provenance"]["threads"], 2);
+    // The ranks under srun are not the run's processes: their memory is not measured.
+    assert!(s.get("peak_rss_bytes").is_none() && l["peak_rss_bytes"].as_u64().is_some_and(|b| b > 0), "{s}\n{l}");
+    l.as_object_mut().unwrap().remove("peak_rss_bytes");
+    assert_eq!(metrics(s), metrics(l), "the member under srun differs from the one under mpirun");
+}
