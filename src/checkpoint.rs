@@ -18,8 +18,9 @@ use sha2::{Digest, Sha256};
 
 /// Current checkpoint format. Format 1 had no frame; format 2 added `Particles::quiet` and
 /// `WorldConfig::sleep` (sleeping grains); format 3 added the body length and its SHA-256 to the
-/// frame; format 4 added the `reach` stop rule's speed envelopes and the stop-rule check to runs.
-pub const FORMAT: u32 = 4;
+/// frame; format 4 added the `reach` stop rule's speed envelopes and the stop-rule check to runs;
+/// format 5 added `Particles::anchor` and `Sleep::wake` (sleeping by displacement, wake speed).
+pub const FORMAT: u32 = 5;
 
 /// Bytes of the frame before the body (tag, format, body length, SHA-256).
 pub const HEADER_LEN: usize = 8 + 4 + 8 + 32;

@@ -124,6 +124,10 @@ pub struct RunControl {
     /// Time below the sleep speed before a grain sleeps (s); only used with sleeping on.
     #[serde(default, skip_serializing_if = "is_zero")]
     pub sleep_time: f64,
+    /// Speed of a contact's grain that wakes a sleeping grain (m/s); 0 with sleeping off (then
+    /// left out of the case hash).
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub wake_speed: f64,
     /// When a grain near the rim counts as decided (left out of the case hash when `rest`).
     #[serde(default, skip_serializing_if = "StopRule::is_rest")]
     pub stop_rule: StopRule,

@@ -414,6 +414,11 @@ fn impact(i: &ImpactSpec, footprint: f64, rc: f64) -> Result<Impact, String> {
     Ok(Impact { point, start_gap, tip_height })
 }
 
+/// Default wake speed over sleep speed (dimensionless). On the CI cone, wake speeds of 1 and
+/// 10 times the sleep speed let waves of waking run through the resting bed; 100 times keeps half
+/// of it asleep (docs/performance.md, "Levers tried").
+pub const WAKE_FACTOR: f64 = 100.0;
+
 /// Resolves `[run]`: times (s), rest and sleep speeds (m/s), ballistic height (grain diameters)
 /// and stop rule, with the intervals checked against the time step `h` (s).
 fn run(r: &RunSpec, h: f64) -> Result<RunControl, String> {
@@ -447,6 +452,17 @@ fn run(r: &RunSpec, h: f64) -> Result<RunControl, String> {
     } else if r.sleep_time.is_some() {
         return Err("run.sleep_time is set but run.sleep_speed is not (sleeping is off)".into());
     }
+    let wake_speed = match r.wake_speed {
+        None if sleep_speed > 0.0 => WAKE_FACTOR * sleep_speed,
+        None => 0.0,
+        Some(_) if sleep_speed == 0.0 => {
+            return Err("run.wake_speed is set but run.sleep_speed is not (sleeping is off)".into());
+        }
+        Some(w) if !(w.is_finite() && w >= sleep_speed) => {
+            return Err(format!("run.wake_speed {w:e} m/s must be at least run.sleep_speed {sleep_speed:e} m/s"));
+        }
+        Some(w) => w,
+    };
     let stop_rule = r.stop_rule.unwrap_or_default();
     let reach_window = match (stop_rule, r.reach_window) {
         (StopRule::Reach, w) => {
@@ -471,6 +487,7 @@ fn run(r: &RunSpec, h: f64) -> Result<RunControl, String> {
         min_time,
         sleep_speed,
         sleep_time,
+        wake_speed,
         stop_rule,
         reach_window,
     })

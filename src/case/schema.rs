@@ -249,12 +249,16 @@ pub struct RunSpec {
     pub ballistic_height: Option<f64>,
     /// Shortest simulated time before the rest test may end the run (s). Default 0.02.
     pub min_time: Option<f64>,
-    /// Sleeping of resting grains, a speed-up that changes results: a grain slower
-    /// than this speed (m/s, also s|ω|) for `sleep_time` is frozen until a contact with a moving
-    /// grain or body wakes it. Default 0 (off).
+    /// Sleeping of resting grains, a speed-up that changes results: a grain whose mean speed
+    /// over `sleep_time` stays below this (m/s; its centre within `sleep_speed × sleep_time` of
+    /// where that time began) is frozen until a contact with a grain faster than `wake_speed`, or
+    /// with a moving body, wakes it. Default 0 (off).
     pub sleep_speed: Option<f64>,
     /// How long a grain must stay below `sleep_speed` before it sleeps (s). Default 1e-3.
     pub sleep_time: Option<f64>,
+    /// A sleeping grain wakes when a contact's grain moves faster than this (m/s; at least
+    /// `sleep_speed`; a moving body wakes it above `sleep_speed`). Default 100 × `sleep_speed`.
+    pub wake_speed: Option<f64>,
     /// When a grain near the rim counts as decided: `rest` (default: slower than `rest_speed`)
     /// or `energy` (below the rim and too slow to rise to it, ½|v|² < g (H − z); above the rim
     /// as for `rest`). `energy` ends runs that `rest` cannot, e.g. while grains slide round the

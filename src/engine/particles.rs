@@ -27,9 +27,13 @@ pub struct Particles {
     pub mass: Vec<f64>,
     /// Material index of the grain (into the run's material table).
     pub material: Vec<u16>,
-    /// Consecutive steps the grain has moved slower than the sleep speed; it sleeps once this
-    /// reaches the sleep length (see [`super::world::Sleep`]). Always 0 with sleeping off.
+    /// Consecutive steps the grain has stayed within the sleep distance of its anchor; it sleeps
+    /// once this reaches the sleep length (see [`super::world::Sleep`]). Always 0 with sleeping
+    /// off.
     pub quiet: Vec<u32>,
+    /// Sleep anchor (m): where the grain's current quiet stretch began. Empty with sleeping off,
+    /// one per grain with it on (filled with the positions when sleeping starts).
+    pub anchor: Vec<DVec3>,
     /// Identifier the next pushed particle receives.
     pub next_id: u32,
 }
@@ -59,6 +63,9 @@ impl Particles {
         self.mass.push(mass);
         self.material.push(material);
         self.quiet.push(0);
+        if !self.anchor.is_empty() {
+            self.anchor.push(pos);
+        }
     }
 
     /// Moment of inertia of particle `i`, (2/5) m s² (kg m²).
@@ -83,6 +90,9 @@ impl Particles {
         apply(&mut self.mass, perm);
         apply(&mut self.material, perm);
         apply(&mut self.quiet, perm);
+        if !self.anchor.is_empty() {
+            apply(&mut self.anchor, perm);
+        }
     }
 
     /// Keeps only the particles for which `keep(index)` is true (order preserved).
@@ -120,5 +130,6 @@ impl Particles {
             + (self.radius.capacity() + self.mass.capacity()) * 8
             + self.material.capacity() * 2
             + self.quiet.capacity() * 4
+            + self.anchor.capacity() * 24
     }
 }

@@ -60,12 +60,15 @@ impl MaterialTable {
 /// Sleeping of resting grains (a speed-up, off by default; it changes results: measure
 /// its effect before relying on it).
 ///
-/// A grain whose speed |v| and surface speed s|ω| stay below `speed` for `steps` consecutive
-/// steps falls asleep: its velocity and spin are set to zero and it is no longer integrated.
+/// A grain whose centre stays within `speed` × `steps` × h of where it was `steps` steps ago
+/// (its anchor) falls asleep: its mean speed over those steps is below `speed`, whatever it
+/// vibrates about. Its velocity and spin are set to zero and it is no longer integrated. (An
+/// instantaneous speed test never fires in a bed that rings: elastic waves keep every grain
+/// above any useful speed while it stays in place.)
 /// Contacts between two sleeping grains and between a sleeping grain and a static wall are not
 /// evaluated (their histories are kept as they are, and the grains do not move, so the overlaps
-/// do not change either). A contact with an awake grain or a body moving faster than `speed`
-/// wakes the grain at the end of the step; its stored force is then set to −m g
+/// do not change either). A contact with an awake grain faster than the wake speed (`wake`, at
+/// least `speed`), or with a body faster than `speed`, wakes the grain at the end of the step; its stored force is then set to −m g
 /// (it was at rest), so its first half-kick is neutral, and its contacts are evaluated from the
 /// next step on. Every decision is per grain and per step, so results stay bit-identical for any
 /// number of threads and across checkpoints.
@@ -75,6 +78,10 @@ pub struct Sleep {
     pub speed: f64,
     /// Consecutive quiet steps before a grain sleeps (dimensionless).
     pub steps: u32,
+    /// Wake speed (m/s): a contact's grain faster than this wakes a sleeping grain (a body wakes
+    /// it above `speed`); values below `speed` (0 included) mean `speed`.
+    #[serde(default)]
+    pub wake: f64,
 }
 
 impl Sleep {
@@ -93,6 +100,13 @@ impl Sleep {
     #[inline]
     fn speed2(&self) -> f64 {
         self.speed * self.speed
+    }
+
+    /// The wake speed squared (m²/s²).
+    #[inline]
+    fn wake2(&self) -> f64 {
+        let w = self.wake.max(self.speed);
+        w * w
     }
 }
 
@@ -345,7 +359,7 @@ fn pair_rows<const SLEEP: bool>(
         sleep,
         ..
     } = *inp;
-    let vs2 = sleep.speed2();
+    let vw2 = sleep.wake2();
     let asleep = |i: usize| SLEEP && sleep.asleep(quiet[i]);
     let base = c * CHUNK;
     let k0 = row_start[base] as usize;
@@ -438,10 +452,10 @@ fn pair_rows<const SLEEP: bool>(
             tsum += out.tp;
             buf[k - k0] = (-out.f, out.tn);
             act[k - k0] = 1;
-            if aj && vpred[i].length_squared() > vs2 {
+            if aj && vpred[i].length_squared() > vw2 {
                 act[k - k0] = 2;
             }
-            if ai && vpred[j].length_squared() > vs2 {
+            if ai && vpred[j].length_squared() > vw2 {
                 wake_i = true;
             }
         }
@@ -1107,7 +1121,7 @@ impl World {
             let wake = &self.scratch.wake;
             let g = self.cfg.gravity;
             let sleep = self.cfg.sleep;
-            let (sleeping, vs2) = (sleep.on(), sleep.speed2());
+
             let (mass, radius) = (&p.mass, &p.radius);
             p.force
                 .par_chunks_mut(CHUNK)
@@ -1149,18 +1163,6 @@ impl World {
                             if bad.is_none() && !(v[a].is_finite() && w[a].is_finite()) {
                                 bad = Some(j);
                             }
-                            if sleeping {
-                                let s2 = radius[j] * radius[j];
-                                if v[a].length_squared() < vs2 && w[a].length_squared() * s2 < vs2 {
-                                    q[a] += 1;
-                                    if q[a] >= sleep.steps {
-                                        v[a] = DVec3::ZERO;
-                                        w[a] = DVec3::ZERO;
-                                    }
-                                } else {
-                                    q[a] = 0;
-                                }
-                            }
                         }
                     }
                     bad
@@ -1170,6 +1172,9 @@ impl World {
         self.times.pairs += t2.elapsed();
         if let Some(i) = bad {
             return Err(self.diverged(i, "non-finite velocity or spin".into()));
+        }
+        if kick && self.cfg.sleep.on() {
+            self.update_sleep();
         }
 
         let total = diag;
@@ -1186,6 +1191,41 @@ impl World {
             ));
         }
         Ok(())
+    }
+
+    /// After the closing kick: counts each awake grain's quiet steps (its centre within the sleep
+    /// distance of its anchor; otherwise the anchor moves to it and the count restarts) and stops
+    /// the grains whose count reaches the sleep length. Per grain, so the same for any threads.
+    fn update_sleep(&mut self) {
+        let sleep = self.cfg.sleep;
+        let p = &mut self.particles;
+        if p.anchor.len() != p.len() {
+            p.anchor = p.pos.clone();
+        }
+        let d = sleep.speed * sleep.steps as f64 * self.cfg.h;
+        let d2 = d * d;
+        p.quiet
+            .par_chunks_mut(CHUNK)
+            .zip(p.anchor.par_chunks_mut(CHUNK))
+            .zip(p.vel.par_chunks_mut(CHUNK).zip(p.omega.par_chunks_mut(CHUNK)))
+            .zip(p.pos.par_chunks(CHUNK))
+            .for_each(|(((q, an), (v, w)), x)| {
+                for a in 0..q.len() {
+                    if sleep.asleep(q[a]) {
+                        continue;
+                    }
+                    if (x[a] - an[a]).length_squared() <= d2 {
+                        q[a] += 1;
+                        if q[a] >= sleep.steps {
+                            v[a] = DVec3::ZERO;
+                            w[a] = DVec3::ZERO;
+                        }
+                    } else {
+                        an[a] = x[a];
+                        q[a] = 0;
+                    }
+                }
+            });
     }
 
     /// Energy budget at the current state (J). Spring energy counts contacts active last step.

@@ -73,7 +73,7 @@ fn checkpoint_with_walls_and_a_dynamic_body_continues_identically() {
 #[test]
 fn a_resting_grain_sleeps_and_a_falling_grain_wakes_it() {
     let (mut w, h) = rolling_sphere(0.0);
-    w.cfg.sleep = super::world::Sleep { speed: 1e-3, steps: 50 };
+    w.cfg.sleep = super::world::Sleep { speed: 1e-3, steps: 50, wake: 0.0 };
     w.run_steps(60).unwrap();
     assert!(w.particles.quiet[0] >= 50, "quiet for {} steps", w.particles.quiet[0]);
     assert_eq!(w.particles.vel[0], DVec3::ZERO);
@@ -92,13 +92,77 @@ fn a_resting_grain_sleeps_and_a_falling_grain_wakes_it() {
     assert_ne!(w.particles.pos[0], x0, "the woken grain must respond to the impact");
 }
 
+/// Sleeping goes by a grain's mean speed over the sleep length, not its speed at each step: a
+/// free grain drifting at half the sleep speed falls asleep after the sleep length, one drifting
+/// at twice the sleep speed never does, and one shaken at 20 times the sleep speed about a fixed
+/// point (a ringing bed) sleeps too.
+#[test]
+fn a_grain_sleeps_by_its_mean_speed_over_the_sleep_length() {
+    let (r, m) = (2.5e-3, 1.63e-4);
+    let mat = PairMaterial { kn: 1e6, kt: 2.0 / 7.0 * 1e6, eps_n: 0.5, eps_t: 1.0, mu_s: 0.5, mu_r: 0.0, mu_t: 0.0 };
+    let (speed, steps, h) = (1e-3, 100, 1e-6);
+    let world = |v: DVec3| {
+        let mut p = Particles::default();
+        p.push(DVec3::ZERO, v, r, m, 0);
+        let cfg = WorldConfig { h, gravity: DVec3::ZERO, skin: 1e-4, ..WorldConfig::default() };
+        let mut w = World::new(p, Vec::new(), MaterialTable::uniform(1, PairLaw::from(&mat)), cfg);
+        w.cfg.sleep = super::world::Sleep { speed, steps, wake: 0.0 };
+        w
+    };
+    let mut slow = world(DVec3::new(0.5 * speed, 0.0, 0.0));
+    slow.run_steps(steps as u64 + 1).unwrap();
+    assert!(slow.particles.quiet[0] >= steps && slow.particles.vel[0] == DVec3::ZERO, "the slow drift sleeps");
+    let mut fast = world(DVec3::new(2.0 * speed, 0.0, 0.0));
+    fast.run_steps(10 * steps as u64).unwrap();
+    assert!(fast.particles.quiet[0] < steps, "the fast drift never sleeps ({} quiet steps)", fast.particles.quiet[0]);
+    let mut shaken = world(DVec3::ZERO);
+    let mut asleep_at = None;
+    for k in 0..3 * steps as u64 {
+        // ±20 × the sleep speed, alternating every 2 steps: it stays within 2 h × 20 × speed.
+        if shaken.particles.quiet[0] < steps {
+            let sign = if (k / 2) % 2 == 0 { 1.0 } else { -1.0 };
+            shaken.particles.vel[0] = DVec3::new(sign * 20.0 * speed, 0.0, 0.0);
+        } else {
+            asleep_at.get_or_insert(k);
+        }
+        shaken.run_steps(1).unwrap();
+    }
+    assert!(asleep_at.is_some(), "the shaken grain never slept ({} quiet steps)", shaken.particles.quiet[0]);
+}
+
+/// The wake speed: a grain hitting a sleeping one at 0.2 m/s wakes it when the wake speed is
+/// below 0.2 m/s and leaves it asleep, frozen in place, when the wake speed is above.
+#[test]
+fn only_a_grain_faster_than_the_wake_speed_wakes_a_sleeping_one() {
+    let hit = |wake: f64| {
+        let (mut w, h) = rolling_sphere(0.0);
+        w.cfg.sleep = super::world::Sleep { speed: 1e-3, steps: 50, wake };
+        w.run_steps(60).unwrap();
+        let x0 = w.particles.pos[0];
+        let (r, m) = (w.particles.radius[0], w.particles.mass[0]);
+        w.particles.push(x0 + DVec3::new(0.0, 0.0, 2.0 * r + 1e-4), DVec3::new(0.0, 0.0, -0.2), r, m, 0);
+        w.invalidate();
+        let mut woken = false;
+        for _ in 0..(1e-4 / 0.2 / h).ceil() as u64 + 200 {
+            w.run_steps(1).unwrap();
+            woken |= w.particles.quiet[0] < 50;
+        }
+        (woken, w.particles.pos[0] == x0, w.particles.vel[1].z)
+    };
+    let (woken, still, _) = hit(0.1);
+    assert!(woken && !still, "a grain at 0.2 m/s must wake a sleeper when the wake speed is 0.1 m/s");
+    let (woken, still, v_up) = hit(0.5);
+    assert!(!woken && still, "a grain at 0.2 m/s must not wake a sleeper when the wake speed is 0.5 m/s");
+    assert!(v_up > 0.0, "the falling grain rebounds from the frozen one ({v_up} m/s)");
+}
+
 /// With sleeping on, a checkpoint taken mid-run continues bit-identically, on another number of
 /// threads.
 #[test]
 fn sleeping_is_deterministic_across_checkpoints_and_threads() {
     let build = || {
         let (mut w, _) = rolling_sphere(0.0);
-        w.cfg.sleep = super::world::Sleep { speed: 1e-3, steps: 50 };
+        w.cfg.sleep = super::world::Sleep { speed: 1e-3, steps: 50, wake: 0.0 };
         let (x0, r, m) = (w.particles.pos[0], w.particles.radius[0], w.particles.mass[0]);
         w.particles.push(x0 + DVec3::new(0.3 * r, 0.0, 2.0 * r + 3e-3), DVec3::new(0.0, 0.0, -0.2), r, m, 0);
         w.invalidate();

@@ -149,6 +149,7 @@ pub fn build_world(case: &Case, bed: &Bed) -> (World, Packing, f64) {
         sleep: crate::engine::world::Sleep {
             speed: case.run.sleep_speed,
             steps: if case.run.sleep_speed > 0.0 { (case.run.sleep_time / case.h).round() as u32 } else { 0 },
+            wake: case.run.wake_speed,
         },
         ..WorldConfig::default()
     };
@@ -677,7 +678,7 @@ mod tests {
         assert!(
             progress_line(&w, &row, undecided(&w, &case)).ends_with(&format!("{} undecided", usize::from(!energy)))
         );
-        w.cfg.sleep = crate::engine::world::Sleep { speed: 1e-4, steps: 10 };
+        w.cfg.sleep = crate::engine::world::Sleep { speed: 1e-4, steps: 10, wake: 0.0 };
         let half = w.particles.len() / 2;
         w.particles.quiet[..half].fill(10);
         let line = progress_line(&w, &row, 0);
