@@ -107,6 +107,21 @@ fn font(size: u32) -> TextStyle<'static> {
     (FAMILY, size).into_font().color(&BLACK)
 }
 
+/// Draws `title` centred in a 40-pixel band across the top of `root` and returns the area below it.
+fn titled<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    title: &str,
+) -> Result<DrawingArea<DB, Shift>, DrawingAreaErrorKind<DB::ErrorType>> {
+    let width = root.dim_in_pixel().0;
+    let (head, body) = root.split_vertically(40);
+    head.draw(&Text::new(
+        title.to_string(),
+        (width as i32 / 2, 20),
+        font(20).pos(Pos::new(HPos::Center, VPos::Center)),
+    ))?;
+    Ok(body)
+}
+
 /// A panel that only says why it is empty.
 fn no_data<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, title: &str, lines: &[String]) -> DrawResult<DB> {
     let (w, h) = root.dim_in_pixel();
@@ -318,17 +333,7 @@ pub fn ejected_mass(dir: &Path, inp: &ReportInput) -> Result<Figure, String> {
         if !has_data {
             return no_data(root, title, &["no runs in this suite".into()]);
         }
-        let body = if n_panels == 1 {
-            root.clone()
-        } else {
-            let (head, body) = root.split_vertically(40);
-            head.draw(&Text::new(
-                title.to_string(),
-                (size.0 as i32 / 2, 20),
-                font(20).pos(Pos::new(HPos::Center, VPos::Center)),
-            ))?;
-            body
-        };
+        let body = if n_panels == 1 { root.clone() } else { titled(root, title)? };
         let areas = body.split_evenly((n_panels, 1));
         for (panel, area) in panels.iter().zip(areas.iter()) {
             let caption = if n_panels == 1 { title.to_string() } else { format!("bed {}", panel.bed) };
@@ -1171,13 +1176,7 @@ pub fn scatter(dir: &Path, inp: &ReportInput) -> Result<Option<Figure>, String> 
     let rows = panels.len().div_ceil(cols);
     let size = (600 * cols as u32, 40 + 500 * rows as u32);
     render!(dir, stem, size, |root| {
-        let (head, body) = root.split_vertically(40);
-        head.draw(&Text::new(
-            title.to_string(),
-            (size.0 as i32 / 2, 20),
-            font(20).pos(Pos::new(HPos::Center, VPos::Center)),
-        ))?;
-        let areas = body.split_evenly((rows, cols));
+        let areas = titled(root, title)?.split_evenly((rows, cols));
         for (p, area) in panels.iter().zip(areas.iter()) {
             scatter_panel(area, p)?;
         }
