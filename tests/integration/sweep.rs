@@ -345,17 +345,22 @@ fn collect_draws_the_impact_point_scatter_tested_against_a_reference() {
     .unwrap();
     let empty = dir.join("no-refs");
     std::fs::create_dir_all(&empty).unwrap();
-    let out = ejecta()
-        .arg("collect")
-        .arg(&camp)
-        .args(["--quiet", "--no-restitution", "--tolerances"])
-        .arg(dir.join("tol.toml"))
-        .arg("--references")
-        .arg(&empty)
-        .arg("--reference")
-        .arg(dir.join("lab.toml"))
-        .output()
-        .unwrap();
+    // `ejecta collect` on the campaign with the test's tolerances, no stored references and
+    // optionally one reference file.
+    let collect_with = |reference: Option<&Path>| {
+        let mut cmd = ejecta();
+        cmd.arg("collect")
+            .arg(&camp)
+            .args(["--quiet", "--no-restitution", "--tolerances"])
+            .arg(dir.join("tol.toml"))
+            .arg("--references")
+            .arg(&empty);
+        if let Some(r) = reference {
+            cmd.arg("--reference").arg(r);
+        }
+        cmd.output().unwrap()
+    };
+    let out = collect_with(Some(&dir.join("lab.toml")));
     assert!(out.status.success(), "{}\n{}", text(&out.stdout), text(&out.stderr));
     let html = std::fs::read_to_string(camp.join("report/index.html")).unwrap();
     assert!(html.contains("Runs tested as a sample against a published mean"), "{html}");
@@ -365,15 +370,7 @@ fn collect_draws_the_impact_point_scatter_tested_against_a_reference() {
     }
 
     // Without the reference there is no statistical test and no scatter figure.
-    let out = ejecta()
-        .arg("collect")
-        .arg(&camp)
-        .args(["--quiet", "--no-restitution", "--tolerances"])
-        .arg(dir.join("tol.toml"))
-        .arg("--references")
-        .arg(&empty)
-        .output()
-        .unwrap();
+    let out = collect_with(None);
     assert!(out.status.success(), "{}", text(&out.stderr));
     assert!(!camp.join("report/fig-scatter.svg").exists());
     assert!(!std::fs::read_to_string(camp.join("report/index.html")).unwrap().contains("Runs tested as a sample"));
