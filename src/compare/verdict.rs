@@ -72,6 +72,9 @@ pub struct Verdict {
     pub gap: Option<f64>,
     /// The tolerance in words.
     pub tolerance: String,
+    /// A statistical test of runs against a published mean ± σ (the `statistical` tolerance):
+    /// `excess` is then α minus the smallest p-value.
+    pub statistical: bool,
     /// Within tolerance.
     pub within: bool,
     /// Gated (a failure fails validation).
@@ -109,7 +112,7 @@ impl Verdict {
         let u = if self.unit == "1" { String::new() } else { format!(" {}", self.unit) };
         let gap = self.gap.map(|g| format!(", gap {g:+.4}{u}")).unwrap_or_default();
         let by = match (self.within, self.excess) {
-            (false, Some(e)) if self.tolerance.starts_with("p ≥") => format!(", below α by {e:.3}"),
+            (false, Some(e)) if self.statistical => format!(", below α by {e:.3}"),
             (false, Some(e)) => format!(", outside by {e:.4}{u}"),
             _ => String::new(),
         };

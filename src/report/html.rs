@@ -278,7 +278,7 @@ fn check_section(check: &str, rows: &[&Verdict]) -> String {
         let u = if v.unit == "1" { String::new() } else { format!(" {}", v.unit) };
         let gap = v.gap.map(|g| format!("{:+}{u}", fmt_num(g))).unwrap_or_default();
         let by = match (v.within, v.excess) {
-            (false, Some(e)) if v.tolerance.starts_with("p ≥") => format!("α − p = {}", fmt_num(e)),
+            (false, Some(e)) if v.statistical => format!("α − p = {}", fmt_num(e)),
             (false, Some(e)) => format!("{}{u}", fmt_num(e)),
             (false, None) => "condition not met".into(),
             _ => String::new(),

@@ -1134,7 +1134,7 @@ struct ScatterPanel {
 
 /// Whether a verdict is a statistical test of several runs against a published mean ± σ.
 fn is_statistical(v: &crate::compare::Verdict) -> bool {
-    v.tolerance.starts_with("p ≥") && v.cases.len() >= 2
+    v.statistical && v.cases.len() >= 2
 }
 
 /// Impact-point scatters (several runs tested against a published mean ± σ, e.g. S14's 9 impact

@@ -41,6 +41,8 @@ fn ci_verdicts() -> Vec<Verdict> {
             source: s(x, "source"),
             gap: x["gap"].as_f64(),
             tolerance: s(x, "tolerance"),
+            // A verdicts.json written before the field existed says so only in the tolerance's words.
+            statistical: x["statistical"].as_bool().unwrap_or_else(|| s(x, "tolerance").starts_with("p ≥")),
             within: x["within"].as_bool().unwrap(),
             gated: x["gated"].as_bool().unwrap(),
             fit: match x["fit"].as_str().unwrap() {
@@ -74,6 +76,7 @@ fn verdict(check: &str, cases: &[&str], gated: bool, within: bool, measured: f64
         source: "physics / sanity bound (reference/tolerances.toml)".into(),
         gap: Some(measured - 1.0),
         tolerance: "≤ 0.5 g".into(),
+        statistical: false,
         within,
         gated,
         fit: Fit::None,
