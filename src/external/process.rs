@@ -3,6 +3,7 @@
 
 use super::{ExternalError, io_err};
 use crate::stop::StopRequest;
+use rustix::process::{Pid, Signal};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::{Duration, Instant};
@@ -62,12 +63,12 @@ pub fn group_peak_rss(pgid: u32) -> Option<u64> {
 /// Seconds a stopped code gets between SIGTERM to its process group and SIGKILL.
 pub const STOP_GRACE_S: f64 = 5.0;
 
-/// Sends `signal` (a `kill` name: `TERM`, `KILL`) to the process group `pgid`.
-fn signal_group(pgid: u32, signal: &str) {
-    let _ = Command::new("kill")
-        .args([&format!("-{signal}"), "--", &format!("-{pgid}")])
-        .stderr(std::process::Stdio::null())
-        .status();
+/// Sends `signal` to the process group `pgid`. Errors are ignored: the group may be gone
+/// already (ESRCH).
+fn signal_group(pgid: u32, signal: Signal) {
+    if let Some(pid) = i32::try_from(pgid).ok().and_then(Pid::from_raw) {
+        let _ = rustix::process::kill_process_group(pid, signal);
+    }
 }
 
 /// Runs `cmd` in its own process group with stdout and stderr appended to `log`, killing the
@@ -103,13 +104,13 @@ pub fn run_process(
         }
         if let Some(cause) = stop.requested() {
             let pgid = child.id();
-            signal_group(pgid, "TERM");
+            signal_group(pgid, Signal::TERM);
             let t1 = Instant::now();
             while child.try_wait().map_err(io_err(log))?.is_none() && t1.elapsed().as_secs_f64() < STOP_GRACE_S {
                 std::thread::sleep(Duration::from_millis(20));
             }
             // Whatever else of the group is left (mpirun's ranks) goes too.
-            signal_group(pgid, "KILL");
+            signal_group(pgid, Signal::KILL);
             let _ = child.kill();
             let st = child.wait().map_err(io_err(log))?;
             let wall_s = t0.elapsed().as_secs_f64();
@@ -122,7 +123,7 @@ pub fn run_process(
             });
         }
         if t0.elapsed() >= limit {
-            signal_group(child.id(), "KILL");
+            signal_group(child.id(), Signal::KILL);
             let _ = child.kill();
             let _ = child.wait();
             let wall_s = t0.elapsed().as_secs_f64();
