@@ -302,14 +302,26 @@ fn unit_sp(unit: &str) -> String {
     if unit == "1" { String::new() } else { format!(" {unit}") }
 }
 
-/// Runs that differ only in `over` share a key.
-fn group_key(case: &Case, over: reference::Over) -> String {
+/// What the runs of one group differ in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Varying {
+    /// One parameter: the runs of an ordering or trend over it.
+    Parameter(reference::Over),
+    /// The impact point: the runs of one statistical sample.
+    ImpactPoint,
+}
+
+/// Runs that differ only in `varying` share a key. A sample's key (`ImpactPoint`) also holds the
+/// contact conventions (contact options, wall mesh, k_t convention), so that runs in different
+/// conventions are tested as separate samples.
+fn group_key(case: &Case, varying: Varying) -> String {
     let g = &case.materials.grain;
+    let point = if varying == Varying::ImpactPoint { String::new() } else { format!("{:?}", case.impact_point) };
     let mut parts = vec![
         case.bed.hash(),
         format!("{:e}", case.kn),
         format!("{:e}", case.gravity),
-        format!("{:?}", case.impact_point),
+        point,
         format!("{:e}", case.impact_speed),
         reference::model_name(case).to_string(),
     ];
@@ -322,9 +334,12 @@ fn group_key(case: &Case, over: reference::Over) -> String {
         (MuR, format!("{}", g.mu_r)),
         (MuT, format!("{}", g.mu_t)),
     ] {
-        if o != over {
+        if varying != Varying::Parameter(o) {
             parts.push(val);
         }
+    }
+    if varying == Varying::ImpactPoint {
+        parts.push(format!("{:?} {:?} {:?}", case.contact_options(), case.wall_mesh, case.kt_convention));
     }
     parts.join("|")
 }
@@ -554,7 +569,7 @@ fn evaluate_check(r: &Reference, c: &Check, runs: &[RunData], out: &mut Vec<Verd
                 (Tolerance::Ordering { margin }, Some(ord)) => {
                     let mut groups: BTreeMap<String, Vec<&RunData>> = BTreeMap::new();
                     for x in &sel {
-                        groups.entry(group_key(&x.0.case, ord.over())).or_default().push(x.0);
+                        groups.entry(group_key(&x.0.case, Varying::Parameter(ord.over()))).or_default().push(x.0);
                     }
                     for g in groups.values() {
                         made.extend(ordering(&ctx, g, ord, *margin));
@@ -562,8 +577,14 @@ fn evaluate_check(r: &Reference, c: &Check, runs: &[RunData], out: &mut Vec<Verd
                 }
                 (Tolerance::Ordering { .. }, None) => {}
                 (Tolerance::Statistical { alpha }, _) if r.value.is_some() => {
-                    let rs: Vec<&RunData> = sel.iter().map(|x| x.0).collect();
-                    made.push(statistical(&ctx, &rs, *alpha));
+                    // One sample per set-up: runs that differ only in the impact point.
+                    let mut samples: BTreeMap<String, Vec<&RunData>> = BTreeMap::new();
+                    for x in &sel {
+                        samples.entry(group_key(&x.0.case, Varying::ImpactPoint)).or_default().push(x.0);
+                    }
+                    for sample in samples.values() {
+                        made.push(statistical(&ctx, sample, *alpha));
+                    }
                 }
                 (Tolerance::Band { abs, rel }, _) => {
                     for x in &sel {
@@ -841,9 +862,13 @@ pub fn record_file(name: &str, title: &str, refs: Vec<Reference>) -> String {
 
 #[cfg(test)]
 mod tests {
-    use super::convention_difference;
+    use super::{RunData, convention_difference, evaluate};
     use crate::case::{Case, KtConvention, WallMesh};
+    use crate::compare::reference::{ReferenceSet, parse_reference_file};
+    use crate::compare::tolerance::parse_tolerances;
     use crate::engine::{ContactOptions, SlipRule, SpringFrame};
+    use crate::rundir::{Provenance, Status, failed_result};
+    use std::path::Path;
 
     fn case(options: ContactOptions, wall_mesh: WallMesh, kt_convention: KtConvention) -> Case {
         let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
@@ -905,5 +930,61 @@ mod tests {
             diff("liggghts", "native", case(clipped_projected, exact, ratio)).unwrap(),
             "walls: native exact, liggghts facets"
         );
+    }
+
+    /// A finished native run of `case` that ejected `mass` g.
+    fn finished(case: Case, mass: f64) -> RunData {
+        let provenance = Provenance {
+            engine: "native".into(),
+            engine_version: String::new(),
+            ejecta_version: String::new(),
+            git_rev: String::new(),
+            case_hash: case.hash(),
+            bed_recipe_hash: String::new(),
+            bed_content_hash: String::new(),
+            threads: 1,
+            started_utc: String::new(),
+            command: String::new(),
+            resumed: false,
+        };
+        let mut result = failed_result(&case, "", provenance, 0.0);
+        (result.status, result.failure, result.ejected_mass_g) = (Status::Ok, None, mass);
+        RunData { case, engine: "native".into(), result, series: Vec::new(), dir: "run".into(), reused: false }
+    }
+
+    /// Runs in two contact conventions (tensile clipping off and on), each at two impact points,
+    /// against one published mean ± σ: two samples of two runs, not one of four.
+    #[test]
+    fn a_statistical_sample_holds_only_runs_that_differ_in_the_impact_point() {
+        let clipped = ContactOptions { clip_tensile: true, ..ContactOptions::default() };
+        let mut runs = Vec::new();
+        for (options, label) in [(ContactOptions::default(), "pkdgrav"), (clipped, "clipped")] {
+            for k in 0..2 {
+                let base = case(options, WallMesh::Exact, KtConvention::Ratio);
+                let c = Case { name: format!("{label}-p{k}"), impact_point: [0.001 * k as f64, 0.0], ..base };
+                runs.push(finished(c, 50.0 + k as f64));
+            }
+        }
+        let refs = parse_reference_file(
+            "version = 1\nname = \"lab\"\ntitle = \"a scatter\"\n\n[[reference]]\nid = \"lab.mass\"\n\
+             quantity = \"ejected_mass\"\nunit = \"g\"\nkind = \"experiment\"\nsource = \"test\"\nvalue = 50.0\n\
+             uncertainty = { sigma = 2.0, n = 9, meaning = \"1σ over 9 impacts\" }\n\
+             setup = { projectile = \"cone90\", material = \"PS2\" }\n",
+            Path::new("lab.toml"),
+        )
+        .unwrap();
+        let refs = ReferenceSet { files: vec![refs], ..ReferenceSet::default() };
+        let tol = parse_tolerances(
+            "version = 1\n\n[[check]]\nid = \"lab.scatter\"\nreferences = [\"lab.*\"]\n\
+             tolerance = { type = \"statistical\", alpha = 0.05 }\ngate = false\nreason = \"a test\"\n",
+            Path::new("tol.toml"),
+        )
+        .unwrap();
+        let ev = evaluate(&runs, &refs, &tol);
+        let mut samples: Vec<Vec<String>> =
+            ev.verdicts.iter().filter(|v| v.check == "lab.scatter").map(|v| v.cases.clone()).collect();
+        samples.sort();
+        assert_eq!(samples, [["clipped-p0", "clipped-p1"], ["pkdgrav-p0", "pkdgrav-p1"]], "one sample per convention");
+        assert!(ev.verdicts.iter().filter(|v| v.check == "lab.scatter").all(|v| v.statistical));
     }
 }

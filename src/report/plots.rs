@@ -1183,7 +1183,7 @@ pub fn scatter(dir: &Path, inp: &ReportInput) -> Result<Option<Figure>, String> 
         Ok(())
     })?;
     let caption = format!(
-        "Runs that match one published mean ± σ (e.g. S14's 9 impact points) are tested as one sample; every run so matched is drawn, whatever else tells them apart (an analogue sample may mix conventions). Dots: the value of each run; blue: their mean ± 1σ (sample standard deviation); black: the reference's mean ± 1σ over its own runs (S14: the paper's). Below each panel: the statistical test of the runs against it (Welch's t on the means, the F-test on the variances, two-sided p-values) and its outcome. {} test{} drawn.",
+        "Runs that match one published mean ± σ and differ only in the impact point (e.g. S14's 9 impact points) are tested as one sample; runs in other contact conventions, parameter sets or engines are samples of their own, each in its own panel. Dots: the value of each run; blue: their mean ± 1σ (sample standard deviation); black: the reference's mean ± 1σ over its own runs (S14: the paper's). Below each panel: the statistical test of the runs against it (Welch's t on the means, the F-test on the variances, two-sided p-values) and its outcome. {} test{} drawn.",
         panels.len(),
         if panels.len() == 1 { "" } else { "s" }
     );
