@@ -107,6 +107,21 @@ fn font(size: u32) -> TextStyle<'static> {
     (FAMILY, size).into_font().color(&BLACK)
 }
 
+/// Draws `title` centred in a 40-pixel band across the top of `root` and returns the area below it.
+fn titled<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    title: &str,
+) -> Result<DrawingArea<DB, Shift>, DrawingAreaErrorKind<DB::ErrorType>> {
+    let width = root.dim_in_pixel().0;
+    let (head, body) = root.split_vertically(40);
+    head.draw(&Text::new(
+        title.to_string(),
+        (width as i32 / 2, 20),
+        font(20).pos(Pos::new(HPos::Center, VPos::Center)),
+    ))?;
+    Ok(body)
+}
+
 /// A panel that only says why it is empty.
 fn no_data<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, title: &str, lines: &[String]) -> DrawResult<DB> {
     let (w, h) = root.dim_in_pixel();
@@ -318,17 +333,7 @@ pub fn ejected_mass(dir: &Path, inp: &ReportInput) -> Result<Figure, String> {
         if !has_data {
             return no_data(root, title, &["no runs in this suite".into()]);
         }
-        let body = if n_panels == 1 {
-            root.clone()
-        } else {
-            let (head, body) = root.split_vertically(40);
-            head.draw(&Text::new(
-                title.to_string(),
-                (size.0 as i32 / 2, 20),
-                font(20).pos(Pos::new(HPos::Center, VPos::Center)),
-            ))?;
-            body
-        };
+        let body = if n_panels == 1 { root.clone() } else { titled(root, title)? };
         let areas = body.split_evenly((n_panels, 1));
         for (panel, area) in panels.iter().zip(areas.iter()) {
             let caption = if n_panels == 1 { title.to_string() } else { format!("bed {}", panel.bed) };
@@ -1129,7 +1134,7 @@ struct ScatterPanel {
 
 /// Whether a verdict is a statistical test of several runs against a published mean ± σ.
 fn is_statistical(v: &crate::compare::Verdict) -> bool {
-    v.tolerance.starts_with("p ≥") && v.cases.len() >= 2
+    v.statistical && v.cases.len() >= 2
 }
 
 /// Impact-point scatters (several runs tested against a published mean ± σ, e.g. S14's 9 impact
@@ -1171,20 +1176,14 @@ pub fn scatter(dir: &Path, inp: &ReportInput) -> Result<Option<Figure>, String> 
     let rows = panels.len().div_ceil(cols);
     let size = (600 * cols as u32, 40 + 500 * rows as u32);
     render!(dir, stem, size, |root| {
-        let (head, body) = root.split_vertically(40);
-        head.draw(&Text::new(
-            title.to_string(),
-            (size.0 as i32 / 2, 20),
-            font(20).pos(Pos::new(HPos::Center, VPos::Center)),
-        ))?;
-        let areas = body.split_evenly((rows, cols));
+        let areas = titled(root, title)?.split_evenly((rows, cols));
         for (p, area) in panels.iter().zip(areas.iter()) {
             scatter_panel(area, p)?;
         }
         Ok(())
     })?;
     let caption = format!(
-        "Runs that match one published mean ± σ (e.g. S14's 9 impact points) are tested as one sample; every run so matched is drawn, whatever else tells them apart (an analogue sample may mix conventions). Dots: the value of each run; blue: their mean ± 1σ (sample standard deviation); black: the reference's mean ± 1σ over its own runs (S14: the paper's). Below each panel: the statistical test of the runs against it (Welch's t on the means, the F-test on the variances, two-sided p-values) and its outcome. {} test{} drawn.",
+        "Runs that match one published mean ± σ and differ only in the impact point (e.g. S14's 9 impact points) are tested as one sample; runs in other contact conventions, parameter sets or engines are samples of their own, each in its own panel. Dots: the value of each run; blue: their mean ± 1σ (sample standard deviation); black: the reference's mean ± 1σ over its own runs (S14: the paper's). Below each panel: the statistical test of the runs against it (Welch's t on the means, the F-test on the variances, two-sided p-values) and its outcome. {} test{} drawn.",
         panels.len(),
         if panels.len() == 1 { "" } else { "s" }
     );
