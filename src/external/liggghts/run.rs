@@ -1,5 +1,5 @@
 //! Invocation: `stdbuf -o0 -e0 liggghts -in in.liggghts -log log.liggghts` in the deck directory
-//! (unbuffered, so an ERROR before an MPI_Abort reaches the log), under
+//! (unbuffered, so an ERROR before an MPI_Abort reaches the log; an isolated MPI singleton), under
 //! `mpirun [--allow-run-as-root] -np N` for N > 1 ranks, or inside a Slurm allocation as a job
 //! step, `srun --ntasks N --cpus-per-task 1 --kill-on-bad-exit=1 --input none` (any N), which
 //! needs a Slurm whose MPI plugin matches the Open MPI build (`MpiDefault=pmix` for Debian's).
@@ -36,6 +36,9 @@ pub fn command(binary: &Path, manifest: &Manifest, ranks: usize, launcher: Launc
     } else {
         c = Command::new("stdbuf");
         c.args(["-o0", "-e0"]);
+        // A singleton without its own runtime daemon: otherwise Open MPI starts `orted`, which
+        // moves to a session of its own, outside the run's process group, and outlives a stop.
+        c.env("OMPI_MCA_ess_singleton_isolated", "1");
     }
     c.arg(binary).args(["-in", &manifest.input, "-log", LOG]);
     c
