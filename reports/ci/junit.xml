@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<testsuites name="ejecta validate ci" tests="120" skipped="0" failures="0" errors="0" time="0.036">
+<testsuites name="ejecta validate ci" tests="124" skipped="0" failures="0" errors="0" time="373.785">
     <testsuite name="ci.invariant" tests="32" skipped="0" errors="0" failures="0">
         <testcase name="run.status / ci-cone90-ps2 [native]" classname="run.status">
             <properties>
@@ -374,30 +374,78 @@ global 0.6185</system-out>
 </system-out>
         </testcase>
     </testsuite>
-    <testsuite name="ci.paperlab" tests="20" skipped="0" errors="0" failures="0">
-        <testcase name="paper.scatter / s14.scatter-5mm.ejected-mass / 3 runs [native] (analogue)" classname="paper.scatter">
+    <testsuite name="ci.paperlab" tests="24" skipped="0" errors="0" failures="0">
+        <testcase name="paper.scatter / s14.scatter-5mm.ejected-mass / ci-cone90-ps2 [native] (analogue)" classname="paper.scatter">
             <properties>
                 <property name="outcome" value="info: outside"/>
                 <property name="gated" value="false"/>
-                <property name="measured" value="56.507 ± 2.319 g (1σ, n = 3)"/>
+                <property name="measured" value="59.169 g (n = 1)"/>
                 <property name="reference" value="28.0343 ± 1.9422 g (1σ, n = 9)"/>
                 <property name="tolerance" value="p ≥ 0.05"/>
-                <property name="gap" value="28.47236666666719 g"/>
+                <property name="gap" value="31.134700000000578 g"/>
             </properties>
-            <system-out>info: outside: measured 56.507 ± 2.319 g (1σ, n = 3) vs reference 28.0343 ± 1.9422 g (1σ, n = 9), gap +28.4724 g; tolerance p ≥ 0.05, below α by 0.050
-analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; Welch t = 19.148 (df 3.0), p = 0.000; F-test F = s²/σ² = 1.425 (df 2, 8), p = 0.591; α = 0.05</system-out>
+            <system-out>info: outside: measured 59.169 g (n = 1) vs reference 28.0343 ± 1.9422 g (1σ, n = 9), gap +31.1347 g; tolerance p ≥ 0.05, below α by 0.050
+analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; t prediction t = 15.208 (df 8.0), p = 0.000; α = 0.05</system-out>
         </testcase>
-        <testcase name="paper.scatter / s14.scatter-3mm.ejected-mass / 3 runs [native] (analogue)" classname="paper.scatter">
+        <testcase name="paper.scatter / s14.scatter-5mm.ejected-mass / ci-cone90-ps2-matched-yade [native] (analogue)" classname="paper.scatter">
             <properties>
                 <property name="outcome" value="info: outside"/>
                 <property name="gated" value="false"/>
-                <property name="measured" value="56.507 ± 2.319 g (1σ, n = 3)"/>
+                <property name="measured" value="55.420 g (n = 1)"/>
+                <property name="reference" value="28.0343 ± 1.9422 g (1σ, n = 9)"/>
+                <property name="tolerance" value="p ≥ 0.05"/>
+                <property name="gap" value="27.385700000000504 g"/>
+            </properties>
+            <system-out>info: outside: measured 55.420 g (n = 1) vs reference 28.0343 ± 1.9422 g (1σ, n = 9), gap +27.3857 g; tolerance p ≥ 0.05, below α by 0.050
+analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; t prediction t = 13.377 (df 8.0), p = 0.000; α = 0.05</system-out>
+        </testcase>
+        <testcase name="paper.scatter / s14.scatter-5mm.ejected-mass / ci-cone90-ps2-matched [native] (analogue)" classname="paper.scatter">
+            <properties>
+                <property name="outcome" value="info: outside"/>
+                <property name="gated" value="false"/>
+                <property name="measured" value="54.931 g (n = 1)"/>
+                <property name="reference" value="28.0343 ± 1.9422 g (1σ, n = 9)"/>
+                <property name="tolerance" value="p ≥ 0.05"/>
+                <property name="gap" value="26.896700000000493 g"/>
+            </properties>
+            <system-out>info: outside: measured 54.931 g (n = 1) vs reference 28.0343 ± 1.9422 g (1σ, n = 9), gap +26.8967 g; tolerance p ≥ 0.05, below α by 0.050
+analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; t prediction t = 13.138 (df 8.0), p = 0.000; α = 0.05</system-out>
+        </testcase>
+        <testcase name="paper.scatter / s14.scatter-3mm.ejected-mass / ci-cone90-ps2 [native] (analogue)" classname="paper.scatter">
+            <properties>
+                <property name="outcome" value="info: outside"/>
+                <property name="gated" value="false"/>
+                <property name="measured" value="59.169 g (n = 1)"/>
                 <property name="reference" value="29.383 ± 0.9353 g (1σ, n = 9)"/>
                 <property name="tolerance" value="p ≥ 0.05"/>
-                <property name="gap" value="27.123666666667194 g"/>
+                <property name="gap" value="29.78600000000058 g"/>
             </properties>
-            <system-out>info: outside: measured 56.507 ± 2.319 g (1σ, n = 3) vs reference 29.383 ± 0.9353 g (1σ, n = 9), gap +27.1237 g; tolerance p ≥ 0.05, below α by 0.048
-analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; Welch t = 19.734 (df 2.2), p = 0.002; F-test F = s²/σ² = 6.145 (df 2, 8), p = 0.048; α = 0.05</system-out>
+            <system-out>info: outside: measured 59.169 g (n = 1) vs reference 29.383 ± 0.9353 g (1σ, n = 9), gap +29.7860 g; tolerance p ≥ 0.05, below α by 0.050
+analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; t prediction t = 30.212 (df 8.0), p = 0.000; α = 0.05</system-out>
+        </testcase>
+        <testcase name="paper.scatter / s14.scatter-3mm.ejected-mass / ci-cone90-ps2-matched-yade [native] (analogue)" classname="paper.scatter">
+            <properties>
+                <property name="outcome" value="info: outside"/>
+                <property name="gated" value="false"/>
+                <property name="measured" value="55.420 g (n = 1)"/>
+                <property name="reference" value="29.383 ± 0.9353 g (1σ, n = 9)"/>
+                <property name="tolerance" value="p ≥ 0.05"/>
+                <property name="gap" value="26.037000000000507 g"/>
+            </properties>
+            <system-out>info: outside: measured 55.420 g (n = 1) vs reference 29.383 ± 0.9353 g (1σ, n = 9), gap +26.0370 g; tolerance p ≥ 0.05, below α by 0.050
+analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; t prediction t = 26.410 (df 8.0), p = 0.000; α = 0.05</system-out>
+        </testcase>
+        <testcase name="paper.scatter / s14.scatter-3mm.ejected-mass / ci-cone90-ps2-matched [native] (analogue)" classname="paper.scatter">
+            <properties>
+                <property name="outcome" value="info: outside"/>
+                <property name="gated" value="false"/>
+                <property name="measured" value="54.931 g (n = 1)"/>
+                <property name="reference" value="29.383 ± 0.9353 g (1σ, n = 9)"/>
+                <property name="tolerance" value="p ≥ 0.05"/>
+                <property name="gap" value="25.548000000000496 g"/>
+            </properties>
+            <system-out>info: outside: measured 54.931 g (n = 1) vs reference 29.383 ± 0.9353 g (1σ, n = 9), gap +25.5480 g; tolerance p ≥ 0.05, below α by 0.050
+analogue: the run matches the reference&apos;s physics set-up but not its scale (bed or k_n), so the comparison is informational; t prediction t = 25.914 (df 8.0), p = 0.000; α = 0.05</system-out>
         </testcase>
         <testcase name="paper.cone90-range / s14.cone90.ejected-mass-range / ci-cone90-ps2 [native] (analogue)" classname="paper.cone90-range">
             <properties>
