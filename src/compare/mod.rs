@@ -934,19 +934,8 @@ mod tests {
 
     /// A finished native run of `case` that ejected `mass` g.
     fn finished(case: Case, mass: f64) -> RunData {
-        let provenance = Provenance {
-            engine: "native".into(),
-            engine_version: String::new(),
-            ejecta_version: String::new(),
-            git_rev: String::new(),
-            case_hash: case.hash(),
-            bed_recipe_hash: String::new(),
-            bed_content_hash: String::new(),
-            threads: 1,
-            started_utc: String::new(),
-            command: String::new(),
-            resumed: false,
-        };
+        let provenance =
+            Provenance { engine: "native".into(), case_hash: case.hash(), threads: 1, ..Default::default() };
         let mut result = failed_result(&case, "", provenance, 0.0);
         (result.status, result.failure, result.ejected_mass_g) = (Status::Ok, None, mass);
         RunData { case, engine: "native".into(), result, series: Vec::new(), dir: "run".into(), reused: false }

@@ -61,7 +61,7 @@ pub enum Status {
 }
 
 /// Provenance of a run.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Provenance {
     /// Engine: native, liggghts or yade.
     pub engine: String,
@@ -423,19 +423,8 @@ mod tests {
     fn a_result_without_crossings_reads_back() {
         let tmp = tempfile::tempdir().unwrap();
         let case = Case::from_file(Path::new("cases/ci/cone90-ps2.toml")).unwrap();
-        let provenance = Provenance {
-            engine: "native".into(),
-            engine_version: String::new(),
-            ejecta_version: String::new(),
-            git_rev: String::new(),
-            case_hash: case.hash(),
-            bed_recipe_hash: String::new(),
-            bed_content_hash: String::new(),
-            threads: 1,
-            started_utc: String::new(),
-            command: String::new(),
-            resumed: false,
-        };
+        let provenance =
+            Provenance { engine: "native".into(), case_hash: case.hash(), threads: 1, ..Default::default() };
         let mut r = failed_result(&case, "test", provenance, 0.0);
         r.ejecta.median_speed_m_s = median(Vec::new());
         r.ejecta.median_angle_deg = f64::NAN;

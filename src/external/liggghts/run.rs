@@ -37,7 +37,7 @@ pub fn command(binary: &Path, manifest: &Manifest, ranks: usize, launcher: Launc
         c = Command::new("stdbuf");
         c.args(["-o0", "-e0"]);
         // A singleton without its own runtime daemon: otherwise Open MPI starts `orted`, which
-        // moves to a session of its own, outside the run's process group, and outlives a stop.
+        // calls setsid, leaves the run's process group and outlives a stop.
         c.env("OMPI_MCA_ess_singleton_isolated", "1");
     }
     c.arg(binary).args(["-in", &manifest.input, "-log", LOG]);
