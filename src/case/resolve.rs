@@ -414,9 +414,9 @@ fn impact(i: &ImpactSpec, footprint: f64, rc: f64) -> Result<Impact, String> {
     Ok(Impact { point, start_gap, tip_height })
 }
 
-/// Default wake speed over sleep speed (dimensionless). On the CI cone, wake speeds of 1 and
-/// 10 times the sleep speed let waves of waking run through the resting bed; 100 times keeps half
-/// of it asleep (docs/performance.md, "Levers tried").
+/// Default wake speed over sleep speed (dimensionless). On the CI cone, sleeping at 1e-4 m/s
+/// gained 1.35× with 10 times the sleep speed and 1.7–1.9× with 100 times, about half the bed
+/// then asleep (docs/performance.md, "Levers tried").
 pub const WAKE_FACTOR: f64 = 100.0;
 
 /// Resolves `[run]`: times (s), rest and sleep speeds (m/s), ballistic height (grain diameters)

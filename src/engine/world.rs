@@ -68,8 +68,8 @@ impl MaterialTable {
 /// Contacts between two sleeping grains and between a sleeping grain and a static wall are not
 /// evaluated (their histories are kept as they are, and the grains do not move, so the overlaps
 /// do not change either). A contact with an awake grain faster than the wake speed (`wake`, at
-/// least `speed`), or with a body faster than `speed`, wakes the grain at the end of the step; its stored force is then set to −m g
-/// (it was at rest), so its first half-kick is neutral, and its contacts are evaluated from the
+/// least `speed`), or with a body faster than `speed`, wakes the grain at the end of the step;
+/// its stored force is then set to −m g (it was at rest), so its first half-kick is neutral, and its contacts are evaluated from the
 /// next step on. Every decision is per grain and per step, so results stay bit-identical for any
 /// number of threads and across checkpoints.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -1121,7 +1121,6 @@ impl World {
             let wake = &self.scratch.wake;
             let g = self.cfg.gravity;
             let sleep = self.cfg.sleep;
-
             let (mass, radius) = (&p.mass, &p.radius);
             p.force
                 .par_chunks_mut(CHUNK)
