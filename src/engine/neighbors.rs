@@ -6,8 +6,11 @@
 //! * The list is rebuilt only when some grain moved more than half the skin since the last build,
 //!   or a grain and a wall together moved more than the skin (`docs/model.md` §6).
 //! * Each pair (i, j > i) appears once. Rows are sorted by j, so the contact history of the old list
-//!   is carried to the new one by a binary search, and a transposed index (pairs by their second
-//!   particle, in pair order) lets forces be gathered per particle in a fixed order: the result is
+//!   is carried to the new one by a binary search.
+//! * Work items are fixed chunks of [`CHUNK`] particles. A pair whose partner lies in the same work
+//!   item adds its partner side directly; a pair whose partner lies in a later one (a cross pair)
+//!   writes it to a slot of a buffer, and a transposed index of the cross pairs (slots by their
+//!   second particle, in pair order) gathers them per particle in a fixed order: the result is
 //!   bit-identical for any number of threads.
 
 use super::contact::History;
@@ -35,10 +38,14 @@ pub struct NeighborList {
     pub partner: Vec<u32>,
     /// Contact history of each pair.
     pub history: Vec<History>,
-    /// Transposed offsets: pairs whose partner is j are `col_pair[col_start[j]..col_start[j + 1]]`.
+    /// Cross-pair slots of each work item: the cross pairs of chunk c (in pair order) have slots
+    /// `cross_start[c]..cross_start[c + 1]`.
+    pub cross_start: Vec<u32>,
+    /// Transposed offsets: cross-pair slots whose partner is j are
+    /// `col_slot[col_start[j]..col_start[j + 1]]`.
     pub col_start: Vec<u32>,
-    /// Pair indices grouped by partner, ascending within each group.
-    pub col_pair: Vec<u32>,
+    /// Cross-pair slots grouped by partner, ascending within each group.
+    pub col_slot: Vec<u32>,
     /// Particle of each wall candidate (sorted by particle, then by wall).
     pub wall_particle: Vec<u32>,
     /// Global wall index of each wall candidate.
@@ -87,10 +94,9 @@ impl NeighborList {
         self.row_start[i] as usize..self.row_start[i + 1] as usize
     }
 
-    /// Pair indices whose partner is particle `j`, ascending.
-    #[inline]
-    pub fn column(&self, j: usize) -> &[u32] {
-        &self.col_pair[self.col_start[j] as usize..self.col_start[j + 1] as usize]
+    /// Number of cross pairs (pairs whose partner lies in a later work item).
+    pub fn n_cross(&self) -> usize {
+        self.col_slot.len()
     }
 
     /// Largest displacement of any particle since the last rebuild (m).
@@ -206,19 +212,37 @@ impl NeighborList {
             }
         });
 
-        // Transposed index by counting sort (pair order preserved within each column).
+        // Cross pairs: slots in pair order, and their transposed index by counting sort (slot
+        // order preserved within each column).
+        let chunks = n.div_ceil(CHUNK);
+        let mut cross_start = Vec::with_capacity(chunks + 1);
         let mut col_start = vec![0u32; n + 1];
-        for &b in &partner {
-            col_start[b as usize + 1] += 1;
+        cross_start.push(0u32);
+        for c in 0..chunks {
+            let end = ((c + 1) * CHUNK).min(n);
+            let rows = row_start[c * CHUNK] as usize..row_start[end] as usize;
+            let mut cross = 0;
+            for &b in partner[rows].iter().filter(|&&b| b as usize >= end) {
+                col_start[b as usize + 1] += 1;
+                cross += 1;
+            }
+            cross_start.push(cross_start[c] + cross);
         }
         for j in 0..n {
             col_start[j + 1] += col_start[j];
         }
         let mut fill = col_start.clone();
-        let mut col_pair = vec![0u32; partner.len()];
-        for (k, &b) in partner.iter().enumerate() {
-            col_pair[fill[b as usize] as usize] = k as u32;
-            fill[b as usize] += 1;
+        let mut col_slot = vec![0u32; col_start[n] as usize];
+        let mut slot = 0u32;
+        for c in 0..chunks {
+            let end = ((c + 1) * CHUNK).min(n);
+            for &b in partner[row_start[c * CHUNK] as usize..row_start[end] as usize].iter() {
+                if b as usize >= end {
+                    col_slot[fill[b as usize] as usize] = slot;
+                    fill[b as usize] += 1;
+                    slot += 1;
+                }
+            }
         }
 
         // Wall candidates, sorted by particle then wall; history by binary search.
@@ -272,17 +296,23 @@ impl NeighborList {
         self.row_start = row_start;
         self.partner = partner;
         self.history = history;
+        self.cross_start = cross_start;
         self.col_start = col_start;
-        self.col_pair = col_pair;
+        self.col_slot = col_slot;
         self.ref_pos = p.pos.clone();
         self.rebuilds += 1;
         perm
     }
 
-    /// Heap memory of the pair list's index arrays: row offsets, partners and the transposed
-    /// index (bytes).
+    /// Heap memory of the pair list's index arrays: row offsets, partners, the cross-pair slots
+    /// and their transposed index (bytes).
     pub fn pair_index_bytes(&self) -> usize {
-        (self.row_start.capacity() + self.partner.capacity() + self.col_start.capacity() + self.col_pair.capacity()) * 4
+        (self.row_start.capacity()
+            + self.partner.capacity()
+            + self.cross_start.capacity()
+            + self.col_start.capacity()
+            + self.col_slot.capacity())
+            * 4
     }
 
     /// Heap memory of the pairs' contact history (bytes).

@@ -325,9 +325,10 @@ struct PairInputs<'a> {
     body_wpred: &'a [DVec3],
 }
 
-/// Phase A for the rows of work item `c`: each pair once, history in place, own-row sums into
-/// `fo`/`to`, the partner side into `buf` (flagged in `act`). Generic over sleeping so that the
-/// default path carries none of its tests.
+/// Phase A for the rows of work item `c`: each pair once, history in place. Both sides of a pair
+/// within the work item are summed into `fo`/`to` (the partner side as its row's pairs come, before
+/// the partner's own row); the partner side of a cross pair goes to its slot in `buf` (flagged in
+/// `act`). Generic over sleeping so that the default path carries none of its tests.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
 fn pair_rows<const SLEEP: bool>(
@@ -362,21 +363,36 @@ fn pair_rows<const SLEEP: bool>(
     let vw2 = sleep.wake2();
     let asleep = |i: usize| SLEEP && sleep.asleep(quiet[i]);
     let base = c * CHUNK;
+    let end = base + fo.len();
     let k0 = row_start[base] as usize;
     let mut d = ChunkDiag::NONE;
     let mut mu_cache = (f64::NAN, f64::NAN, f64::NAN);
+    fo.fill(DVec3::ZERO);
+    to.fill(DVec3::ZERO);
+    if SLEEP {
+        wk.fill(0);
+    }
+    // Next cross-pair slot of this work item.
+    let mut next = 0usize;
     for a in 0..fo.len() {
         let i = base + a;
-        let mut fsum = DVec3::ZERO;
-        let mut tsum = DVec3::ZERO;
+        let mut fsum = fo[a];
+        let mut tsum = to[a];
         let ai = asleep(i);
         let mut wake_i = false;
         for k in row_start[i] as usize..row_start[i + 1] as usize {
             let j = partner[k] as usize;
+            // The cross-pair slot, or None for a partner in this work item.
+            let slot = (j >= end).then(|| {
+                next += 1;
+                next - 1
+            });
             let aj = asleep(j);
             if ai && aj {
                 // Both asleep: frozen, history kept.
-                act[k - k0] = 0;
+                if let Some(e) = slot {
+                    act[e] = 0;
+                }
                 continue;
             }
             let hk = &mut hist[k - k0];
@@ -388,7 +404,9 @@ fn pair_rows<const SLEEP: bool>(
                 if hk.age != 0 {
                     hk.reset();
                 }
-                act[k - k0] = 0;
+                if let Some(e) = slot {
+                    act[e] = 0;
+                }
                 continue;
             }
             let dist = d2.sqrt();
@@ -403,7 +421,9 @@ fn pair_rows<const SLEEP: bool>(
             }
             if overlap > fatal * smin || dist == 0.0 {
                 d.fatal.get_or_insert((i, overlap / smin));
-                act[k - k0] = 0;
+                if let Some(e) = slot {
+                    act[e] = 0;
+                }
                 continue;
             }
             let inv_d = 1.0 / dist;
@@ -450,10 +470,19 @@ fn pair_rows<const SLEEP: bool>(
             let out = contact::evaluate(law, &opts, &geom, &kin, hk, h);
             fsum += out.f;
             tsum += out.tp;
-            buf[k - k0] = (-out.f, out.tn);
-            act[k - k0] = 1;
-            if aj && vpred[i].length_squared() > vw2 {
-                act[k - k0] = 2;
+            let wakes_j = aj && vpred[i].length_squared() > vw2;
+            match slot {
+                Some(e) => {
+                    buf[e] = (-out.f, out.tn);
+                    act[e] = 1 + wakes_j as u8;
+                }
+                None => {
+                    fo[j - base] -= out.f;
+                    to[j - base] += out.tn;
+                    if wakes_j {
+                        wk[j - base] = 1;
+                    }
+                }
             }
             if ai && vpred[j].length_squared() > vw2 {
                 wake_i = true;
@@ -461,10 +490,11 @@ fn pair_rows<const SLEEP: bool>(
         }
         fo[a] = fsum;
         to[a] = tsum;
-        if SLEEP {
-            wk[a] = wake_i as u8;
+        if SLEEP && wake_i {
+            wk[a] = 1;
         }
     }
+    debug_assert_eq!(next, act.len(), "every cross pair of the work item has its slot");
     d
 }
 
@@ -994,13 +1024,13 @@ impl World {
         let p = &mut self.particles;
         let s = &mut self.scratch;
         let mats = &self.materials;
-        resize_exact(&mut s.pair_buf, nl.partner.len(), (DVec3::ZERO, DVec3::ZERO));
-        resize_exact(&mut s.pair_active, nl.partner.len(), 0);
+        resize_exact(&mut s.pair_buf, nl.n_cross(), (DVec3::ZERO, DVec3::ZERO));
+        resize_exact(&mut s.pair_active, nl.n_cross(), 0);
         resize_exact(&mut s.wake, n, 0);
         let sleep = self.cfg.sleep;
 
-        // Phase A: rows in parallel. Split histories and buffers at chunk boundaries. Only pairs in
-        // contact write their partner-side force into the buffer; `pair_active` flags them.
+        // Phase A: rows in parallel. Split histories and buffers at chunk boundaries. Only cross
+        // pairs in contact write their partner-side force into the buffer; `pair_active` flags them.
         let mut hist_parts: Vec<&mut [History]> = Vec::new();
         let mut buf_parts: Vec<(&mut [PairOut], &mut [u8])> = Vec::new();
         {
@@ -1010,9 +1040,10 @@ impl World {
             let mut start = 0usize;
             for c in 0..n.div_ceil(CHUNK) {
                 let end = nl.row_start[((c + 1) * CHUNK).min(n)] as usize;
+                let cross = (nl.cross_start[c + 1] - nl.cross_start[c]) as usize;
                 let (h1, h2) = std::mem::take(&mut hrest).split_at_mut(end - start);
-                let (b1, b2) = std::mem::take(&mut brest).split_at_mut(end - start);
-                let (a1, a2) = std::mem::take(&mut arest).split_at_mut(end - start);
+                let (b1, b2) = std::mem::take(&mut brest).split_at_mut(cross);
+                let (a1, a2) = std::mem::take(&mut arest).split_at_mut(cross);
                 hist_parts.push(h1);
                 buf_parts.push((b1, a1));
                 hrest = h2;
@@ -1111,11 +1142,11 @@ impl World {
         self.times.walls += Duration::from_secs_f64(phase * wall_share) + (t2 - t1);
         self.times.pairs += Duration::from_secs_f64(phase * (1.0 - wall_share));
 
-        // Phase B: gather the partner side in pair order, then the closing kick.
+        // Phase B: gather the partner side of the cross pairs in pair order, then the closing kick.
         let bad = {
             let p = &mut self.particles;
             let nl = &self.nl;
-            let (col_start, col_pair) = (&nl.col_start, &nl.col_pair);
+            let (col_start, col_slot) = (&nl.col_start, &nl.col_slot);
             let buf = &self.scratch.pair_buf;
             let active = &self.scratch.pair_active;
             let wake = &self.scratch.wake;
@@ -1135,7 +1166,7 @@ impl World {
                         let j = base + a;
                         let mut f = fo[a];
                         let mut t = to[a];
-                        let column = &col_pair[col_start[j] as usize..col_start[j + 1] as usize];
+                        let column = &col_slot[col_start[j] as usize..col_start[j + 1] as usize];
                         for &k in column {
                             if active[k as usize] != 0 {
                                 let (bf, bt) = buf[k as usize];

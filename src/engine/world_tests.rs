@@ -1,6 +1,7 @@
 //! Regression tests of the step pipeline that need a whole [`World`].
 
 use super::body::{Body, BodyPart, Prescribed};
+use super::neighbors::CHUNK;
 use super::walls::{Plane, Shape};
 use super::{MaterialTable, PairLaw, PairMaterial, Particles, World, WorldConfig};
 use glam::DVec3;
@@ -258,15 +259,15 @@ fn the_mid_overlap_facet_point_lengthens_the_lever_on_facets_only() {
 }
 
 /// 216 grains on a loose 6×6×6 lattice above a floor, falling into columns (many rebuilds).
-fn falling_lattice() -> World {
+fn falling_lattice(side: usize) -> World {
     let (r, m) = (0.0025, 1.63e-4);
     let kn = 1e5;
     let mat = PairMaterial { kn, kt: 2.0 / 7.0 * kn, eps_n: 0.5, eps_t: 0.5, mu_s: 0.3, mu_r: 0.0, mu_t: 0.0 };
     let h = contact_duration(kn, m, 0.5) / 50.0;
     let mut p = Particles::default();
-    for ix in 0..6 {
-        for iy in 0..6 {
-            for iz in 0..6 {
+    for ix in 0..side {
+        for iy in 0..side {
+            for iz in 0..side {
                 let x = DVec3::new(ix as f64, iy as f64, iz as f64) * 2.3 * r + DVec3::new(0.0, 0.0, r);
                 p.push(x, DVec3::ZERO, r, m, 0);
             }
@@ -280,21 +281,24 @@ fn falling_lattice() -> World {
     World::new(p, bodies, mats, cfg)
 }
 
-/// The per-pair buffers grow to the largest pair count seen and no further: `Vec`'s amortised
-/// doubling would hold up to twice the pair buffer's memory after a rebuild that adds a few pairs
-/// (measured: 865 instead of 672 B/grain in the impact phase of the 5k bench bed).
+/// The cross-pair buffers grow to the largest cross-pair count seen and no further: `Vec`'s
+/// amortised doubling would hold up to twice the buffer's memory after a rebuild that adds a few
+/// pairs (measured: 865 instead of 672 B/grain in the impact phase of the 5k bench bed). 729
+/// grains make two work items, so some pairs cross.
 #[test]
 fn pair_buffers_hold_no_growth_slack() {
-    let mut w = falling_lattice();
+    let mut w = falling_lattice(9);
+    assert!(w.particles.len() > CHUNK);
     let (mut most, first) = (0, w.nl.rebuilds);
     for _ in 0..20_000 {
         w.step().unwrap();
-        most = most.max(w.nl.n_pairs());
+        most = most.max(w.nl.n_cross());
         let b = w.heap_breakdown();
-        assert_eq!(b.pair_buffer, most * (48 + 1), "pair buffer holds {} B for {most} pairs", b.pair_buffer);
+        assert_eq!(b.pair_buffer, most * (48 + 1), "pair buffer holds {} B for {most} cross pairs", b.pair_buffer);
     }
     assert!(w.nl.rebuilds > first + 10, "the lattice must collapse through many rebuilds");
-    assert!(most >= 150, "the settled columns must close up (5 contacts each): {most} pairs");
+    assert!(most >= 81, "the settled columns must close up across the work items' boundary: {most} cross pairs");
+    assert!(most < w.nl.n_pairs() / 2, "most pairs lie within one work item: {most} of {}", w.nl.n_pairs());
 }
 
 /// Duration (s) of a linear spring–dashpot contact of stiffness `kn` (N/m) on mass `m` (kg) with
