@@ -5,7 +5,10 @@
 //!
 //! A native run stopped by SIGINT, SIGTERM or `--checkpoint-signal` ([`super::signals`]) writes
 //! a checkpoint and an interim result.json (status `interrupted`) and exits 3; `--resume`
-//! continues it bit for bit.
+//! continues it bit for bit. A LIGGGHTS run given `--checkpoint-every` writes restart files as it
+//! goes (one per hundredth of its steps, or per series sample with 0); stopped, it keeps the last
+//! complete one in a checkpoint, and `--resume` continues from it (`--bed`/`--beds` as for the
+//! first part).
 
 use super::progress::Bar;
 use super::signals::{self, SignalArgs};
@@ -38,14 +41,17 @@ pub struct Args {
     /// Print result.json to stdout.
     #[arg(long)]
     json: bool,
-    /// Write a checkpoint every this many wall-clock seconds (0 = at every series sample).
+    /// Write a checkpoint every this many wall-clock seconds (0 = at every series sample;
+    /// LIGGGHTS: given at all, a restart file at every hundredth of the run's steps, or at every
+    /// series sample with 0).
     #[arg(long)]
     checkpoint_every: Option<f64>,
     /// Continue the run in this directory from its checkpoint.
     #[arg(long, conflicts_with = "case")]
     resume: Option<PathBuf>,
     /// Stop after this many wall-clock seconds, leaving a checkpoint to resume from (external
-    /// engines: kill the code and fail the run).
+    /// engines: kill the code; LIGGGHTS with --checkpoint-every keeps its last restart as the
+    /// checkpoint, otherwise the run fails).
     #[arg(long)]
     wall_limit: Option<f64>,
     /// Bed cache directory (default: $EJECTA_BED_DIR or ./beds).
@@ -68,6 +74,18 @@ pub struct Args {
     launcher: String,
     #[command(flatten)]
     signals: SignalArgs,
+}
+
+/// The tag of the checkpoint in `dir` (native `EJ-RUN  `, external `EJ-EXT  `).
+fn checkpoint_tag(dir: &Path) -> Result<[u8; 8], InputError> {
+    use std::io::Read;
+    let path = dir.join("checkpoint.bin");
+    let mut tag = [0u8; 8];
+    let mut f =
+        std::fs::File::open(&path).map_err(|_| anyhow!("{} has no checkpoint.bin to resume from", dir.display()))?;
+    // A shorter file is left to the checkpoint's own checks (truncated).
+    let _ = f.read(&mut tag);
+    Ok(tag)
 }
 
 pub(crate) fn secs(name: &str, v: Option<f64>) -> Result<Option<Duration>, InputError> {
@@ -111,11 +129,21 @@ pub fn run(a: Args) -> Result<Outcome, InputError> {
     // external code is stopped (its process group: it never outlives ejecta) and the run exits
     // with 128 + the signal's number, leaving no result.
     let external_engine = Engine::from_name(&a.engine).filter(|e| e.is_external());
-    let native_run = a.resume.is_some() || external_engine.is_none();
+    let resume_external = match &a.resume {
+        Some(dir) => checkpoint_tag(dir)? == *external::EXT_TAG,
+        None => false,
+    };
+    let restarts = external_engine == Some(Engine::Liggghts) && a.checkpoint_every.is_some();
+    if external_engine == Some(Engine::Yade) && a.checkpoint_every.is_some() {
+        return Err(anyhow!("--checkpoint-every: YADE runs write no restarts yet, so they cannot be resumed").into());
+    }
     let what = match external_engine {
-        Some(e) if !native_run => format!(
-            "stopping {e} (its bed preparation: with a checkpoint); an external run cannot be resumed (again to exit at once)"
+        Some(e) if a.resume.is_none() && !restarts => format!(
+            "stopping {e} (its bed preparation: with a checkpoint); without --checkpoint-every it cannot be resumed (again to exit at once)"
         ),
+        Some(e) if a.resume.is_none() => {
+            format!("stopping {e}; its last restart becomes the checkpoint (again to exit at once)")
+        }
         _ => signals::CHECKPOINT.to_string(),
     };
     let stop = signals::install(a.signals.checkpoint_signal, &what)?;
@@ -128,11 +156,35 @@ pub fn run(a: Args) -> Result<Outcome, InputError> {
         check_stop: a.check_stop,
     };
     let mut bar = Bar::new(a.quiet);
+    let launcher = external::Launcher::from_name(&a.launcher).expect("clap checked the launcher");
+    let external_opts = |restart_every: Option<u64>| external::RunOptions {
+        deck: external::DeckOptions { threads: a.threads.max(1), restart_every, ..Default::default() },
+        wall_limit: opts.wall_limit.unwrap_or(external::RunOptions::default().wall_limit),
+        command: opts.command.clone(),
+        stop: stop.clone(),
+        launcher,
+    };
     let (result, dir): (RunResult, PathBuf) = if let Some(dir) = &a.resume {
-        if !dir.join("checkpoint.bin").exists() {
-            return Err(anyhow!("{} has no checkpoint.bin to resume from", dir.display()).into());
+        if resume_external {
+            let case_path = dir.join("case.json");
+            let case: Case = serde_json::from_str(
+                &std::fs::read_to_string(&case_path).with_context(|| format!("reading {}", case_path.display()))?,
+            )
+            .with_context(|| format!("{} is not a resolved case", case_path.display()))?;
+            let bed = match load_bed(&case, a.bed.as_deref(), a.beds.as_deref(), a.threads, a.quiet, &stop)? {
+                Ok(b) => b,
+                Err(stopped) => return Ok(stopped),
+            };
+            let result = match external::resume(dir, &bed, &external_opts(None)) {
+                Err(external::ExternalError::Stopped { signal, .. }) => {
+                    return Ok(Outcome::Stopped(signals::exit_code(signal)));
+                }
+                r => r?,
+            };
+            (result, dir.clone())
+        } else {
+            (native::resume(dir, &opts, &mut bar)?, dir.clone())
         }
-        (native::resume(dir, &opts, &mut bar)?, dir.clone())
     } else {
         let path = a.case.as_ref().context("a case file is required")?;
         let case = Case::from_file(path)?;
@@ -147,20 +199,15 @@ pub fn run(a: Args) -> Result<Outcome, InputError> {
                 // A missing binary or an unsupported case is a usage error (exit 2); a failed run
                 // is a result with status failed (exit 1).
                 external::locate(engine)?;
-                let ropts = external::RunOptions {
-                    deck: external::DeckOptions { threads: a.threads.max(1), ..Default::default() },
-                    wall_limit: opts.wall_limit.unwrap_or(external::RunOptions::default().wall_limit),
-                    command: opts.command.clone(),
-                    stop: stop.clone(),
-                    launcher: external::Launcher::from_name(&a.launcher).expect("clap checked the launcher"),
-                };
+                let every = a.checkpoint_every.filter(|_| restarts).map(|s| external::restart_every(&case, s == 0.0));
+                let ropts = external_opts(every);
                 if !a.quiet {
                     eprintln!("running {} in {}", engine.name(), dir.display());
                 }
                 match external::run(engine, &case, &bed, &dir, &ropts) {
                     Err(external::ExternalError::Stopped { signal, .. }) => {
                         eprintln!(
-                            "{engine} stopped by {}; {} holds no result (an external run cannot be resumed: run it again)",
+                            "{engine} stopped by {} before a restart; {} holds no result (run it again)",
                             ejecta::stop::describe_cause(signal),
                             dir.display()
                         );

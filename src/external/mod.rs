@@ -60,9 +60,9 @@ pub enum ExternalError {
         /// What is unsupported and why.
         what: String,
     },
-    /// The run was asked to stop (a signal to ejecta): the code was stopped and left no result.
-    /// External runs cannot be resumed; run the case again.
-    #[error("{engine} stopped by {cause}: external runs cannot be resumed, run the case again")]
+    /// The run was asked to stop (a signal to ejecta): the code was stopped and left no result,
+    /// having written no restart to resume from; run the case again.
+    #[error("{engine} stopped by {cause} before it wrote a restart: run the case again")]
     Stopped {
         /// Engine name.
         engine: String,
@@ -134,6 +134,18 @@ pub struct DeckOptions {
     pub box_headroom: f64,
     /// MPI ranks (LIGGGHTS) or OpenMP threads (YADE); 1 = serial.
     pub threads: usize,
+    /// Steps between the restart files a LIGGGHTS deck writes (a multiple of the series stride),
+    /// so that a stopped run can be resumed; `None` writes none. See [`restart_every`].
+    #[serde(default)]
+    pub restart_every: Option<u64>,
+}
+
+/// Restart files in a run of `case`: one per hundredth of its steps, rounded up to the series
+/// stride (`every_sample` = one per series sample, as `--checkpoint-every 0` asks of a native
+/// run). A run stopped by a signal or its wall-time limit loses at most that much.
+pub fn restart_every(case: &Case, every_sample: bool) -> u64 {
+    let s = Schedule::of(case, 0);
+    if every_sample { s.every } else { s.max_steps.div_ceil(100).div_ceil(s.every) * s.every }
 }
 
 impl Default for DeckOptions {
@@ -145,6 +157,7 @@ impl Default for DeckOptions {
             box_margin: 0.25,
             box_headroom: 0.4,
             threads: 1,
+            restart_every: None,
         }
     }
 }
@@ -564,11 +577,52 @@ pub fn execute(
         Engine::Native => unreachable!("locate refuses the native engine"),
     };
     cmd.current_dir(&deck_dir);
-    let mut end = run_process(&mut cmd, &log, opts.wall_limit, &opts.stop)?;
+    let end = supervise(engine, &mut cmd, &log, opts)?;
+    finish_part(engine, case, bed, deck, dir, opts, end, None, started)
+}
+
+/// Runs one part of an external run (the whole run, or its continuation from a restart).
+fn supervise(
+    engine: Engine,
+    cmd: &mut std::process::Command,
+    log: &Path,
+    opts: &RunOptions,
+) -> Result<ProcessEnd, ExternalError> {
+    let mut end = run_process(cmd, log, opts.wall_limit, &opts.stop)?;
     if engine == Engine::Liggghts && opts.launcher == Launcher::Srun {
         // Ranks started by srun are processes of Slurm's step daemon, not of the run's process
         // group: their memory is not measured (what was sampled is srun's own).
         end.peak_rss_bytes = None;
+    }
+    Ok(end)
+}
+
+/// Ends a part of an external run: a stop request or the wall-time limit leaves a checkpoint
+/// when the code has written a restart ([`ExternalError::Stopped`] when it has not, or writes
+/// none); a finished code is collected into the result. `prior` is the checkpoint the part
+/// continued from.
+#[allow(clippy::too_many_arguments)]
+fn finish_part(
+    engine: Engine,
+    case: &Case,
+    bed: &Bed,
+    deck: &Deck,
+    dir: &Path,
+    opts: &RunOptions,
+    mut end: ProcessEnd,
+    prior: Option<&ExternalCheckpoint>,
+    started: String,
+) -> Result<RunResult, ExternalError> {
+    let cause = match (end.stopped_by, end.timed_out) {
+        (Some(signal), _) => Some(crate::stop::describe_cause(signal)),
+        (None, true) => Some(format!("wall-time limit of {:.0} s", opts.wall_limit.as_secs_f64())),
+        _ => None,
+    };
+    if let Some(cause) = cause
+        && opts.deck.restart_every.is_some()
+        && let Some(r) = checkpoint_external(engine, case, bed, deck, dir, opts, &end, prior, &started, &cause)?
+    {
+        return Ok(r);
     }
     if let Some(signal) = end.stopped_by {
         return Err(ExternalError::Stopped {
@@ -577,7 +631,178 @@ pub fn execute(
             signal,
         });
     }
-    collect(engine, case, bed, deck, dir, opts, &end, started)
+    let part_wall = end.wall_s;
+    end.wall_s += prior.map_or(0.0, |p| p.wall_s);
+    let r = collect(engine, case, bed, deck, dir, opts, &end, started.clone(), prior.is_some())?;
+    if r.status == Status::Ok {
+        // Done: the checkpoint and the restart files are of no further use.
+        let _ = std::fs::remove_file(dir.join("checkpoint.bin"));
+        for f in liggghts::deck::RESTART_FILES {
+            let _ = std::fs::remove_file(dir.join("deck").join(f));
+        }
+    } else if opts.deck.restart_every.is_some() {
+        // A failed part may have written restarts over the one the checkpoint names: the
+        // checkpoint names its last one instead, so the run can still be continued.
+        write_checkpoint(engine, case, bed, deck, dir, opts, part_wall, prior, &started)?;
+    }
+    Ok(r)
+}
+
+/// Writes the checkpoint naming the code's last complete restart of the log, if there is one.
+#[allow(clippy::too_many_arguments)]
+fn write_checkpoint(
+    engine: Engine,
+    case: &Case,
+    bed: &Bed,
+    deck: &Deck,
+    dir: &Path,
+    opts: &RunOptions,
+    part_wall: f64,
+    prior: Option<&ExternalCheckpoint>,
+    started: &str,
+) -> Result<Option<(ExternalCheckpoint, String)>, ExternalError> {
+    let log = dir.join("log");
+    let text = std::fs::read(&log).map(|b| String::from_utf8_lossy(&b).into_owned()).unwrap_or_default();
+    let Some((step, file)) = liggghts::parse::last_restart(&text) else { return Ok(None) };
+    let path = dir.join("deck").join(&file);
+    let bytes = std::fs::read(&path).map_err(io_err(&path))?;
+    let cp = ExternalCheckpoint {
+        engine,
+        case_hash: case.hash(),
+        bed_content_hash: bed.meta.content_hash.clone(),
+        deck_fingerprint: prior.map_or_else(|| deck_fingerprint(deck), |p| p.deck_fingerprint.clone()),
+        deck: opts.deck.clone(),
+        step,
+        restart_file: file,
+        restart_sha256: crate::provenance::sha256_hex(&bytes),
+        wall_s: prior.map_or(0.0, |p| p.wall_s) + part_wall,
+        started_utc: started.to_string(),
+    };
+    let body = postcard::to_stdvec(&cp).expect("checkpoint serialises");
+    let cpath = dir.join("checkpoint.bin");
+    crate::atomic::write(&cpath, &crate::checkpoint::frame(EXT_TAG, &body)).map_err(io_err(&cpath))?;
+    Ok(Some((cp, text)))
+}
+
+/// Tag of external-run checkpoints ([`crate::checkpoint`]).
+pub const EXT_TAG: &[u8; 8] = b"EJ-EXT  ";
+
+/// What a stopped external run needs to continue, saved in its checkpoint.bin; the code's own
+/// restart file stays in `deck/out/`, named and hashed here.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ExternalCheckpoint {
+    /// Engine.
+    pub engine: Engine,
+    /// Hash of the resolved case.
+    pub case_hash: String,
+    /// Content hash of the bed.
+    pub bed_content_hash: String,
+    /// [`deck_fingerprint`] of the deck that started the run: a build that generates another
+    /// deck for the case cannot continue it.
+    pub deck_fingerprint: String,
+    /// Deck options of the run.
+    pub deck: DeckOptions,
+    /// Step of the restart.
+    pub step: u64,
+    /// The restart file, relative to the deck directory.
+    pub restart_file: String,
+    /// SHA-256 of the restart file (hex), checked before it is read.
+    pub restart_sha256: String,
+    /// Wall-clock time of the parts so far (s).
+    pub wall_s: f64,
+    /// When the run's first part started (UTC).
+    pub started_utc: String,
+}
+
+/// After a stopped part: the checkpoint naming the code's last complete restart, and the interim
+/// result (status `interrupted`); `None` if the code had written no restart yet.
+#[allow(clippy::too_many_arguments)]
+fn checkpoint_external(
+    engine: Engine,
+    case: &Case,
+    bed: &Bed,
+    deck: &Deck,
+    dir: &Path,
+    opts: &RunOptions,
+    end: &ProcessEnd,
+    prior: Option<&ExternalCheckpoint>,
+    started: &str,
+    cause: &str,
+) -> Result<Option<RunResult>, ExternalError> {
+    let Some((cp, text)) = write_checkpoint(engine, case, bed, deck, dir, opts, end.wall_s, prior, started)? else {
+        return Ok(None);
+    };
+    let (step, wall_s) = (cp.step, cp.wall_s);
+    let prov = provenance(engine, case, bed, opts, &text, started.to_string(), prior.is_some());
+    let r = RunResult {
+        status: Status::Interrupted,
+        failure: None,
+        stop_reason: format!("interrupted ({cause})"),
+        steps: step,
+        sim_time_s: step as f64 * deck.manifest.h,
+        n_grains: bed.particles.len(),
+        peak_rss_bytes: end.peak_rss_bytes,
+        ..rundir::failed_result(case, "", prov, wall_s)
+    };
+    rundir::write_result(dir, &r)
+        .map_err(|e| ExternalError::Parse { path: dir.to_path_buf(), message: e.to_string() })?;
+    Ok(Some(r))
+}
+
+/// Continues the stopped external run in `dir` from its checkpoint (case.json, checkpoint.bin
+/// and the restart file it names), on `bed`, the bed it started on. The code's deck must be the
+/// one that started the run and the restart file must be the one the checkpoint hashed.
+pub fn resume(dir: &Path, bed: &Bed, opts: &RunOptions) -> Result<RunResult, ExternalError> {
+    let cpath = dir.join("checkpoint.bin");
+    let bytes = std::fs::read(&cpath).map_err(io_err(&cpath))?;
+    let bad = |message: String| ExternalError::Parse { path: cpath.clone(), message };
+    let cp: ExternalCheckpoint = crate::checkpoint::decode(EXT_TAG, &bytes).map_err(bad)?;
+    let case_path = dir.join("case.json");
+    let text = std::fs::read_to_string(&case_path).map_err(io_err(&case_path))?;
+    let case: Case = serde_json::from_str(&text)
+        .map_err(|e| ExternalError::Parse { path: case_path.clone(), message: e.to_string() })?;
+    if case.hash() != cp.case_hash {
+        return Err(bad(format!("case.json hashes to {}, the run started from case {}", case.hash(), cp.case_hash)));
+    }
+    if bed.meta.content_hash != cp.bed_content_hash {
+        return Err(bad(format!(
+            "the bed given has content hash {}, the run started on {}",
+            bed.meta.content_hash, cp.bed_content_hash
+        )));
+    }
+    let engine = cp.engine;
+    let binary = locate(engine)?;
+    let deck_opts = DeckOptions { threads: opts.deck.threads, ..cp.deck.clone() };
+    let fresh = deck(engine, &case, bed, &deck_opts)?;
+    if deck_fingerprint(&fresh) != cp.deck_fingerprint {
+        return Err(bad(
+            "this build generates another deck for the case than the one that started the run; continue it with the build that started it".into(),
+        ));
+    }
+    let deck_dir = dir.join("deck");
+    let rpath = deck_dir.join(&cp.restart_file);
+    let restart = std::fs::read(&rpath).map_err(io_err(&rpath))?;
+    if crate::provenance::sha256_hex(&restart) != cp.restart_sha256 {
+        return Err(ExternalError::Parse {
+            path: rpath,
+            message: "damaged restart file: its SHA-256 does not match the one recorded in the checkpoint".into(),
+        });
+    }
+    let start = liggghts::deck::Start::Restart { step: cp.step, file: cp.restart_file.clone() };
+    let cont = liggghts::deck::generate_from(&case, bed, &deck_opts, &start)?;
+    let (name, input) = cont.files.iter().find(|(n, _)| *n == cont.manifest.input).expect("the input is in the deck");
+    let ipath = deck_dir.join(name);
+    crate::atomic::write(&ipath, input.as_bytes()).map_err(io_err(&ipath))?;
+    // Trajectories of parts after this restart (a part continued from it and stopped again
+    // before its next restart) are run again.
+    for s in liggghts::parse::trajectory_starts(&deck_dir)?.into_iter().filter(|&s| s > cp.step) {
+        let _ = std::fs::remove_file(deck_dir.join(liggghts::deck::traj_file(s)));
+    }
+    let mut cmd = liggghts::run::command(&binary, &cont.manifest, deck_opts.threads, opts.launcher);
+    cmd.current_dir(&deck_dir);
+    let end = supervise(engine, &mut cmd, &dir.join("log"), opts)?;
+    let opts = RunOptions { deck: deck_opts, ..opts.clone() };
+    finish_part(engine, &case, bed, &fresh, dir, &opts, end, Some(&cp), cp.started_utc.clone())
 }
 
 /// The result of `deck` built from the outputs of an earlier, successful run of a deck with the
@@ -616,13 +841,16 @@ pub fn execute_from(
         wall_s: earlier.wall_time_s,
         peak_rss_bytes: earlier.peak_rss_bytes,
     };
-    collect(engine, case, bed, deck, dir, opts, &end, earlier.provenance.started_utc.clone())
+    collect(engine, case, bed, deck, dir, opts, &end, earlier.provenance.started_utc.clone(), false)
 }
 
-/// Creates `dir` with the case and a fresh `deck/` (its `out/` empty); returns the deck directory.
+/// Creates `dir` with the case and a fresh `deck/` (its `out/` empty), without a result, log or
+/// checkpoint of an earlier run; returns the deck directory.
 fn prepare_dir(case: &Case, deck: &Deck, dir: &Path) -> Result<PathBuf, ExternalError> {
     std::fs::create_dir_all(dir).map_err(io_err(dir))?;
-    let _ = std::fs::remove_file(dir.join("result.json"));
+    for stale in ["result.json", "log", "checkpoint.bin"] {
+        let _ = std::fs::remove_file(dir.join(stale));
+    }
     let case_json = serde_json::to_string_pretty(case).expect("case serialises");
     crate::atomic::write(&dir.join("case.json"), case_json.as_bytes()).map_err(io_err(dir))?;
     let deck_dir = dir.join("deck");
@@ -631,6 +859,41 @@ fn prepare_dir(case: &Case, deck: &Deck, dir: &Path) -> Result<PathBuf, External
     }
     deck.write(&deck_dir)?;
     Ok(deck_dir)
+}
+
+/// The code's version as its log states it ("unknown" if it does not).
+fn engine_version(engine: Engine, log: &str) -> String {
+    match engine {
+        Engine::Liggghts => liggghts::parse::version(log),
+        Engine::Yade => yade::parse::version(log),
+        Engine::Native => unreachable!("external runs only"),
+    }
+    .unwrap_or_else(|| "unknown".into())
+}
+
+/// Provenance of an external run whose log reads `log`.
+fn provenance(
+    engine: Engine,
+    case: &Case,
+    bed: &Bed,
+    opts: &RunOptions,
+    log: &str,
+    started: String,
+    resumed: bool,
+) -> Provenance {
+    Provenance {
+        engine: engine.name().into(),
+        engine_version: engine_version(engine, log),
+        ejecta_version: crate::provenance::VERSION.into(),
+        git_rev: crate::provenance::GIT_REV.into(),
+        case_hash: case.hash(),
+        bed_recipe_hash: bed.meta.recipe_hash.clone(),
+        bed_content_hash: bed.meta.content_hash.clone(),
+        threads: opts.deck.threads.max(1),
+        started_utc: started,
+        command: opts.command.clone(),
+        resumed,
+    }
 }
 
 /// Checks the finished process and its log, parses the outputs in `dir/deck/out` and writes the
@@ -645,36 +908,19 @@ fn collect(
     opts: &RunOptions,
     end: &ProcessEnd,
     started: String,
+    resumed: bool,
 ) -> Result<RunResult, ExternalError> {
     let deck_dir = dir.join("deck");
     let log = dir.join("log");
     let log_text = std::fs::read(&log).map(|b| String::from_utf8_lossy(&b).into_owned()).unwrap_or_default();
-    let version = match engine {
-        Engine::Liggghts => liggghts::parse::version(&log_text),
-        Engine::Yade => yade::parse::version(&log_text),
-        Engine::Native => unreachable!("external runs only"),
-    }
-    .unwrap_or_else(|| "unknown".into());
-    let provenance = Provenance {
-        engine: engine.name().into(),
-        engine_version: version,
-        ejecta_version: crate::provenance::VERSION.into(),
-        git_rev: crate::provenance::GIT_REV.into(),
-        case_hash: case.hash(),
-        bed_recipe_hash: bed.meta.recipe_hash.clone(),
-        bed_content_hash: bed.meta.content_hash.clone(),
-        threads: opts.deck.threads.max(1),
-        started_utc: started,
-        command: opts.command.clone(),
-        resumed: false,
-    };
+    let provenance = provenance(engine, case, bed, opts, &log_text, started, resumed);
     let failure = if end.timed_out {
         Some(format!("killed after the wall-clock limit of {:.0} s", opts.wall_limit.as_secs_f64()))
     } else if end.code != Some(0) {
         Some(format!("{} exited with {:?}", engine.name(), end.code))
     } else {
         match engine {
-            Engine::Liggghts => liggghts::parse::log_error(&log_text),
+            Engine::Liggghts => liggghts::parse::log_error(liggghts::parse::last_part(&log_text)),
             Engine::Yade => yade::parse::log_error(&log_text),
             Engine::Native => unreachable!("external runs only"),
         }
@@ -721,7 +967,7 @@ mod tests {
         let root = Path::new(env!("CARGO_MANIFEST_DIR"));
         let fast = Case::from_file(&root.join("cases/paper/baseline-5mm-ps2-cone90-fast.toml")).unwrap();
         let n = native_only_notes(Engine::Yade, &fast);
-        assert!(n[0].contains("max_time = 1.0 s") && n[0].contains("(energy)"), "{n:?}");
+        assert!(n[0].contains("max_time = 1.0 s") && n[0].contains("(reach)"), "{n:?}");
         assert!(n.iter().any(|l| l.contains("sleep_speed = 0.0001 m/s")), "{n:?}");
         let base = Case::from_file(&root.join("cases/paper/baseline-5mm-ps2-cone90.toml")).unwrap();
         assert_eq!(native_only_notes(Engine::Liggghts, &base).len(), 1, "only the run length");

@@ -71,8 +71,9 @@ fn signal_group(pgid: u32, signal: Signal) {
     }
 }
 
-/// Runs `cmd` in its own process group with stdout and stderr appended to `log`, killing the
-/// whole group when `limit` passes. When `stop` is requested the group gets SIGTERM, and SIGKILL
+/// Runs `cmd` in its own process group with stdout and stderr appended to `log` (created if
+/// missing: a continued run adds to the log of its first part), killing the whole group when
+/// `limit` passes. When `stop` is requested the group gets SIGTERM, and SIGKILL
 /// [`STOP_GRACE_S`] later if it is still there: the code never outlives the run that started it.
 pub fn run_process(
     cmd: &mut Command,
@@ -81,7 +82,7 @@ pub fn run_process(
     stop: &StopRequest,
 ) -> Result<ProcessEnd, ExternalError> {
     use std::os::unix::process::CommandExt;
-    let f = std::fs::File::create(log).map_err(io_err(log))?;
+    let f = std::fs::OpenOptions::new().create(true).append(true).open(log).map_err(io_err(log))?;
     let f2 = f.try_clone().map_err(io_err(log))?;
     cmd.stdout(f).stderr(f2).stdin(std::process::Stdio::null()).process_group(0);
     let t0 = Instant::now();

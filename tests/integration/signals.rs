@@ -404,3 +404,101 @@ fn sigint_stops_a_validation_without_a_report() {
     assert!(!report.join("index.html").exists());
     assert_eq!(result(&run)["status"], "interrupted");
 }
+
+/// A LIGGGHTS run with `--checkpoint-every` stopped by SIGTERM keeps its last complete restart
+/// as a checkpoint (exit 3, status interrupted); a damaged restart file is refused (exit 2); the
+/// resumed run ends with the uninterrupted run's series and result, and leaves no checkpoint or
+/// restart file behind.
+#[test]
+fn a_killed_liggghts_run_resumes_to_the_uninterrupted_result() {
+    let test = "a_killed_liggghts_run_resumes_to_the_uninterrupted_result";
+    if let Err(e) = ejecta::external::locate(ejecta::case::Engine::Liggghts) {
+        super::common::skip(test, &e.to_string());
+        return;
+    }
+    let tmp = tempfile::tempdir().unwrap();
+    let text = std::fs::read_to_string(root().join("tests/cases/cross-tiny.toml"))
+        .unwrap()
+        .replace("max_time = 0.004", "max_time = 0.012");
+    let case_file = tmp.path().join("tiny.toml");
+    std::fs::write(&case_file, &text).unwrap();
+    let case = ejecta::case::Case::from_file(&case_file).unwrap();
+    let mut bed = super::common::lattice_bed(&case, 4);
+    let (bed_csv, bed_json) = (tmp.path().join("bed.csv"), tmp.path().join("bed.json"));
+    bed.write(&bed_csv, &bed_json).unwrap();
+    let args = |out: &Path| -> Vec<std::ffi::OsString> {
+        let mut v: Vec<std::ffi::OsString> =
+            ["run", "--engine", "liggghts", "--threads", "1", "--quiet"].iter().map(Into::into).collect();
+        v.extend([case_file.as_os_str().into(), "--bed".into(), bed_csv.as_os_str().into()]);
+        v.extend(["--checkpoint-every".into(), "0".into(), "--out".into(), out.as_os_str().into()]);
+        v
+    };
+    let straight = tmp.path().join("straight");
+    ejecta().args(args(&straight)).assert().success();
+
+    let out = tmp.path().join("stopped");
+    let a = args(&out);
+    let child = ejecta_process(&a.iter().map(|s| s.as_os_str()).collect::<Vec<_>>(), &[]);
+    let total = result(&straight)["steps"].as_u64().unwrap();
+    // Stopped in the second half, after the projectile's strike: a restart written while it
+    // still strikes the bed does not continue bit for bit (docs/cross-code.md).
+    let t0 = Instant::now();
+    let last_restart = || {
+        let log = std::fs::read_to_string(out.join("log")).unwrap_or_default();
+        log.lines().rev().find_map(|l| l.strip_prefix("EJECTA_RESTART ")?.split(' ').next()?.parse::<u64>().ok())
+    };
+    while last_restart().is_none_or(|s| s < total / 2) {
+        assert!(t0.elapsed() < Duration::from_secs(120), "LIGGGHTS wrote no restarts in {}", out.display());
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    signal(&child, libc::SIGTERM);
+    let (status, err, _) = wait_for(child, Duration::from_secs(20));
+    assert_eq!(status.code(), Some(INTERRUPTED), "{err}");
+    let interim = result(&out);
+    assert_eq!(interim["status"], "interrupted");
+    let steps = interim["steps"].as_u64().unwrap();
+    assert!(steps >= total / 2 && steps < total, "stopped at step {steps} of {total}");
+    assert!(out.join("checkpoint.bin").exists());
+
+    // The restart the checkpoint names is checked before LIGGGHTS reads it.
+    let restart = ["deck/out/restart.a", "deck/out/restart.b"]
+        .iter()
+        .map(|f| out.join(f))
+        .find(|p| {
+            let log = std::fs::read_to_string(out.join("log")).unwrap();
+            let name = p.strip_prefix(out.join("deck")).unwrap().to_str().unwrap().to_string();
+            log.lines().rev().find(|l| l.starts_with("EJECTA_RESTART ")).is_some_and(|l| l.ends_with(&name))
+        })
+        .expect("the last restart is on disk");
+    let good = std::fs::read(&restart).unwrap();
+    let mut bad = good.clone();
+    let k = bad.len() / 2;
+    bad[k] ^= 0x10;
+    std::fs::write(&restart, &bad).unwrap();
+    let resume =
+        |o: &Path| ejecta().args(["run", "--quiet", "--bed"]).arg(&bed_csv).arg("--resume").arg(o).output().unwrap();
+    let o = resume(&out);
+    assert_eq!(o.status.code(), Some(2), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(
+        String::from_utf8_lossy(&o.stderr).contains("damaged restart file"),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    std::fs::write(&restart, &good).unwrap();
+
+    let o = resume(&out);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let (a, b) = (result(&straight), result(&out));
+    assert_eq!(b["status"], "ok");
+    assert_eq!(b["provenance"]["resumed"], true);
+    for key in ["ejected_mass_g", "ejected_grains", "penetration_depth_mm_final", "penetration_depth_mm_max", "steps"] {
+        assert_eq!(a[key], b[key], "{key}");
+    }
+    assert_eq!(
+        std::fs::read_to_string(straight.join("series.csv")).unwrap(),
+        std::fs::read_to_string(out.join("series.csv")).unwrap(),
+        "the resumed run's series is the uninterrupted one's"
+    );
+    assert!(!out.join("checkpoint.bin").exists(), "a finished run keeps no checkpoint");
+    assert!(!restart.exists(), "nor restart files");
+}

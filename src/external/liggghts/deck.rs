@@ -23,8 +23,17 @@ use std::fmt::Write;
 
 /// Name of the input script.
 pub const INPUT: &str = "in.liggghts";
-/// Trajectory file written by `fix print` (relative to the deck directory).
-pub const TRAJ: &str = "out/traj.txt";
+/// Trajectory file written by `fix print` from step `start` on (the first step of the run, or
+/// the step of the restart it continues from), relative to the deck directory.
+pub fn traj_file(start: u64) -> String {
+    format!("out/traj_{start:09}.txt")
+}
+
+/// Marker printed after each restart file is complete: `EJECTA_RESTART <step> <file>`.
+pub const RESTART_MARK: &str = "EJECTA_RESTART";
+
+/// The two restart files, written in turn: the one the last marker names is always complete.
+pub const RESTART_FILES: [&str; 2] = ["out/restart.a", "out/restart.b"];
 /// The last trajectory row when the last step is not on the series stride.
 pub const TRAJ_LAST: &str = "out/traj_last.txt";
 /// Marker printed when the deck has finished.
@@ -89,8 +98,34 @@ pub fn contact_section(case: &Case, nt: usize) -> String {
     s
 }
 
+/// Where a deck's input starts: from the bed at step 0, or from a restart file written at `step`.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Start {
+    /// `read_data bed.data`, step 0.
+    Bed,
+    /// `read_restart file` (relative to the deck directory), continuing at `step`.
+    Restart {
+        /// Step the restart was written at.
+        step: u64,
+        /// The restart file.
+        file: String,
+    },
+}
+
+/// Name of the input that continues a run from the restart written at `step`.
+pub fn resume_input(step: u64) -> String {
+    format!("in.resume_{step:09}.liggghts")
+}
+
 /// Generates the deck (see the module docs).
 pub fn generate(case: &Case, bed: &Bed, opts: &DeckOptions) -> Result<Deck, ExternalError> {
+    generate_from(case, bed, opts, &Start::Bed)
+}
+
+/// Generates the deck with its input starting at `start`; for a restart, the input is named
+/// [`resume_input`] and is the same as the first one but for how it starts (the state, the
+/// trajectory file, the steps left).
+pub fn generate_from(case: &Case, bed: &Bed, opts: &DeckOptions, start: &Start) -> Result<Deck, ExternalError> {
     let engine = Engine::Liggghts;
     let form = check_case(engine, case, bed)?;
     let (pk, tip0) = case.initial_tip(&bed.particles);
@@ -244,8 +279,21 @@ pub fn generate(case: &Case, bed: &Bed, opts: &DeckOptions) -> Result<Deck, Exte
     for nline in &notes {
         let _ = writeln!(s, "# - {nline}");
     }
-    s.push_str("units           si\natom_style      granular\natom_modify     map array\nboundary        f f f\nnewton          off\ncommunicate     single vel yes\n");
-    s.push_str("read_data       bed.data\n");
+    let from = match start {
+        Start::Bed => {
+            s.push_str("units           si\natom_style      granular\natom_modify     map array\nboundary        f f f\nnewton          off\ncommunicate     single vel yes\n");
+            s.push_str("read_data       bed.data\n");
+            0
+        }
+        Start::Restart { step, file } => {
+            // The restart holds the atoms, their contact histories, the meshes and the step;
+            // the atom map, newton and communicate are not in it (docs/cross-code.md).
+            s.push_str("atom_modify     map array\n");
+            let _ = writeln!(s, "read_restart    {file}");
+            s.push_str("newton          off\ncommunicate     single vel yes\n");
+            *step
+        }
+    };
     let _ = writeln!(s, "neighbor        {} bin", num(case.skin.max(0.2 * case.bed.grain_diameter / 2.0)));
     if form == ProjectileForm::Mesh {
         s.push_str("neigh_modify    delay 0 exclude type 4 1 exclude type 4 2 exclude type 4 3 exclude type 4 4\n");
@@ -308,8 +356,9 @@ pub fn generate(case: &Case, bed: &Bed, opts: &DeckOptions) -> Result<Deck, Exte
     );
     let _ = writeln!(
         s,
-        "fix traj all print {} \"${{t}} ${{tip}} ${{vzp}} ${{Fz}}\" file {TRAJ} screen no title \"# t_s tip_z_m vz_m_s fz_n\"",
-        sched.every
+        "fix traj all print {} \"${{t}} ${{tip}} ${{vzp}} ${{Fz}}\" file {} screen no title \"# t_s tip_z_m vz_m_s fz_n\"",
+        sched.every,
+        traj_file(from)
     );
     if !sched.max_steps.is_multiple_of(sched.every) {
         let _ = writeln!(
@@ -318,20 +367,7 @@ pub fn generate(case: &Case, bed: &Bed, opts: &DeckOptions) -> Result<Deck, Exte
             sched.max_steps
         );
     }
-    let fmt = std::iter::once("%d %d").chain(std::iter::repeat_n("%.17g", 11)).collect::<Vec<_>>().join(" ");
-    let mut prev = 0;
-    for f in &sched.frames {
-        if f.step > prev {
-            let _ = writeln!(s, "run {}", f.step - prev);
-        }
-        prev = f.step;
-        let _ = writeln!(
-            s,
-            "write_dump grains custom {} id type x y z vx vy vz omegax omegay omegaz radius mass modify format \"{fmt}\"",
-            frame_file(f.step)
-        );
-    }
-    let _ = writeln!(s, "print \"{DONE}\"");
+    s.push_str(&run_section(&sched, opts.restart_every, from));
 
     let manifest = Manifest {
         engine,
@@ -349,10 +385,99 @@ pub fn generate(case: &Case, bed: &Bed, opts: &DeckOptions) -> Result<Deck, Exte
         pairs,
         notes,
     };
-    let mut files = vec![(INPUT.to_string(), s), ("bed.data".to_string(), data)];
+    let input = match start {
+        Start::Bed => INPUT.to_string(),
+        Start::Restart { step, .. } => resume_input(*step),
+    };
+    let manifest = Manifest { input: input.clone(), ..manifest };
+    let mut files = vec![(input, s), ("bed.data".to_string(), data)];
     files.extend(meshes(case, opts, form, engine)?);
     files.push(("deck.json".into(), serde_json::to_string_pretty(&manifest).expect("manifest serialises") + "\n"));
     Ok(Deck { files, manifest })
 }
 
+/// The run section of an input that starts at step `from`: `run` to each frame and restart step
+/// after `from`, a `write_dump` at each frame, and after each restart step a `write_restart` to
+/// the next of [`RESTART_FILES`] followed by its [`RESTART_MARK`]; then [`DONE`].
+fn run_section(sched: &Schedule, restart_every: Option<u64>, from: u64) -> String {
+    let fmt = std::iter::once("%d %d").chain(std::iter::repeat_n("%.17g", 11)).collect::<Vec<_>>().join(" ");
+    let mut stops: Vec<u64> = sched.frames.iter().map(|f| f.step).collect();
+    if let Some(r) = restart_every.filter(|&r| r > 0) {
+        stops.extend((1..).map(|k| k * r).take_while(|&t| t < sched.max_steps));
+    }
+    stops.sort_unstable();
+    stops.dedup();
+    let mut s = String::new();
+    let mut prev = from;
+    for step in stops.into_iter().filter(|&t| t > from || (t == from && from == 0)) {
+        if step > prev {
+            let _ = writeln!(s, "run {}", step - prev);
+        }
+        prev = step;
+        if let Some(f) = sched.frames.iter().find(|f| f.step == step) {
+            let _ = writeln!(
+                s,
+                "write_dump grains custom {} id type x y z vx vy vz omegax omegay omegaz radius mass modify format \"{fmt}\"",
+                frame_file(f.step)
+            );
+        }
+        if let Some(r) = restart_every.filter(|&r| r > 0 && step % r == 0 && step < sched.max_steps) {
+            let file = RESTART_FILES[((step / r - 1) % 2) as usize];
+            let _ = writeln!(s, "write_restart {file}\nprint \"{RESTART_MARK} {step} {file}\"");
+        }
+    }
+    let _ = writeln!(s, "print \"{DONE}\"");
+    s
+}
+
 use crate::external::Deck;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::external::Frame;
+
+    fn sched() -> Schedule {
+        let frame = |step: u64, label: &str| Frame { step, labels: vec![label.into()] };
+        Schedule { every: 10, max_steps: 100, frames: vec![frame(30, "t0.003000"), frame(100, "final")] }
+    }
+
+    /// Sum of the `run N` lines of an input section.
+    fn steps(s: &str) -> u64 {
+        s.lines().filter_map(|l| l.strip_prefix("run ")).map(|n| n.parse::<u64>().unwrap()).sum()
+    }
+
+    /// Restarts go to the two files in turn, each followed by its marker; a continuation from a
+    /// restart runs only the steps after it and dumps only the frames after it.
+    #[test]
+    fn restarts_alternate_and_a_continuation_runs_the_rest() {
+        let s = run_section(&sched(), Some(20), 0);
+        assert_eq!(steps(&s), 100);
+        let marks: Vec<&str> = s.lines().filter(|l| l.contains(RESTART_MARK)).collect();
+        assert_eq!(
+            marks,
+            [20, 40, 60, 80]
+                .iter()
+                .enumerate()
+                .map(|(k, st)| format!("print \"{RESTART_MARK} {st} {}\"", RESTART_FILES[k % 2]))
+                .collect::<Vec<_>>()
+        );
+        for (l, next) in s.lines().zip(s.lines().skip(1)) {
+            if let Some(f) = l.strip_prefix("write_restart ") {
+                assert!(next.ends_with(&format!(" {f}\"")), "the marker follows its file: {l} / {next}");
+            }
+        }
+        assert_eq!(s.matches("write_dump").count(), 2);
+        assert!(s.trim_end().ends_with(&format!("print \"{DONE}\"")));
+
+        let rest = run_section(&sched(), Some(20), 40);
+        assert_eq!(steps(&rest), 60, "{rest}");
+        assert_eq!(rest.matches("write_dump").count(), 1, "the frame at step 30 was dumped before the restart");
+        assert!(rest.contains(&format!("{RESTART_MARK} 60 {}", RESTART_FILES[0])));
+        assert!(!rest.contains(&format!("{RESTART_MARK} 40 ")), "no restart at the step it starts from");
+
+        let plain = run_section(&sched(), None, 0);
+        assert_eq!(steps(&plain), 100);
+        assert!(!plain.contains("write_restart"));
+    }
+}

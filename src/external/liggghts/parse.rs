@@ -1,7 +1,7 @@
 //! Reading a finished LIGGGHTS run: the version from the log header, ERROR lines, the trajectory
 //! written by `fix print` and the `write_dump` frames.
 
-use super::deck::{DONE, TRAJ, TRAJ_LAST, frame_file};
+use super::deck::{DONE, RESTART_MARK, TRAJ_LAST, frame_file, traj_file};
 use crate::external::{ExternalError, Manifest, Outputs, parse_frame, parse_trajectory};
 use std::path::Path;
 
@@ -11,6 +11,12 @@ pub fn version(log: &str) -> Option<String> {
     let l = log.lines().find(|l| l.starts_with("LIGGGHTS (Version "))?;
     let rest = &l["LIGGGHTS (Version ".len()..];
     Some(rest.split([',', ')']).next()?.trim().to_string())
+}
+
+/// The log of the last part of a run continued from restarts (each part appends to the log):
+/// from LIGGGHTS' last banner on.
+pub fn last_part(log: &str) -> &str {
+    log.rfind("LIGGGHTS (Version ").map_or(log, |k| &log[k..])
 }
 
 /// The first ERROR line of the log, or a note that the deck did not reach its end marker.
@@ -28,10 +34,67 @@ fn read(path: &Path) -> Result<String, ExternalError> {
     std::fs::read_to_string(path).map_err(|e| ExternalError::Io { path: path.to_path_buf(), source: e })
 }
 
+/// The last restart the log announces complete: (step, file), from its last [`RESTART_MARK`].
+pub fn last_restart(log: &str) -> Option<(u64, String)> {
+    log.lines().rev().find_map(|l| {
+        let mut w = l.trim().strip_prefix(RESTART_MARK)?.split_whitespace();
+        let step = w.next()?.parse().ok()?;
+        Some((step, w.next()?.to_string()))
+    })
+}
+
+/// The steps the trajectory files in `deck_dir` start at, ascending: 0 and the step of every
+/// restart the run was continued from.
+pub fn trajectory_starts(deck_dir: &Path) -> Result<Vec<u64>, ExternalError> {
+    let out = deck_dir.join("out");
+    let mut starts: Vec<u64> = std::fs::read_dir(&out)
+        .map_err(|e| ExternalError::Io { path: out.clone(), source: e })?
+        .filter_map(|e| {
+            let name = e.ok()?.file_name().into_string().ok()?;
+            name.strip_prefix("traj_")?.strip_suffix(".txt")?.parse().ok()
+        })
+        .collect();
+    starts.sort_unstable();
+    Ok(starts)
+}
+
+/// The trajectory of a run that may have been continued from restarts: the rows of each
+/// trajectory file up to the step the next one starts at (a stopped part ran on past the restart
+/// it was continued from, and its last line may be cut off), and of each later file after its
+/// start.
+fn trajectory(deck_dir: &Path, h: f64) -> Result<crate::external::Trajectory, ExternalError> {
+    let starts = trajectory_starts(deck_dir)?;
+    let mut rows = Vec::new();
+    for (k, &start) in starts.iter().enumerate() {
+        let p = deck_dir.join(traj_file(start));
+        let text = read(&p)?;
+        let step = |t: f64| (t / h).round() as u64;
+        let part = match starts.get(k + 1) {
+            None => parse_trajectory(&text, &p)?,
+            Some(&next) => {
+                let kept: String = text
+                    .lines()
+                    .take_while(|l| {
+                        let t = l.split_whitespace().next().and_then(|t| t.parse::<f64>().ok());
+                        l.trim_start().starts_with('#')
+                            || (l.split_whitespace().count() == 4 && t.is_some_and(|t| step(t) <= next))
+                    })
+                    .map(|l| format!("{l}\n"))
+                    .collect();
+                parse_trajectory(&kept, &p)?
+            }
+        };
+        rows.extend(part.into_iter().filter(|r| k == 0 || step(r[0]) > start));
+    }
+    if starts.is_empty() {
+        return Err(ExternalError::Parse { path: deck_dir.join("out"), message: "no trajectory file".into() });
+    }
+    Ok(rows)
+}
+
 /// Trajectory and frames of the run in `deck_dir`.
 pub fn outputs(deck_dir: &Path, m: &Manifest) -> Result<Outputs, ExternalError> {
-    let tp = deck_dir.join(TRAJ);
-    let mut trajectory = parse_trajectory(&read(&tp)?, &tp)?;
+    let mut trajectory = trajectory(deck_dir, m.h)?;
     if !m.schedule.max_steps.is_multiple_of(m.schedule.every) {
         let lp = deck_dir.join(TRAJ_LAST);
         trajectory.extend(parse_trajectory(&read(&lp)?, &lp)?);
