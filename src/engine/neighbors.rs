@@ -25,6 +25,9 @@ use serde::{Deserialize, Serialize};
 /// slower on a settled 5,233-grain bed (docs/performance.md).
 pub const CHUNK: usize = 512;
 
+/// Cell rows in y per slab of the cell order (see [`NeighborList::rebuild`]).
+const SLAB: i64 = 4;
+
 /// The pair list, the wall-candidate list and their histories.
 #[derive(Clone, Debug, Default, Serialize, Deserialize)]
 pub struct NeighborList {
@@ -127,12 +130,17 @@ impl NeighborList {
             hi = hi.max(*x);
         }
         let dims = if n > 0 { ((hi - lo) / cell).floor() + DVec3::splat(3.0) } else { DVec3::ONE };
-        let (nx, ny) = (dims.x as i64, dims.y as i64);
+        let nx = dims.x as i64;
         let coord = |x: DVec3| -> (i64, i64, i64) {
             let c = ((x - lo) / cell).floor();
             (c.x as i64 + 1, c.y as i64 + 1, c.z as i64 + 1)
         };
-        let key = |(cx, cy, cz): (i64, i64, i64)| (cz * ny + cy) * nx + cx;
+        // Cell order: slabs of SLAB cell rows in y, each slab layer by layer in z, rows in y, cells
+        // in x. Consecutive x cells stay consecutive (the search below scans x ranges), and a work
+        // item of CHUNK grains spans several layers of a narrow slab, so most of its pairs stay
+        // inside it (docs/performance.md, memory per grain).
+        let nz = dims.z as i64;
+        let key = |(cx, cy, cz): (i64, i64, i64)| ((cy / SLAB * nz + cz) * SLAB + cy % SLAB) * nx + cx;
 
         let mut keyed: Vec<(i64, u32)> =
             p.pos.par_iter().enumerate().map(|(i, x)| (key(coord(*x)), i as u32)).collect();
