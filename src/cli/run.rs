@@ -261,6 +261,12 @@ fn print_summary(r: &RunResult) {
             _ => println!("stop check            rule `{}` never fired before run.max_time: FAILED", c.rule),
         }
     }
+    if r.status == Status::Interrupted && r.provenance.engine != Engine::Native.name() {
+        // An external code's interim result holds no metrics: only the restart it stopped at.
+        println!("simulated             {:.4} s in {} steps (its last restart)", r.sim_time_s, r.steps);
+        println!("wall time             {:.1} s", r.wall_time_s);
+        return;
+    }
     println!(
         "ejected mass          {:.3} g ({} grains, {} lost from the box)",
         r.ejected_mass_g, r.ejected_grains, r.lost_grains
