@@ -578,7 +578,18 @@ pub fn execute(
     };
     cmd.current_dir(&deck_dir);
     let end = supervise(engine, &mut cmd, &log, opts)?;
-    finish_part(engine, case, bed, deck, dir, opts, end, None, started)
+    finish_part(&Part { engine, case, bed, deck, dir, opts }, end, None, started)
+}
+
+/// What every stage of an external run refers to: the code, the case on its bed, the deck that
+/// started the run, the run directory and the options.
+struct Part<'a> {
+    engine: Engine,
+    case: &'a Case,
+    bed: &'a Bed,
+    deck: &'a Deck,
+    dir: &'a Path,
+    opts: &'a RunOptions,
 }
 
 /// Runs one part of an external run (the whole run, or its continuation from a restart).
@@ -601,18 +612,13 @@ fn supervise(
 /// when the code has written a restart ([`ExternalError::Stopped`] when it has not, or writes
 /// none); a finished code is collected into the result. `prior` is the checkpoint the part
 /// continued from.
-#[allow(clippy::too_many_arguments)]
 fn finish_part(
-    engine: Engine,
-    case: &Case,
-    bed: &Bed,
-    deck: &Deck,
-    dir: &Path,
-    opts: &RunOptions,
+    part: &Part,
     mut end: ProcessEnd,
     prior: Option<&ExternalCheckpoint>,
     started: String,
 ) -> Result<RunResult, ExternalError> {
+    let Part { engine, dir, opts, .. } = *part;
     let cause = match (end.stopped_by, end.timed_out) {
         (Some(signal), _) => Some(crate::stop::describe_cause(signal)),
         (None, true) => Some(format!("wall-time limit of {:.0} s", opts.wall_limit.as_secs_f64())),
@@ -620,7 +626,7 @@ fn finish_part(
     };
     if let Some(cause) = cause
         && opts.deck.restart_every.is_some()
-        && let Some(r) = checkpoint_external(engine, case, bed, deck, dir, opts, &end, prior, &started, &cause)?
+        && let Some(r) = checkpoint_external(part, &end, prior, &started, &cause)?
     {
         return Ok(r);
     }
@@ -633,7 +639,7 @@ fn finish_part(
     }
     let part_wall = end.wall_s;
     end.wall_s += prior.map_or(0.0, |p| p.wall_s);
-    let r = collect(engine, case, bed, deck, dir, opts, &end, started.clone(), prior.is_some())?;
+    let r = collect(part, &end, started.clone(), prior.is_some())?;
     if r.status == Status::Ok {
         // Done: the checkpoint and the restart files are of no further use.
         let _ = std::fs::remove_file(dir.join("checkpoint.bin"));
@@ -643,24 +649,19 @@ fn finish_part(
     } else if opts.deck.restart_every.is_some() {
         // A failed part may have written restarts over the one the checkpoint names: the
         // checkpoint names its last one instead, so the run can still be continued.
-        write_checkpoint(engine, case, bed, deck, dir, opts, part_wall, prior, &started)?;
+        write_checkpoint(part, part_wall, prior, &started)?;
     }
     Ok(r)
 }
 
 /// Writes the checkpoint naming the code's last complete restart of the log, if there is one.
-#[allow(clippy::too_many_arguments)]
 fn write_checkpoint(
-    engine: Engine,
-    case: &Case,
-    bed: &Bed,
-    deck: &Deck,
-    dir: &Path,
-    opts: &RunOptions,
+    part: &Part,
     part_wall: f64,
     prior: Option<&ExternalCheckpoint>,
     started: &str,
 ) -> Result<Option<(ExternalCheckpoint, String)>, ExternalError> {
+    let Part { engine, case, bed, deck, dir, opts } = *part;
     let log = dir.join("log");
     let text = std::fs::read(&log).map(|b| String::from_utf8_lossy(&b).into_owned()).unwrap_or_default();
     let Some((step, file)) = liggghts::parse::last_restart(&text) else { return Ok(None) };
@@ -716,20 +717,15 @@ pub struct ExternalCheckpoint {
 
 /// After a stopped part: the checkpoint naming the code's last complete restart, and the interim
 /// result (status `interrupted`); `None` if the code had written no restart yet.
-#[allow(clippy::too_many_arguments)]
 fn checkpoint_external(
-    engine: Engine,
-    case: &Case,
-    bed: &Bed,
-    deck: &Deck,
-    dir: &Path,
-    opts: &RunOptions,
+    part: &Part,
     end: &ProcessEnd,
     prior: Option<&ExternalCheckpoint>,
     started: &str,
     cause: &str,
 ) -> Result<Option<RunResult>, ExternalError> {
-    let Some((cp, text)) = write_checkpoint(engine, case, bed, deck, dir, opts, end.wall_s, prior, started)? else {
+    let Part { engine, case, bed, deck, dir, opts } = *part;
+    let Some((cp, text)) = write_checkpoint(part, end.wall_s, prior, started)? else {
         return Ok(None);
     };
     let (step, wall_s) = (cp.step, cp.wall_s);
@@ -802,7 +798,8 @@ pub fn resume(dir: &Path, bed: &Bed, opts: &RunOptions) -> Result<RunResult, Ext
     cmd.current_dir(&deck_dir);
     let end = supervise(engine, &mut cmd, &dir.join("log"), opts)?;
     let opts = RunOptions { deck: deck_opts, ..opts.clone() };
-    finish_part(engine, &case, bed, &fresh, dir, &opts, end, Some(&cp), cp.started_utc.clone())
+    let part = Part { engine, case: &case, bed, deck: &fresh, dir, opts: &opts };
+    finish_part(&part, end, Some(&cp), cp.started_utc.clone())
 }
 
 /// The result of `deck` built from the outputs of an earlier, successful run of a deck with the
@@ -841,7 +838,7 @@ pub fn execute_from(
         wall_s: earlier.wall_time_s,
         peak_rss_bytes: earlier.peak_rss_bytes,
     };
-    collect(engine, case, bed, deck, dir, opts, &end, earlier.provenance.started_utc.clone(), false)
+    collect(&Part { engine, case, bed, deck, dir, opts }, &end, earlier.provenance.started_utc.clone(), false)
 }
 
 /// Creates `dir` with the case and a fresh `deck/` (its `out/` empty), without a result, log or
@@ -898,18 +895,8 @@ fn provenance(
 
 /// Checks the finished process and its log, parses the outputs in `dir/deck/out` and writes the
 /// run's result (status `failed` with the log's tail on any error).
-#[allow(clippy::too_many_arguments)]
-fn collect(
-    engine: Engine,
-    case: &Case,
-    bed: &Bed,
-    deck: &Deck,
-    dir: &Path,
-    opts: &RunOptions,
-    end: &ProcessEnd,
-    started: String,
-    resumed: bool,
-) -> Result<RunResult, ExternalError> {
+fn collect(part: &Part, end: &ProcessEnd, started: String, resumed: bool) -> Result<RunResult, ExternalError> {
+    let Part { engine, case, bed, deck, dir, opts } = *part;
     let deck_dir = dir.join("deck");
     let log = dir.join("log");
     let log_text = std::fs::read(&log).map(|b| String::from_utf8_lossy(&b).into_owned()).unwrap_or_default();

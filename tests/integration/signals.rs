@@ -318,9 +318,24 @@ fn processes_in(dir: &Path) -> Vec<u32> {
         .collect()
 }
 
+/// The tiny cross-code cup run to `max_time` (s) on a lattice bed, written into `dir`: the case
+/// file and the bed file.
+fn tiny_liggghts_case(dir: &Path, max_time: f64) -> (PathBuf, PathBuf) {
+    let text = std::fs::read_to_string(root().join("tests/cases/cross-tiny.toml"))
+        .unwrap()
+        .replace("max_time = 0.004", &format!("max_time = {max_time}"));
+    let case_file = dir.join("tiny.toml");
+    std::fs::write(&case_file, &text).unwrap();
+    let case = ejecta::case::Case::from_file(&case_file).unwrap();
+    let mut bed = super::common::lattice_bed(&case, 4);
+    let (bed_csv, bed_json) = (dir.join("bed.csv"), dir.join("bed.json"));
+    bed.write(&bed_csv, &bed_json).unwrap();
+    (case_file, bed_csv)
+}
+
 /// SIGINT to `ejecta run --engine liggghts` stops the code (its whole process group, which a
-/// terminal's Ctrl-C does not reach) within seconds; the run exits 130 and leaves no result.json,
-/// since an external run cannot be resumed.
+/// terminal's Ctrl-C does not reach) within seconds; the run, given no `--checkpoint-every`, exits
+/// 130 and leaves no result.json.
 #[test]
 fn sigint_stops_an_external_code_and_its_run_leaves_no_result() {
     let test = "sigint_stops_an_external_code_and_its_run_leaves_no_result";
@@ -329,15 +344,7 @@ fn sigint_stops_an_external_code_and_its_run_leaves_no_result() {
         return;
     }
     let tmp = tempfile::tempdir().unwrap();
-    let text = std::fs::read_to_string(root().join("tests/cases/cross-tiny.toml"))
-        .unwrap()
-        .replace("max_time = 0.004", "max_time = 0.5");
-    let case_file = tmp.path().join("tiny.toml");
-    std::fs::write(&case_file, &text).unwrap();
-    let case = ejecta::case::Case::from_file(&case_file).unwrap();
-    let mut bed = super::common::lattice_bed(&case, 4);
-    let (bed_csv, bed_json) = (tmp.path().join("bed.csv"), tmp.path().join("bed.json"));
-    bed.write(&bed_csv, &bed_json).unwrap();
+    let (case_file, bed_csv) = tiny_liggghts_case(tmp.path(), 0.5);
     let out = tmp.path().join("run");
     let child = ejecta_process(
         &[
@@ -417,15 +424,7 @@ fn a_killed_liggghts_run_resumes_to_the_uninterrupted_result() {
         return;
     }
     let tmp = tempfile::tempdir().unwrap();
-    let text = std::fs::read_to_string(root().join("tests/cases/cross-tiny.toml"))
-        .unwrap()
-        .replace("max_time = 0.004", "max_time = 0.012");
-    let case_file = tmp.path().join("tiny.toml");
-    std::fs::write(&case_file, &text).unwrap();
-    let case = ejecta::case::Case::from_file(&case_file).unwrap();
-    let mut bed = super::common::lattice_bed(&case, 4);
-    let (bed_csv, bed_json) = (tmp.path().join("bed.csv"), tmp.path().join("bed.json"));
-    bed.write(&bed_csv, &bed_json).unwrap();
+    let (case_file, bed_csv) = tiny_liggghts_case(tmp.path(), 0.012);
     let args = |out: &Path| -> Vec<std::ffi::OsString> {
         let mut v: Vec<std::ffi::OsString> =
             ["run", "--engine", "liggghts", "--threads", "1", "--quiet"].iter().map(Into::into).collect();
