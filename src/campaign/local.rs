@@ -280,8 +280,8 @@ pub fn run(
                     ),
                 ),
                 _ if obs.checkpoint => (State::Interrupted, format!("{} with a checkpoint", exit_words(status))),
-                // A run stopped by SIGINT or SIGTERM without a checkpoint (an external code, which
-                // cannot be resumed): it starts again on the next sweep.
+                // A run stopped by SIGINT or SIGTERM without a checkpoint (an external code run
+                // without restarts): it starts again on the next sweep.
                 _ if matches!(status.code(), Some(130 | 143)) => (
                     State::Pending,
                     format!("{} without a result: stopped; the next sweep runs it again", exit_words(status)),

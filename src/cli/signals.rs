@@ -3,9 +3,10 @@
 //! of `--checkpoint-signal` (Slurm's `--signal`) make a stop request: a native run or preparation
 //! finishes the step it is in, writes its checkpoint (and, for a run, an interim result.json with
 //! status `interrupted`) and the command exits with code 3. An external code (LIGGGHTS, YADE) is
-//! stopped instead (SIGTERM to its process group, SIGKILL 5 s later): it cannot be resumed, so
-//! `run` exits with 128 + the signal's number (130, 143) and leaves no result; so does `validate`,
-//! without a report, whatever it was running. A SIGINT or SIGTERM after the first signal exits at
+//! stopped instead (SIGTERM to its process group, SIGKILL 5 s later). A LIGGGHTS run given
+//! `--checkpoint-every` keeps its last restart as the checkpoint and exits 3 too; any other
+//! external run exits with 128 + the signal's number (130, 143) and leaves no result; so does
+//! `validate`, without a report, whatever it was running. A SIGINT or SIGTERM after the first signal exits at
 //! once (130, 143): checkpoint files are written atomically, so the previous one survives.
 
 use anyhow::{Context, anyhow};
