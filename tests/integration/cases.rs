@@ -85,7 +85,7 @@ fn friction_split_switches_only_friction() {
 }
 
 /// The accelerated paper baseline differs from the baseline only in the two result-changing
-/// speed-ups (sleeping and the energy stop rule): same bed, constants and impact.
+/// speed-ups (sleeping and the reach stop rule): same bed, constants and impact.
 #[test]
 fn fast_paper_baseline_differs_only_in_the_speed_ups() {
     let dir = root().join("cases/paper");
@@ -93,7 +93,7 @@ fn fast_paper_baseline_differs_only_in_the_speed_ups() {
     let fast = Case::from_file(&dir.join("baseline-5mm-ps2-cone90-fast.toml")).unwrap();
     assert_eq!(base.run.sleep_speed, 0.0);
     assert_eq!((fast.run.sleep_speed, fast.run.sleep_time), (1e-4, 1e-3));
-    assert_eq!(fast.run.stop_rule, ejecta::case::StopRule::Energy);
+    assert_eq!(fast.run.stop_rule, ejecta::case::StopRule::Reach);
     let mut same = fast.clone();
     same.name = base.name.clone();
     same.description = base.description.clone();

@@ -425,15 +425,17 @@ fn slurm_task_at_its_time_limit_is_checkpointed_requeued_and_finishes() {
     }
     let t0 = Instant::now();
     // Slurm checks time limits every 30 s, so the warning comes 5–35 s into each segment; the run
-    // takes longer than that (about a minute of wall time: its rest speed is so low that the stop
-    // rule fires late), so at least one segment is cut.
+    // takes longer than that (about a minute of wall time: its minimum time is its maximum, so
+    // it runs to the end whatever its stop rule sees), so at least one segment is cut.
     let sim = 1.2;
     let tmp = tempfile::tempdir().unwrap();
     let (_, beds) = fixture_with(tmp.path(), sim, &[9.0]);
     let suite = tmp.path().join("endless.toml");
-    let suite_text = "version = 1\nname = \"tiny\"\ndescription = \"a run to its maximum time\"\nbase = \"base.toml\"\n\n\
-                      [[axis]]\nkey = \"run.rest_speed\"\nvalues = [1e-9]\nlabels = [\"endless\"]\n";
-    std::fs::write(&suite, suite_text).unwrap();
+    let suite_text = format!(
+        "version = 1\nname = \"tiny\"\ndescription = \"a run to its maximum time\"\nbase = \"base.toml\"\n\n\
+         [[axis]]\nkey = \"run.min_time\"\nvalues = [{sim:?}]\nlabels = [\"endless\"]\n"
+    );
+    std::fs::write(&suite, &suite_text).unwrap();
     let camp = tmp.path().join("camp");
     let (out, _) =
         sweep(&suite, &camp, &beds, &["--executor", "slurm", "--time", "00:01:00", "--signal-lead", "55", "--quiet"]);
