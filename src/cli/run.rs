@@ -258,6 +258,9 @@ fn print_summary(r: &RunResult) {
                 c.returned_after.len(),
                 if c.held() { "held" } else { "FAILED" }
             ),
+            _ if r.status == Status::Interrupted => {
+                println!("stop check            rule `{}` has not fired yet (the run goes on when resumed)", c.rule)
+            }
             _ => println!("stop check            rule `{}` never fired before run.max_time: FAILED", c.rule),
         }
     }
