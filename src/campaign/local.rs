@@ -3,7 +3,8 @@
 //! checkpoint), each with `threads_per_job` threads, and records each member's state in the
 //! manifest as it starts and ends. Children run in process groups of their own, so a Ctrl-C at
 //! the terminal reaches only the sweep; on a stop request the sweep forwards the signal to every
-//! child once (each finishes its step, writes a checkpoint and exits 3) and waits for them.
+//! child once (each finishes its step, writes a checkpoint and exits 3; a LIGGGHTS run stops the
+//! code and keeps its last restart as the checkpoint) and waits for them.
 
 use super::{Action, Campaign, CampaignError, State, observe};
 use crate::case::Engine;
@@ -23,7 +24,8 @@ pub struct LocalOptions {
     pub jobs: usize,
     /// Threads of each member's run (`ejecta run --threads`, at least 1).
     pub threads_per_job: usize,
-    /// Wall-clock seconds between a run's checkpoints (`ejecta run --checkpoint-every`; native).
+    /// Wall-clock seconds between a native run's checkpoints (`ejecta run --checkpoint-every`); a
+    /// LIGGGHTS run writes a restart per hundredth of its steps instead (per series sample with 0).
     pub checkpoint_every_s: f64,
     /// Bed cache directory passed to the runs (`--beds`); `None`: their default.
     pub beds: Option<PathBuf>,
@@ -107,19 +109,21 @@ pub fn command_args(c: &Campaign, i: usize, action: Action, opts: &LocalOptions)
     let m = &c.manifest.members[i];
     let run = c.run_dir(m);
     let mut a: Vec<std::ffi::OsString> = vec!["run".into()];
+    let native = m.engine == Engine::Native.name();
     if action == Action::Resume {
         a.push("--resume".into());
         a.push(run.into_os_string());
     } else {
         a.push(c.dir.join(&m.case_file).into_os_string());
         a.extend(["--engine".into(), m.engine.clone().into(), "--out".into(), run.into_os_string()]);
-        if let Some(b) = &opts.beds {
-            a.push("--beds".into());
-            a.push(b.clone().into_os_string());
-        }
+    }
+    // A native checkpoint holds its bed; an external code's resume reads it from the cache again.
+    if let Some(b) = opts.beds.as_ref().filter(|_| action != Action::Resume || !native) {
+        a.push("--beds".into());
+        a.push(b.clone().into_os_string());
     }
     a.extend(["--threads".into(), opts.threads_per_job.max(1).to_string().into(), "--quiet".into()]);
-    if m.engine == Engine::Native.name() {
+    if super::checkpoints(&m.engine) {
         a.extend(["--checkpoint-every".into(), opts.checkpoint_every_s.to_string().into()]);
     }
     a
@@ -330,8 +334,9 @@ pub fn run(
 mod tests {
     use super::*;
 
-    /// A fresh member runs its case file into its run directory with the options; a resumed one
-    /// gives only the run directory.
+    /// A fresh member runs its case file into its run directory with the options; a resumed
+    /// native one gives only the run directory (its checkpoint holds the bed), a resumed LIGGGHTS
+    /// one also the bed cache.
     #[test]
     fn member_command_lines() {
         let tmp = tempfile::tempdir().unwrap();
@@ -362,8 +367,36 @@ mod tests {
             ]
         );
         assert_eq!(
-            s(command_args(&c, 0, Action::Resume, &opts))[..3],
-            ["run".to_string(), "--resume".into(), format!("{d}/runs/ci-cone90-ps2/native")]
+            s(command_args(&c, 0, Action::Resume, &opts)),
+            [
+                "run".to_string(),
+                "--resume".into(),
+                format!("{d}/runs/ci-cone90-ps2/native"),
+                "--threads".into(),
+                "2".into(),
+                "--quiet".into(),
+                "--checkpoint-every".into(),
+                "60".into()
+            ]
+        );
+        // A LIGGGHTS member writes restarts, and its resume reads the bed from the cache again.
+        let dir = tmp.path().join("camp-liggghts");
+        let c = Campaign::open(&dir, &suite, "case.toml", Engine::Liggghts, "local").unwrap();
+        let d = dir.display().to_string();
+        assert_eq!(
+            s(command_args(&c, 0, Action::Resume, &opts)),
+            [
+                "run".to_string(),
+                "--resume".into(),
+                format!("{d}/runs/ci-cone90-ps2/liggghts"),
+                "--beds".into(),
+                "B".into(),
+                "--threads".into(),
+                "2".into(),
+                "--quiet".into(),
+                "--checkpoint-every".into(),
+                "60".into()
+            ]
         );
     }
 }

@@ -645,13 +645,20 @@ pub fn observe(dir: &Path, m: &Member) -> Observed {
     Observed { state, t_s: series.map(|s| s.t_s), ejected_g, wall_s, checkpoint, result }
 }
 
+/// Whether runs of `engine` stop with a checkpoint and resume from it: native runs, and LIGGGHTS
+/// runs through their restart files (one per hundredth of the run's steps, or per series sample
+/// with `--checkpoint-every 0`). YADE runs start again.
+pub fn checkpoints(engine: &str) -> bool {
+    engine == Engine::Native.name() || engine == Engine::Liggghts.name()
+}
+
 /// What a sweep does with a member given what its run directory says.
 pub fn action(_dir: &Path, m: &Member, obs: &Observed, retry_failed: bool) -> Action {
     match obs.state {
         State::Done => Action::Skip,
         State::Failed if !retry_failed => Action::Skip,
         State::Failed => Action::Run,
-        _ if obs.checkpoint && m.engine == Engine::Native.name() => Action::Resume,
+        _ if obs.checkpoint && checkpoints(&m.engine) => Action::Resume,
         _ => Action::Run,
     }
 }

@@ -5,12 +5,16 @@
 //!
 //! Each task runs `ejecta run` as a job step (`srun`), resuming from the member's checkpoint if
 //! there is one. A LIGGGHTS member's task is `--ntasks` one-CPU tasks instead: ejecta runs in the
-//! batch step and starts the code's MPI ranks as a job step (`run --launcher srun`). `--signal=USR1@<lead>` makes Slurm send SIGUSR1 to the step `<lead>` seconds
-//! before the time limit; `ejecta run --checkpoint-signal USR1` then stops with a checkpoint
-//! (exit 3) and the task requeues itself (`scontrol requeue`, allowed by `--requeue`), so its next
-//! start resumes the run. Bed jobs do the same with `ejecta bed`, which continues a preparation
-//! from its checkpoint. The batch shell ignores SIGUSR1, so a warning sent to the whole job
+//! batch step and starts the code's MPI ranks as a job step (`run --launcher srun`).
+//! `--signal=USR1@<lead>` makes Slurm send SIGUSR1 to the step `<lead>` seconds before the time
+//! limit; `ejecta run --checkpoint-signal USR1` then stops with a checkpoint (exit 3) and the task
+//! requeues itself (`scontrol requeue`, allowed by `--requeue`), so its next start resumes the
+//! run. Bed jobs do the same with `ejecta bed`, which continues a preparation from its
+//! checkpoint. The batch shell ignores SIGUSR1, so a warning sent to the whole job
 //! (`scancel --full`, `--signal=B:USR1`) does not kill it before it can requeue the task.
+//! A LIGGGHTS task asks for the warning on its batch shell alone (`--signal=B:USR1@<lead>`): the
+//! shell passes it on to the run, which stops the code and keeps its last restart as the
+//! checkpoint (`--checkpoint-every`), and requeues likewise.
 
 use super::{Action, Campaign, CampaignError, State};
 use std::collections::{HashMap, HashSet};
@@ -121,13 +125,33 @@ fn header(name: &str, time: &str, opts: &SlurmOptions, output: &Path) -> String 
 const IGNORE_WARNING: &str =
     "# SIGUSR1 is for the run (a job step); this shell ignores it and requeues on exit 3.\ntrap '' USR1\n";
 
-const REQUEUE: &str = r#"code=$?
-if [ "$code" -eq 3 ]; then
+/// After the run: `code` holds its exit status.
+const REQUEUE: &str = r#"if [ "$code" -eq 3 ]; then
     # Stopped with a checkpoint before the time limit (SIGUSR1): queue this task again, and its
     # next start continues from the checkpoint.
     scontrol requeue "$task"
 fi
 exit "$code"
+"#;
+
+/// A run in the batch step (LIGGGHTS, whose ranks are a job step of their own) gets the warning
+/// from this shell, which traps it instead of ignoring it.
+const FORWARD_WARNING: &str = "# SIGUSR1 reaches only this shell: pass it on to the run.\npid=\ntrap '[ -n \"$pid\" ] && kill -USR1 \"$pid\" 2>/dev/null' USR1\n";
+
+/// Waits for the run started in the background (`$pid`) and sets `code` to its exit status: `wait`
+/// returns early, above 128, whenever the trap ran, so it waits again while the run lives.
+const WAIT_RUN: &str = r#"pid=$!
+while :; do
+    wait "$pid"
+    code=$?
+    kill -0 "$pid" 2>/dev/null || break
+done
+if [ "$code" -gt 128 ]; then
+    # The run ended while the trap ran: its own status, unless this shell has already taken it.
+    wait "$pid" 2>/dev/null
+    last=$?
+    [ "$last" -ne 127 ] && code=$last
+fi
 "#;
 
 /// The scripts that run the members of `todo` (those not [`Action::Skip`]), after a job for each
@@ -155,6 +179,7 @@ pub fn scripts(c: &Campaign, todo: &[(usize, Action)], beds_to_prepare: &[String
             path_word(&opts.exe),
             path_word(&dir.join("cases").join(format!("{}.toml", entry.member))),
         );
+        t += "code=$?\n";
         t += REQUEUE;
         beds.push((recipe.clone(), Script { path: slurm.join(format!("bed-{}.sh", entry.member)), text: t }));
     }
@@ -193,15 +218,33 @@ pub fn scripts(c: &Campaign, todo: &[(usize, Action)], beds_to_prepare: &[String
                 &format!("#SBATCH --ntasks={}\n#SBATCH --cpus-per-task=1\n", opts.cpus_per_task.max(1)),
                 1,
             );
-            t += &format!(
-                "{} run \"$campaign/cases/$id.toml\" --engine {engine} --out \"$run\"{beds_arg} --threads \"$SLURM_NTASKS\" --launcher srun --quiet\n",
-                path_word(&opts.exe)
+            // The warning goes to this shell only (`B:`), which passes it on to the run: the run
+            // stops LIGGGHTS and keeps its last restart as the checkpoint (the ranks, a job step,
+            // would die of it).
+            t = t.replacen(
+                &format!("#SBATCH --signal=USR1@{}\n", opts.signal_lead_s),
+                &format!("#SBATCH --signal=B:USR1@{}\n", opts.signal_lead_s),
+                1,
             );
+            t += &format!(
+                "if [ -f \"$run/checkpoint.bin\" ]; then\n    args=(run --resume \"$run\"{beds_arg})\nelse\n    \
+                 args=(run \"$campaign/cases/$id.toml\" --engine {engine} --out \"$run\"{beds_arg})\nfi\n"
+            );
+            t += FORWARD_WARNING;
+            t += &format!(
+                "{} \"${{args[@]}}\" --threads \"$SLURM_NTASKS\" --launcher srun --checkpoint-every {} --checkpoint-signal USR1 --quiet &\n",
+                path_word(&opts.exe),
+                opts.checkpoint_every_s
+            );
+            t += WAIT_RUN;
         } else {
             t += &format!(
                 "srun {} run \"$campaign/cases/$id.toml\" --engine {engine} --out \"$run\"{beds_arg} --threads \"$SLURM_CPUS_PER_TASK\" --quiet\n",
                 path_word(&opts.exe)
             );
+        }
+        if engine != "liggghts" {
+            t += "code=$?\n";
         }
         t += REQUEUE;
         Script { path: slurm.join("array.sh"), text: t }
@@ -430,13 +473,47 @@ mod tests {
         let t = &s.array.as_ref().unwrap().text;
         for line in [
             "#SBATCH --ntasks=2\n#SBATCH --cpus-per-task=1\n",
-            "\n/opt/ejecta/bin/ejecta run \"$campaign/cases/$id.toml\" --engine liggghts --out \"$run\" --threads \"$SLURM_NTASKS\" --launcher srun --quiet\n",
+            "#SBATCH --signal=B:USR1@60\n",
+            "    args=(run --resume \"$run\")\n",
+            "    args=(run \"$campaign/cases/$id.toml\" --engine liggghts --out \"$run\")\n",
+            "\n/opt/ejecta/bin/ejecta \"${args[@]}\" --threads \"$SLURM_NTASKS\" --launcher srun --checkpoint-every 60 --checkpoint-signal USR1 --quiet &\n",
             "run=\"$campaign/runs/$id/liggghts\"\n",
+            FORWARD_WARNING,
+            WAIT_RUN,
+            "scontrol requeue \"$task\"",
         ] {
             assert!(t.contains(line), "{line:?} missing from\n{t}");
         }
         assert!(!t.contains("srun /opt") && !t.contains("--cpus-per-task=2"), "{t}");
+        assert!(!t.contains("#SBATCH --signal=USR1"), "the ranks never get the warning: {t}");
         assert!(t.contains(&format!("campaign={}\n", camp.display())), "{t}");
+    }
+
+    /// The batch shell of a LIGGGHTS task passes the warning on to the run it started in the
+    /// background and ends with the run's own exit status (3: stopped with a checkpoint), not
+    /// with that of its interrupted `wait`.
+    #[test]
+    fn the_batch_shell_passes_the_warning_on_and_keeps_the_run_s_status() {
+        let tmp = tempfile::tempdir().unwrap();
+        let ready = tmp.path().join("ready");
+        // A stand-in run: it stops with exit 3 a moment after SIGUSR1, as a run writing its
+        // checkpoint does.
+        let run = "bash -c 'trap \"sleep 0.2; exit 3\" USR1; : > \"$0\"; while :; do sleep 0.02; done'";
+        let script = format!(
+            "{IGNORE_WARNING}{FORWARD_WARNING}{run} {} &\n{WAIT_RUN}echo \"code=$code\"\n",
+            shell_word(&ready.display().to_string())
+        );
+        let child = Command::new("bash").args(["-c", &script]).stdout(std::process::Stdio::piped()).spawn().unwrap();
+        let t0 = std::time::Instant::now();
+        while !ready.exists() {
+            assert!(t0.elapsed() < std::time::Duration::from_secs(20), "the stand-in run did not start");
+            std::thread::sleep(std::time::Duration::from_millis(10));
+        }
+        let pid = rustix::process::Pid::from_raw(child.id() as i32).unwrap();
+        rustix::process::kill_process(pid, rustix::process::Signal::USR1).unwrap();
+        let out = child.wait_with_output().unwrap();
+        assert!(out.status.success(), "the shell survives the warning: {:?}", out.status);
+        assert_eq!(String::from_utf8_lossy(&out.stdout), "code=3\n");
     }
 
     /// Submitting runs `sbatch --parsable` for the bed, then the array with `--dependency=afterok`

@@ -45,7 +45,8 @@ pub struct Args {
     /// `--ntasks`, started with `srun`), YADE OpenMP threads (slurm: also `--cpus-per-task`).
     #[arg(long, visible_alias = "ranks", value_name = "T", default_value_t = 1)]
     threads_per_job: usize,
-    /// Wall-clock seconds between each run's checkpoints.
+    /// Wall-clock seconds between each native run's checkpoints (LIGGGHTS members: a restart every
+    /// hundredth of their steps, every series sample with 0).
     #[arg(long, value_name = "S", default_value_t = 60.0)]
     checkpoint_every: f64,
     /// Run failed members again (fresh).

@@ -525,3 +525,64 @@ fn slurm_liggghts_member_runs_its_ranks_as_a_job_step() {
     l.as_object_mut().unwrap().remove("peak_rss_bytes");
     assert_eq!(metrics(s), metrics(l), "the member under srun differs from the one under mpirun");
 }
+
+/// Slurm's warning to a LIGGGHTS member's batch shell (`scancel --batch -s USR1`, as
+/// `--signal=B:USR1@<lead>` sends it) reaches its run, which stops the code and keeps its last
+/// restart as the checkpoint (exit 3); the task requeues itself, resumes from that restart with
+/// its ranks under srun, and ends with the series of the same member run by the local executor,
+/// never stopped.
+#[test]
+fn slurm_warning_to_a_liggghts_member_checkpoints_requeues_and_resumes() {
+    let test = "slurm_warning_to_a_liggghts_member_checkpoints_requeues_and_resumes";
+    if !slurm_available(test) {
+        return;
+    }
+    if let Err(e) = ejecta::external::locate(ejecta::case::Engine::Liggghts) {
+        skip(test, &e.to_string());
+        return;
+    }
+    let tmp = tempfile::tempdir().unwrap();
+    let (suite, beds) = fixture_with(tmp.path(), 0.012, &[11.0]);
+    let opts = ["--engine", "liggghts", "--checkpoint-every", "0"];
+    let run_of = |camp: &Path| camp.join("runs/tiny-v1/liggghts");
+    let read = |camp: &Path| -> serde_json::Value {
+        serde_json::from_str(&std::fs::read_to_string(run_of(camp).join("result.json")).unwrap()).unwrap()
+    };
+    let local = tmp.path().join("local");
+    let (out, _) = sweep(&suite, &local, &beds, &[&opts[..], &["--quiet"]].concat());
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let total = read(&local)["steps"].as_u64().unwrap();
+
+    let camp = tmp.path().join("slurm");
+    submit(&suite, &camp, &beds, 1, &opts);
+    let job = job_id(&camp, "tiny-v1");
+    // Signalled after the projectile's strike: a restart written while it still strikes the bed
+    // does not continue bit for bit (docs/cross-code.md).
+    let last_restart = || {
+        let log = std::fs::read_to_string(run_of(&camp).join("log")).unwrap_or_default();
+        log.lines().rev().find_map(|l| l.strip_prefix("EJECTA_RESTART ")?.split(' ').next()?.parse::<u64>().ok())
+    };
+    let t0 = Instant::now();
+    while last_restart().is_none_or(|s| s < total / 2) {
+        assert!(!run_of(&camp).join("result.json").exists(), "the member ended before it was signalled");
+        assert!(t0.elapsed() < PATIENCE, "no restart in the second half:\n{}", logs(&camp));
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    scancel(&["--batch", "-s", "USR1", &job]);
+    wait_status(&camp, "tiny-v1 requeued after the warning", |_| {}, |_| scontrol_job(&job).contains("Restarts=1"));
+    let interim = read(&camp);
+    assert_eq!(interim["status"], "interrupted", "{interim}\n{}", logs(&camp));
+    assert_eq!(interim["stop_reason"], "interrupted (SIGUSR1)");
+    wait_status(&camp, "tiny-v1 done", |_| {}, |rows| row(rows, "tiny-v1")["state"] == "done");
+    let (a, b) = (read(&local), read(&camp));
+    assert_eq!((b["status"].as_str(), b["provenance"]["resumed"].as_bool()), (Some("ok"), Some(true)), "{b}");
+    for key in ["ejected_mass_g", "ejected_grains", "penetration_depth_mm_final", "penetration_depth_mm_max", "steps"] {
+        assert_eq!(a[key], b[key], "{key}");
+    }
+    assert_eq!(
+        std::fs::read_to_string(run_of(&local).join("series.csv")).unwrap(),
+        std::fs::read_to_string(run_of(&camp).join("series.csv")).unwrap(),
+        "the resumed member's series is the uninterrupted one's"
+    );
+    assert!(!run_of(&camp).join("checkpoint.bin").exists(), "a finished member keeps no checkpoint");
+}

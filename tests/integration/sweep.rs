@@ -375,3 +375,81 @@ fn collect_draws_the_impact_point_scatter_tested_against_a_reference() {
     assert!(!camp.join("report/fig-scatter.svg").exists());
     assert!(!std::fs::read_to_string(camp.join("report/index.html")).unwrap().contains("Runs tested as a sample"));
 }
+
+/// A LIGGGHTS member stopped by SIGTERM to its sweep after a restart in the second half of its
+/// run keeps that restart as its checkpoint (the sweep exits 3, the member is interrupted); the
+/// next sweep resumes it from there (the bed read again from the cache), and it ends with the
+/// series and result of the same member in a campaign never stopped.
+#[test]
+fn a_liggghts_member_stopped_by_sigterm_is_resumed_by_the_next_sweep() {
+    let test = "a_liggghts_member_stopped_by_sigterm_is_resumed_by_the_next_sweep";
+    if let Err(e) = ejecta::external::locate(ejecta::case::Engine::Liggghts) {
+        super::common::skip(test, &e.to_string());
+        return;
+    }
+    let tmp = tempfile::tempdir().unwrap();
+    let (suite, beds) = fixture_with(tmp.path(), 0.012, &[11.0]);
+    let opts = ["--engine", "liggghts", "--checkpoint-every", "0", "--quiet"];
+    let run_of = |camp: &Path| camp.join("runs/tiny-v1/liggghts");
+    let read = |camp: &Path| -> serde_json::Value {
+        serde_json::from_str(&std::fs::read_to_string(run_of(camp).join("result.json")).unwrap()).unwrap()
+    };
+    let straight = tmp.path().join("straight");
+    let (out, _) = sweep(&suite, &straight, &beds, &opts);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let total = read(&straight)["steps"].as_u64().unwrap();
+
+    let camp = tmp.path().join("camp");
+    let mut child = std::process::Command::new(assert_cmd::cargo::cargo_bin("ejecta"))
+        .current_dir(super::common::root())
+        .arg("sweep")
+        .arg(&suite)
+        .arg("--campaign")
+        .arg(&camp)
+        .arg("--beds")
+        .arg(&beds)
+        .args(opts)
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    // Stopped after the projectile's strike: a restart written while it still strikes the bed
+    // does not continue bit for bit (docs/cross-code.md).
+    let last_restart = || {
+        let log = std::fs::read_to_string(run_of(&camp).join("log")).unwrap_or_default();
+        log.lines().rev().find_map(|l| l.strip_prefix("EJECTA_RESTART ")?.split(' ').next()?.parse::<u64>().ok())
+    };
+    let t0 = Instant::now();
+    while last_restart().is_none_or(|s| s < total / 2) {
+        assert!(child.try_wait().unwrap().is_none(), "the sweep ended before its member's second half");
+        assert!(t0.elapsed() < Duration::from_secs(180), "no restart in the second half");
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    let pid = rustix::process::Pid::from_raw(child.id() as i32).unwrap();
+    rustix::process::kill_process(pid, rustix::process::Signal::TERM).unwrap();
+    let status = child.wait().unwrap();
+    let mut err = String::new();
+    std::io::Read::read_to_string(child.stderr.as_mut().unwrap(), &mut err).unwrap();
+    assert_eq!(status.code(), Some(3), "{err}");
+    assert_eq!(manifest(&camp)["members"][0]["state"], "interrupted", "{err}");
+    assert!(run_of(&camp).join("checkpoint.bin").exists(), "{err}");
+    let interim = read(&camp);
+    assert_eq!(interim["status"], "interrupted");
+    assert!(interim["steps"].as_u64().unwrap() >= total / 2, "{interim}");
+
+    let (again, _) = sweep(&suite, &camp, &beds, &opts);
+    let se = text(&again.stderr);
+    assert!(again.status.success(), "{se}");
+    assert!(se.contains("tiny-v1: resuming from its checkpoint"), "{se}");
+    let (a, b) = (read(&straight), read(&camp));
+    assert_eq!((b["status"].as_str(), b["provenance"]["resumed"].as_bool()), (Some("ok"), Some(true)));
+    for key in ["ejected_mass_g", "ejected_grains", "penetration_depth_mm_final", "penetration_depth_mm_max", "steps"] {
+        assert_eq!(a[key], b[key], "{key}");
+    }
+    assert_eq!(
+        std::fs::read_to_string(run_of(&straight).join("series.csv")).unwrap(),
+        std::fs::read_to_string(run_of(&camp).join("series.csv")).unwrap(),
+        "the resumed member's series is the uninterrupted one's"
+    );
+    assert!(!run_of(&camp).join("checkpoint.bin").exists(), "a finished member keeps no checkpoint");
+}
