@@ -49,6 +49,14 @@ pub struct NeighborList {
     pub col_start: Vec<u32>,
     /// Cross-pair slots grouped by partner, ascending within each group.
     pub col_slot: Vec<u32>,
+    /// Later work items that hold a partner of a cross pair of work item c, ascending:
+    /// `item_reach[item_reach_start[c]..item_reach_start[c + 1]]`. Derived from the rows when
+    /// sleeping asks for it ([`NeighborList::ensure_item_reach`]); not stored in checkpoints.
+    #[serde(skip)]
+    pub item_reach_start: Vec<u32>,
+    /// See `item_reach_start`.
+    #[serde(skip)]
+    pub item_reach: Vec<u32>,
     /// Particle of each wall candidate (sorted by particle, then by wall).
     pub wall_particle: Vec<u32>,
     /// Global wall index of each wall candidate.
@@ -100,6 +108,46 @@ impl NeighborList {
     /// Number of cross pairs (pairs whose partner lies in a later work item).
     pub fn n_cross(&self) -> usize {
         self.col_slot.len()
+    }
+
+    /// Fills `item_reach` for the current rows if it is not (after a rebuild or a checkpoint).
+    pub fn ensure_item_reach(&mut self) {
+        let n = self.row_start.len().saturating_sub(1);
+        let chunks = n.div_ceil(CHUNK);
+        if self.item_reach_start.len() == chunks + 1 {
+            return;
+        }
+        self.item_reach_start.clear();
+        self.item_reach.clear();
+        self.item_reach_start.push(0);
+        for c in 0..chunks {
+            let end = ((c + 1) * CHUNK).min(n);
+            let from = self.item_reach.len();
+            let rows = self.row_start[c * CHUNK] as usize..self.row_start[end] as usize;
+            for &b in &self.partner[rows] {
+                if b as usize >= end {
+                    self.item_reach.push(b / CHUNK as u32);
+                }
+            }
+            self.item_reach[from..].sort_unstable();
+            let mut k = from;
+            for i in from..self.item_reach.len() {
+                if k == from || self.item_reach[i] != self.item_reach[k - 1] {
+                    self.item_reach[k] = self.item_reach[i];
+                    k += 1;
+                }
+            }
+            self.item_reach.truncate(k);
+            self.item_reach_start.push(k as u32);
+        }
+        self.item_reach.shrink_to_fit();
+    }
+
+    /// The later work items holding a partner of a cross pair of work item `c` (after
+    /// [`NeighborList::ensure_item_reach`]).
+    #[inline]
+    pub fn item_reach(&self, c: usize) -> &[u32] {
+        &self.item_reach[self.item_reach_start[c] as usize..self.item_reach_start[c + 1] as usize]
     }
 
     /// Largest displacement of any particle since the last rebuild (m).
@@ -307,19 +355,22 @@ impl NeighborList {
         self.cross_start = cross_start;
         self.col_start = col_start;
         self.col_slot = col_slot;
+        self.item_reach_start.clear();
         self.ref_pos = p.pos.clone();
         self.rebuilds += 1;
         perm
     }
 
-    /// Heap memory of the pair list's index arrays: row offsets, partners, the cross-pair slots
-    /// and their transposed index (bytes).
+    /// Heap memory of the pair list's index arrays: row offsets, partners, the cross-pair slots,
+    /// their transposed index and the work items' reach (bytes).
     pub fn pair_index_bytes(&self) -> usize {
         (self.row_start.capacity()
             + self.partner.capacity()
             + self.cross_start.capacity()
             + self.col_start.capacity()
-            + self.col_slot.capacity())
+            + self.col_slot.capacity()
+            + self.item_reach_start.capacity()
+            + self.item_reach.capacity())
             * 4
     }
 

@@ -295,6 +295,10 @@ struct Scratch {
     body_vpred: Vec<DVec3>,
     body_wpred: Vec<DVec3>,
     body_radius: Vec<f64>,
+    /// Evaluate the pairs of frozen work items too (to check that skipping them changes nothing).
+    no_frozen_skip: bool,
+    /// Work items whose pairs were skipped as frozen, summed over steps.
+    frozen_items: u64,
 }
 
 /// Read-only inputs of the contact phase (phase A of [`World::compute_forces`]): grains, pairs
@@ -1028,6 +1032,21 @@ impl World {
         resize_exact(&mut s.pair_active, nl.n_cross(), 0);
         resize_exact(&mut s.wake, n, 0);
         let sleep = self.cfg.sleep;
+        // A work item is frozen when its grains and every partner of its cross pairs sleep: each
+        // of its pairs is then one of two sleeping grains, which contributes nothing (its history
+        // is kept), so its rows are skipped whole, with the same result.
+        let item_awake: Vec<bool> = if sleep.on() && !s.no_frozen_skip {
+            nl.ensure_item_reach();
+            p.quiet.par_chunks(CHUNK).map(|q| q.iter().any(|&x| !sleep.asleep(x))).collect()
+        } else {
+            Vec::new()
+        };
+        let frozen: Vec<bool> = (0..n.div_ceil(CHUNK))
+            .map(|c| {
+                !item_awake.is_empty() && !item_awake[c] && nl.item_reach(c).iter().all(|&d| !item_awake[d as usize])
+            })
+            .collect();
+        s.frozen_items += frozen.iter().filter(|&&f| f).count() as u64;
 
         // Phase A: rows in parallel. Split histories and buffers at chunk boundaries. Only cross
         // pairs in contact write their partner-side force into the buffer; `pair_active` flags them.
@@ -1109,7 +1128,13 @@ impl World {
             .enumerate()
             .map(|(c, (((fo, to), (hist, (buf, act))), (wk, (e0, whist, wout))))| {
                 let t = Instant::now();
-                let d = if sleep.on() {
+                let d = if frozen[c] {
+                    fo.fill(DVec3::ZERO);
+                    to.fill(DVec3::ZERO);
+                    act.fill(0);
+                    wk.fill(0);
+                    ChunkDiag::NONE
+                } else if sleep.on() {
                     pair_rows::<true>(&inp, c, fo, to, hist, buf, act, wk)
                 } else {
                     pair_rows::<false>(&inp, c, fo, to, hist, buf, act, wk)
@@ -1371,6 +1396,18 @@ impl World {
     /// Heap memory held by particles, lists and scratch buffers (bytes).
     pub fn heap_bytes(&self) -> usize {
         self.heap_breakdown().total()
+    }
+
+    /// Work items (of 512 grains) whose pairs were skipped because their grains and all their
+    /// partners slept, summed over the steps so far (a sleeping diagnostic; not checkpointed).
+    pub fn frozen_item_steps(&self) -> u64 {
+        self.scratch.frozen_items
+    }
+
+    /// Whether the pairs of frozen work items are skipped (the default) or evaluated pair by
+    /// pair; both give the same state, bit for bit.
+    pub fn set_frozen_skip(&mut self, on: bool) {
+        self.scratch.no_frozen_skip = !on;
     }
 
     /// Ensures forces are evaluated for the current state (for inspection before the first step).

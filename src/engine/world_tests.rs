@@ -310,3 +310,68 @@ fn contact_duration(kn: f64, m: f64, eps: f64) -> f64 {
     let a = c / (2.0 * m);
     std::f64::consts::PI / (kn / m - a * a).sqrt()
 }
+
+/// Skipping the rows of frozen work items (their grains and every partner asleep) leaves the
+/// state bit for bit as evaluating their pairs one by one does, while part of the bed is woken
+/// and the rest sleeps.
+#[test]
+fn skipping_frozen_work_items_changes_nothing() {
+    // A 10×10×10 block of grains 1 µm apart on a floor: it rests at once, and its work items
+    // touch.
+    let mut w = falling_lattice(1);
+    let r = w.particles.radius[0];
+    let m = w.particles.mass[0];
+    w.particles = Particles::default();
+    for ix in 0..10 {
+        for iy in 0..10 {
+            for iz in 0..10 {
+                let x = DVec3::new(ix as f64, iy as f64, iz as f64) * (2.0 * r + 1e-6) + DVec3::new(0.0, 0.0, r);
+                w.particles.push(x, DVec3::ZERO, r, m, 0);
+            }
+        }
+    }
+    w.invalidate();
+    let items = w.particles.len().div_ceil(CHUNK) as u64;
+    assert!(items >= 2);
+    w.cfg.sleep = super::world::Sleep { speed: 0.02, steps: 100, wake: 0.0 };
+    // Rested until every work item is frozen.
+    let mut settled = false;
+    for _ in 0..400 {
+        let before = w.frozen_item_steps();
+        w.run_steps(100).unwrap();
+        if w.frozen_item_steps() - before == 100 * items {
+            settled = true;
+            break;
+        }
+    }
+    assert!(settled, "the block never slept whole ({} frozen item-steps)", w.frozen_item_steps());
+    // Grains of the second work item that neighbour grains of the first are sent toward them:
+    // the first work item sleeps but is not frozen, and is struck.
+    let mut kicked = Vec::new();
+    for i in 0..CHUNK {
+        for k in w.nl.row(i) {
+            let j = w.nl.partner[k] as usize;
+            if j >= CHUNK && !kicked.contains(&j) && kicked.len() < 20 {
+                kicked.push(j);
+                w.particles.vel[j] = 0.3 * (w.particles.pos[i] - w.particles.pos[j]).normalize();
+                w.particles.quiet[j] = 0;
+            }
+        }
+    }
+    assert!(!kicked.is_empty(), "the work items must neighbour each other");
+    let state = w.to_bytes();
+    let (mut skip, mut each) = (World::from_bytes(&state).unwrap(), World::from_bytes(&state).unwrap());
+    each.set_frozen_skip(false);
+    let mut mixed = 0;
+    for _ in 0..2000 {
+        let before = skip.frozen_item_steps();
+        skip.step().unwrap();
+        each.step().unwrap();
+        let f = skip.frozen_item_steps() - before;
+        mixed += u32::from(f > 0 && f < items);
+    }
+    assert_eq!(each.frozen_item_steps(), 0);
+    assert!(skip.particles.quiet.iter().any(|&q| q < 100), "grains are awake at the end");
+    assert!(skip.to_bytes() == each.to_bytes(), "skipping frozen work items changed the state");
+    assert!(mixed > 0, "some work items must stay frozen while others are awake");
+}
