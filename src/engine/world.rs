@@ -1047,6 +1047,16 @@ impl World {
             })
             .collect();
         s.frozen_items += frozen.iter().filter(|&&f| f).count() as u64;
+        // The gather of a frozen work item has nothing to add when every work item with a cross
+        // pair into it is frozen too: it only wakes the grains its wall contacts woke.
+        let mut quiet_gather = frozen.clone();
+        if !item_awake.is_empty() {
+            for c in (0..frozen.len()).filter(|&c| !frozen[c]) {
+                for &d in nl.item_reach(c) {
+                    quiet_gather[d as usize] = false;
+                }
+            }
+        }
 
         // Phase A: rows in parallel. Split histories and buffers at chunk boundaries. Only cross
         // pairs in contact write their partner-side force into the buffer; `pair_active` flags them.
@@ -1187,6 +1197,14 @@ impl World {
                 .map(|(c, (((fo, to), (v, w)), q))| {
                     let base = c * CHUNK;
                     let mut bad = None;
+                    if quiet_gather[c] {
+                        for a in (0..fo.len()).filter(|&a| kick && wake[base + a] != 0) {
+                            q[a] = 0;
+                            fo[a] = -mass[base + a] * g;
+                            to[a] = DVec3::ZERO;
+                        }
+                        return None;
+                    }
                     for a in 0..fo.len() {
                         let j = base + a;
                         let mut f = fo[a];

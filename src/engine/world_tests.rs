@@ -316,13 +316,13 @@ fn contact_duration(kn: f64, m: f64, eps: f64) -> f64 {
 /// and the rest sleeps.
 #[test]
 fn skipping_frozen_work_items_changes_nothing() {
-    // A 10×10×10 block of grains 1 µm apart on a floor: it rests at once, and its work items
-    // touch.
+    // An 11×10×10 block of grains 1 µm apart on a floor: it rests at once, and its three work
+    // items touch.
     let mut w = falling_lattice(1);
     let r = w.particles.radius[0];
     let m = w.particles.mass[0];
     w.particles = Particles::default();
-    for ix in 0..10 {
+    for ix in 0..11 {
         for iy in 0..10 {
             for iz in 0..10 {
                 let x = DVec3::new(ix as f64, iy as f64, iz as f64) * (2.0 * r + 1e-6) + DVec3::new(0.0, 0.0, r);
@@ -332,7 +332,7 @@ fn skipping_frozen_work_items_changes_nothing() {
     }
     w.invalidate();
     let items = w.particles.len().div_ceil(CHUNK) as u64;
-    assert!(items >= 2);
+    assert_eq!(items, 3);
     w.cfg.sleep = super::world::Sleep { speed: 0.02, steps: 100, wake: 0.0 };
     // Rested until every work item is frozen.
     let mut settled = false;
@@ -345,20 +345,26 @@ fn skipping_frozen_work_items_changes_nothing() {
         }
     }
     assert!(settled, "the block never slept whole ({} frozen item-steps)", w.frozen_item_steps());
-    // Grains of the second work item that neighbour grains of the first are sent toward them:
-    // the first work item sleeps but is not frozen, and is struck.
-    let mut kicked = Vec::new();
-    for i in 0..CHUNK {
-        for k in w.nl.row(i) {
-            let j = w.nl.partner[k] as usize;
-            if j >= CHUNK && !kicked.contains(&j) && kicked.len() < 20 {
-                kicked.push(j);
-                w.particles.vel[j] = 0.3 * (w.particles.pos[i] - w.particles.pos[j]).normalize();
-                w.particles.quiet[j] = 0;
+    // Grains of the second work item are sent into neighbours in the first and in the third:
+    // the first sleeps without being frozen (its pairs reach the second), and the third is
+    // frozen while the second, whose cross pairs reach it, is not.
+    let mut kicked = [0, 0];
+    for c in 0..2 {
+        for i in c * CHUNK..(c + 1) * CHUNK {
+            for k in w.nl.row(i) {
+                let j = w.nl.partner[k] as usize;
+                if j >= (c + 1) * CHUNK && j < (c + 2) * CHUNK && kicked[c] < 10 {
+                    let (from, to) = if c == 0 { (j, i) } else { (i, j) };
+                    if w.particles.quiet[from] != 0 {
+                        w.particles.vel[from] = 0.3 * (w.particles.pos[to] - w.particles.pos[from]).normalize();
+                        w.particles.quiet[from] = 0;
+                        kicked[c] += 1;
+                    }
+                }
             }
         }
     }
-    assert!(!kicked.is_empty(), "the work items must neighbour each other");
+    assert!(kicked == [10, 10], "the work items must neighbour each other: {kicked:?}");
     let state = w.to_bytes();
     let (mut skip, mut each) = (World::from_bytes(&state).unwrap(), World::from_bytes(&state).unwrap());
     each.set_frozen_skip(false);
