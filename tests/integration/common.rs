@@ -109,3 +109,27 @@ pub fn assert_resumed_like(resumed: &Path, straight: &Path) {
         "series differ"
     );
 }
+
+/// The step of the last restart a LIGGGHTS run with restarts logged in run directory `run`
+/// (`EJECTA_RESTART <step> <file>`), if any yet.
+pub fn last_liggghts_restart(run: &Path) -> Option<u64> {
+    let log = std::fs::read_to_string(run.join("log")).unwrap_or_default();
+    log.lines().rev().find_map(|l| l.strip_prefix("EJECTA_RESTART ")?.split(' ').next()?.parse::<u64>().ok())
+}
+
+/// Asserts that the resumed LIGGGHTS run in `resumed` ended as the uninterrupted one in
+/// `straight` did: status ok and marked resumed, the same metrics and steps, the same
+/// series.csv, and no checkpoint left.
+pub fn assert_liggghts_resumed_like(resumed: &Path, straight: &Path) {
+    let (a, b) = (result(straight), result(resumed));
+    assert_eq!((b["status"].as_str(), b["provenance"]["resumed"].as_bool()), (Some("ok"), Some(true)), "{b}");
+    for key in ["ejected_mass_g", "ejected_grains", "penetration_depth_mm_final", "penetration_depth_mm_max", "steps"] {
+        assert_eq!(a[key], b[key], "{key}");
+    }
+    assert_eq!(
+        std::fs::read_to_string(straight.join("series.csv")).unwrap(),
+        std::fs::read_to_string(resumed.join("series.csv")).unwrap(),
+        "the resumed run's series is the uninterrupted one's"
+    );
+    assert!(!resumed.join("checkpoint.bin").exists(), "a finished run keeps no checkpoint");
+}

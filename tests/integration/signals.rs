@@ -442,11 +442,7 @@ fn a_killed_liggghts_run_resumes_to_the_uninterrupted_result() {
     // Stopped in the second half, after the projectile's strike: a restart written while it
     // still strikes the bed does not continue bit for bit (docs/cross-code.md).
     let t0 = Instant::now();
-    let last_restart = || {
-        let log = std::fs::read_to_string(out.join("log")).unwrap_or_default();
-        log.lines().rev().find_map(|l| l.strip_prefix("EJECTA_RESTART ")?.split(' ').next()?.parse::<u64>().ok())
-    };
-    while last_restart().is_none_or(|s| s < total / 2) {
+    while super::common::last_liggghts_restart(&out).is_none_or(|s| s < total / 2) {
         assert!(t0.elapsed() < Duration::from_secs(120), "LIGGGHTS wrote no restarts in {}", out.display());
         std::thread::sleep(Duration::from_millis(5));
     }
@@ -487,17 +483,6 @@ fn a_killed_liggghts_run_resumes_to_the_uninterrupted_result() {
 
     let o = resume(&out);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let (a, b) = (result(&straight), result(&out));
-    assert_eq!(b["status"], "ok");
-    assert_eq!(b["provenance"]["resumed"], true);
-    for key in ["ejected_mass_g", "ejected_grains", "penetration_depth_mm_final", "penetration_depth_mm_max", "steps"] {
-        assert_eq!(a[key], b[key], "{key}");
-    }
-    assert_eq!(
-        std::fs::read_to_string(straight.join("series.csv")).unwrap(),
-        std::fs::read_to_string(out.join("series.csv")).unwrap(),
-        "the resumed run's series is the uninterrupted one's"
-    );
-    assert!(!out.join("checkpoint.bin").exists(), "a finished run keeps no checkpoint");
-    assert!(!restart.exists(), "nor restart files");
+    super::common::assert_liggghts_resumed_like(&out, &straight);
+    assert!(!restart.exists(), "a finished run keeps no restart files");
 }

@@ -9,7 +9,7 @@
 //! the members that are signalled or cancelled while they run, 1.5 s for the one that Slurm's
 //! own time limit cuts into segments.
 
-use super::common::{assert_resumed_like, ejecta, skip};
+use super::common::{assert_liggghts_resumed_like, assert_resumed_like, ejecta, last_liggghts_restart, skip};
 use super::sweep::{collect, csv_rows, fixture_with, manifest, result, sweep, text};
 use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
@@ -63,6 +63,20 @@ fn slurm_available(test: &str) -> bool {
         return false;
     }
     true
+}
+
+/// True if both Slurm and LIGGGHTS are here; otherwise the test is skipped with the reason.
+fn slurm_and_liggghts(test: &str) -> bool {
+    if !slurm_available(test) {
+        return false;
+    }
+    match ejecta::external::locate(ejecta::case::Engine::Liggghts) {
+        Ok(_) => true,
+        Err(e) => {
+            skip(test, &e.to_string());
+            false
+        }
+    }
 }
 
 /// The rows of `ejecta status DIR --json`.
@@ -487,12 +501,7 @@ fn slurm_task_at_its_time_limit_is_checkpointed_requeued_and_finishes() {
 /// by the local executor under `mpirun -np 2` (timing and provenance aside).
 #[test]
 fn slurm_liggghts_member_runs_its_ranks_as_a_job_step() {
-    let test = "slurm_liggghts_member_runs_its_ranks_as_a_job_step";
-    if !slurm_available(test) {
-        return;
-    }
-    if let Err(e) = ejecta::external::locate(ejecta::case::Engine::Liggghts) {
-        skip(test, &e.to_string());
+    if !slurm_and_liggghts("slurm_liggghts_member_runs_its_ranks_as_a_job_step") {
         return;
     }
     let tmp = tempfile::tempdir().unwrap();
@@ -533,21 +542,14 @@ fn slurm_liggghts_member_runs_its_ranks_as_a_job_step() {
 /// never stopped.
 #[test]
 fn slurm_warning_to_a_liggghts_member_checkpoints_requeues_and_resumes() {
-    let test = "slurm_warning_to_a_liggghts_member_checkpoints_requeues_and_resumes";
-    if !slurm_available(test) {
-        return;
-    }
-    if let Err(e) = ejecta::external::locate(ejecta::case::Engine::Liggghts) {
-        skip(test, &e.to_string());
+    if !slurm_and_liggghts("slurm_warning_to_a_liggghts_member_checkpoints_requeues_and_resumes") {
         return;
     }
     let tmp = tempfile::tempdir().unwrap();
     let (suite, beds) = fixture_with(tmp.path(), 0.012, &[11.0]);
     let opts = ["--engine", "liggghts", "--checkpoint-every", "0"];
     let run_of = |camp: &Path| camp.join("runs/tiny-v1/liggghts");
-    let read = |camp: &Path| -> serde_json::Value {
-        serde_json::from_str(&std::fs::read_to_string(run_of(camp).join("result.json")).unwrap()).unwrap()
-    };
+    let read = |camp: &Path| super::common::result(&run_of(camp));
     let local = tmp.path().join("local");
     let (out, _) = sweep(&suite, &local, &beds, &[&opts[..], &["--quiet"]].concat());
     assert!(out.status.success(), "{}", text(&out.stderr));
@@ -558,12 +560,8 @@ fn slurm_warning_to_a_liggghts_member_checkpoints_requeues_and_resumes() {
     let job = job_id(&camp, "tiny-v1");
     // Signalled after the projectile's strike: a restart written while it still strikes the bed
     // does not continue bit for bit (docs/cross-code.md).
-    let last_restart = || {
-        let log = std::fs::read_to_string(run_of(&camp).join("log")).unwrap_or_default();
-        log.lines().rev().find_map(|l| l.strip_prefix("EJECTA_RESTART ")?.split(' ').next()?.parse::<u64>().ok())
-    };
     let t0 = Instant::now();
-    while last_restart().is_none_or(|s| s < total / 2) {
+    while last_liggghts_restart(&run_of(&camp)).is_none_or(|s| s < total / 2) {
         assert!(!run_of(&camp).join("result.json").exists(), "the member ended before it was signalled");
         assert!(t0.elapsed() < PATIENCE, "no restart in the second half:\n{}", logs(&camp));
         std::thread::sleep(Duration::from_millis(5));
@@ -574,15 +572,5 @@ fn slurm_warning_to_a_liggghts_member_checkpoints_requeues_and_resumes() {
     assert_eq!(interim["status"], "interrupted", "{interim}\n{}", logs(&camp));
     assert_eq!(interim["stop_reason"], "interrupted (SIGUSR1)");
     wait_status(&camp, "tiny-v1 done", |_| {}, |rows| row(rows, "tiny-v1")["state"] == "done");
-    let (a, b) = (read(&local), read(&camp));
-    assert_eq!((b["status"].as_str(), b["provenance"]["resumed"].as_bool()), (Some("ok"), Some(true)), "{b}");
-    for key in ["ejected_mass_g", "ejected_grains", "penetration_depth_mm_final", "penetration_depth_mm_max", "steps"] {
-        assert_eq!(a[key], b[key], "{key}");
-    }
-    assert_eq!(
-        std::fs::read_to_string(run_of(&local).join("series.csv")).unwrap(),
-        std::fs::read_to_string(run_of(&camp).join("series.csv")).unwrap(),
-        "the resumed member's series is the uninterrupted one's"
-    );
-    assert!(!run_of(&camp).join("checkpoint.bin").exists(), "a finished member keeps no checkpoint");
+    assert_liggghts_resumed_like(&run_of(&camp), &run_of(&local));
 }

@@ -391,9 +391,7 @@ fn a_liggghts_member_stopped_by_sigterm_is_resumed_by_the_next_sweep() {
     let (suite, beds) = fixture_with(tmp.path(), 0.012, &[11.0]);
     let opts = ["--engine", "liggghts", "--checkpoint-every", "0", "--quiet"];
     let run_of = |camp: &Path| camp.join("runs/tiny-v1/liggghts");
-    let read = |camp: &Path| -> serde_json::Value {
-        serde_json::from_str(&std::fs::read_to_string(run_of(camp).join("result.json")).unwrap()).unwrap()
-    };
+    let read = |camp: &Path| super::common::result(&run_of(camp));
     let straight = tmp.path().join("straight");
     let (out, _) = sweep(&suite, &straight, &beds, &opts);
     assert!(out.status.success(), "{}", text(&out.stderr));
@@ -415,12 +413,8 @@ fn a_liggghts_member_stopped_by_sigterm_is_resumed_by_the_next_sweep() {
         .unwrap();
     // Stopped after the projectile's strike: a restart written while it still strikes the bed
     // does not continue bit for bit (docs/cross-code.md).
-    let last_restart = || {
-        let log = std::fs::read_to_string(run_of(&camp).join("log")).unwrap_or_default();
-        log.lines().rev().find_map(|l| l.strip_prefix("EJECTA_RESTART ")?.split(' ').next()?.parse::<u64>().ok())
-    };
     let t0 = Instant::now();
-    while last_restart().is_none_or(|s| s < total / 2) {
+    while super::common::last_liggghts_restart(&run_of(&camp)).is_none_or(|s| s < total / 2) {
         assert!(child.try_wait().unwrap().is_none(), "the sweep ended before its member's second half");
         assert!(t0.elapsed() < Duration::from_secs(180), "no restart in the second half");
         std::thread::sleep(Duration::from_millis(5));
@@ -441,15 +435,5 @@ fn a_liggghts_member_stopped_by_sigterm_is_resumed_by_the_next_sweep() {
     let se = text(&again.stderr);
     assert!(again.status.success(), "{se}");
     assert!(se.contains("tiny-v1: resuming from its checkpoint"), "{se}");
-    let (a, b) = (read(&straight), read(&camp));
-    assert_eq!((b["status"].as_str(), b["provenance"]["resumed"].as_bool()), (Some("ok"), Some(true)));
-    for key in ["ejected_mass_g", "ejected_grains", "penetration_depth_mm_final", "penetration_depth_mm_max", "steps"] {
-        assert_eq!(a[key], b[key], "{key}");
-    }
-    assert_eq!(
-        std::fs::read_to_string(run_of(&straight).join("series.csv")).unwrap(),
-        std::fs::read_to_string(run_of(&camp).join("series.csv")).unwrap(),
-        "the resumed member's series is the uninterrupted one's"
-    );
-    assert!(!run_of(&camp).join("checkpoint.bin").exists(), "a finished member keeps no checkpoint");
+    super::common::assert_liggghts_resumed_like(&run_of(&camp), &run_of(&straight));
 }
