@@ -349,16 +349,16 @@ fn skipping_frozen_work_items_changes_nothing() {
     // the first sleeps without being frozen (its pairs reach the second), and the third is
     // frozen while the second, whose cross pairs reach it, is not.
     let mut kicked = [0, 0];
-    for c in 0..2 {
+    for (c, count) in kicked.iter_mut().enumerate() {
         for i in c * CHUNK..(c + 1) * CHUNK {
             for k in w.nl.row(i) {
                 let j = w.nl.partner[k] as usize;
-                if j >= (c + 1) * CHUNK && j < (c + 2) * CHUNK && kicked[c] < 10 {
+                if j >= (c + 1) * CHUNK && j < (c + 2) * CHUNK && *count < 10 {
                     let (from, to) = if c == 0 { (j, i) } else { (i, j) };
                     if w.particles.quiet[from] != 0 {
                         w.particles.vel[from] = 0.3 * (w.particles.pos[to] - w.particles.pos[from]).normalize();
                         w.particles.quiet[from] = 0;
-                        kicked[c] += 1;
+                        *count += 1;
                     }
                 }
             }
