@@ -51,12 +51,23 @@ pub struct NeighborList {
     pub col_slot: Vec<u32>,
     /// Later work items that hold a partner of a cross pair of work item c, ascending:
     /// `item_reach[item_reach_start[c]..item_reach_start[c + 1]]`. Derived from the rows when
-    /// sleeping asks for it ([`NeighborList::ensure_item_reach`]); not stored in checkpoints.
+    /// sleeping asks for it ([`NeighborList::ensure_sleep_index`]); not stored in checkpoints.
     #[serde(skip)]
     pub item_reach_start: Vec<u32>,
     /// See `item_reach_start`.
     #[serde(skip)]
     pub item_reach: Vec<u32>,
+    /// Transposed pair index, for sleeping: the rows in which grain j is the partner are
+    /// `col_row[col_row_start[j]..col_row_start[j + 1]]`. Derived with `item_reach`.
+    #[serde(skip)]
+    pub col_row_start: Vec<u32>,
+    /// See `col_row_start`.
+    #[serde(skip)]
+    pub col_row: Vec<u32>,
+    /// For sleeping: the first cross-pair slot of each row, counted from its work item's first.
+    /// Derived with `item_reach`.
+    #[serde(skip)]
+    pub row_slot: Vec<u32>,
     /// Particle of each wall candidate (sorted by particle, then by wall).
     pub wall_particle: Vec<u32>,
     /// Global wall index of each wall candidate.
@@ -110,12 +121,39 @@ impl NeighborList {
         self.col_slot.len()
     }
 
-    /// Fills `item_reach` for the current rows if it is not (after a rebuild or a checkpoint).
-    pub fn ensure_item_reach(&mut self) {
+    /// Fills the indices that sleeping uses (`item_reach`, `col_row`, `row_slot`) for the current
+    /// rows if they are not (after a rebuild or a checkpoint).
+    pub fn ensure_sleep_index(&mut self) {
         let n = self.row_start.len().saturating_sub(1);
         let chunks = n.div_ceil(CHUNK);
         if self.item_reach_start.len() == chunks + 1 {
             return;
+        }
+        // The transpose by counting sort, rows ascending within each column.
+        self.col_row_start.clear();
+        self.col_row_start.resize(n + 1, 0);
+        for &b in &self.partner {
+            self.col_row_start[b as usize + 1] += 1;
+        }
+        for j in 0..n {
+            self.col_row_start[j + 1] += self.col_row_start[j];
+        }
+        let mut fill = self.col_row_start.clone();
+        self.col_row.clear();
+        self.col_row.resize(self.partner.len(), 0);
+        self.row_slot.clear();
+        self.row_slot.resize(n, 0);
+        for c in 0..chunks {
+            let end = ((c + 1) * CHUNK).min(n);
+            let mut slot = 0u32;
+            for i in c * CHUNK..end {
+                self.row_slot[i] = slot;
+                for &b in &self.partner[self.row_start[i] as usize..self.row_start[i + 1] as usize] {
+                    self.col_row[fill[b as usize] as usize] = i as u32;
+                    fill[b as usize] += 1;
+                    slot += u32::from(b as usize >= end);
+                }
+            }
         }
         self.item_reach_start.clear();
         self.item_reach.clear();
@@ -144,7 +182,7 @@ impl NeighborList {
     }
 
     /// The later work items holding a partner of a cross pair of work item `c` (after
-    /// [`NeighborList::ensure_item_reach`]).
+    /// [`NeighborList::ensure_sleep_index`]).
     #[inline]
     pub fn item_reach(&self, c: usize) -> &[u32] {
         &self.item_reach[self.item_reach_start[c] as usize..self.item_reach_start[c + 1] as usize]
@@ -362,7 +400,8 @@ impl NeighborList {
     }
 
     /// Heap memory of the pair list's index arrays: row offsets, partners, the cross-pair slots,
-    /// their transposed index and the work items' reach (bytes).
+    /// their transposed index, and with sleeping the work items' reach, the pairs' transpose and
+    /// the rows' first slots (bytes).
     pub fn pair_index_bytes(&self) -> usize {
         (self.row_start.capacity()
             + self.partner.capacity()
@@ -370,7 +409,10 @@ impl NeighborList {
             + self.col_start.capacity()
             + self.col_slot.capacity()
             + self.item_reach_start.capacity()
-            + self.item_reach.capacity())
+            + self.item_reach.capacity()
+            + self.col_row_start.capacity()
+            + self.col_row.capacity()
+            + self.row_slot.capacity())
             * 4
     }
 

@@ -299,6 +299,9 @@ struct Scratch {
     no_frozen_skip: bool,
     /// Work items whose pairs were skipped as frozen, summed over steps.
     frozen_items: u64,
+    /// Per grain, with sleeping: 1 if it or a partner is awake (its row and its gather are
+    /// evaluated), 0 if it and all its partners sleep.
+    live: Vec<u8>,
 }
 
 /// Read-only inputs of the contact phase (phase A of [`World::compute_forces`]): grains, pairs
@@ -312,6 +315,8 @@ struct PairInputs<'a> {
     wpred: &'a [DVec3],
     omega: &'a [DVec3],
     quiet: &'a [u32],
+    live: &'a [u8],
+    row_slot: &'a [u32],
     row_start: &'a [u32],
     partner: &'a [u32],
     mats: &'a MaterialTable,
@@ -354,6 +359,8 @@ fn pair_rows<const SLEEP: bool>(
         wpred,
         omega,
         quiet,
+        live,
+        row_slot,
         row_start,
         partner,
         mats,
@@ -375,11 +382,20 @@ fn pair_rows<const SLEEP: bool>(
     to.fill(DVec3::ZERO);
     if SLEEP {
         wk.fill(0);
+        // The slots of skipped rows stay inactive.
+        act.fill(0);
     }
     // Next cross-pair slot of this work item.
     let mut next = 0usize;
     for a in 0..fo.len() {
         let i = base + a;
+        if SLEEP {
+            if live[i] == 0 {
+                // It and its partners sleep: no pair of the row is evaluated, none reached it.
+                continue;
+            }
+            next = row_slot[i] as usize;
+        }
         let mut fsum = fo[a];
         let mut tsum = to[a];
         let ai = asleep(i);
@@ -498,7 +514,7 @@ fn pair_rows<const SLEEP: bool>(
             wk[a] = 1;
         }
     }
-    debug_assert_eq!(next, act.len(), "every cross pair of the work item has its slot");
+    debug_assert!(SLEEP || next == act.len(), "every cross pair of the work item has its slot");
     d
 }
 
@@ -1035,12 +1051,32 @@ impl World {
         // A work item is frozen when its grains and every partner of its cross pairs sleep: each
         // of its pairs is then one of two sleeping grains, which contributes nothing (its history
         // is kept), so its rows are skipped whole, with the same result.
+        if sleep.on() {
+            nl.ensure_sleep_index();
+        }
         let item_awake: Vec<bool> = if sleep.on() && !s.no_frozen_skip {
-            nl.ensure_item_reach();
             p.quiet.par_chunks(CHUNK).map(|q| q.iter().any(|&x| !sleep.asleep(x))).collect()
         } else {
             Vec::new()
         };
+        // Likewise per grain: a row whose grain and partners all sleep is skipped, and so is the
+        // gather of a grain that sleeps with all its partners (its pairs write nothing).
+        if sleep.on() {
+            let live = &mut s.live;
+            live.clear();
+            live.resize(n, u8::from(s.no_frozen_skip));
+            if !s.no_frozen_skip {
+                for i in (0..n).filter(|&i| !sleep.asleep(p.quiet[i])) {
+                    live[i] = 1;
+                    for &j in &nl.partner[nl.row(i)] {
+                        live[j as usize] = 1;
+                    }
+                    for &r in &nl.col_row[nl.col_row_start[i] as usize..nl.col_row_start[i + 1] as usize] {
+                        live[r as usize] = 1;
+                    }
+                }
+            }
+        }
         let frozen: Vec<bool> = (0..n.div_ceil(CHUNK))
             .map(|c| {
                 !item_awake.is_empty() && !item_awake[c] && nl.item_reach(c).iter().all(|&d| !item_awake[d as usize])
@@ -1110,6 +1146,8 @@ impl World {
             wpred: &s.wpred,
             omega: &p.omega,
             quiet: &p.quiet,
+            live: &s.live,
+            row_slot: &nl.row_slot,
             row_start: &nl.row_start,
             partner: &nl.partner,
             mats,
@@ -1185,6 +1223,7 @@ impl World {
             let buf = &self.scratch.pair_buf;
             let active = &self.scratch.pair_active;
             let wake = &self.scratch.wake;
+            let live = &self.scratch.live;
             let g = self.cfg.gravity;
             let sleep = self.cfg.sleep;
             let (mass, radius) = (&p.mass, &p.radius);
@@ -1207,6 +1246,15 @@ impl World {
                     }
                     for a in 0..fo.len() {
                         let j = base + a;
+                        if sleep.on() && live[j] == 0 {
+                            // Asleep with all its partners: only its wall contacts can wake it.
+                            if kick && wake[j] != 0 {
+                                q[a] = 0;
+                                fo[a] = -mass[j] * g;
+                                to[a] = DVec3::ZERO;
+                            }
+                            continue;
+                        }
                         let mut f = fo[a];
                         let mut t = to[a];
                         let column = &col_slot[col_start[j] as usize..col_start[j + 1] as usize];
@@ -1422,8 +1470,9 @@ impl World {
         self.scratch.frozen_items
     }
 
-    /// Whether the pairs of frozen work items are skipped (the default) or evaluated pair by
-    /// pair; both give the same state, bit for bit.
+    /// Whether the rows and gathers of sleeping grains whose partners all sleep, and of frozen
+    /// work items, are skipped (the default) or evaluated pair by pair; both give the same state,
+    /// bit for bit.
     pub fn set_frozen_skip(&mut self, on: bool) {
         self.scratch.no_frozen_skip = !on;
     }

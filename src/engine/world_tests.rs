@@ -311,11 +311,11 @@ fn contact_duration(kn: f64, m: f64, eps: f64) -> f64 {
     std::f64::consts::PI / (kn / m - a * a).sqrt()
 }
 
-/// Skipping the rows of frozen work items (their grains and every partner asleep) leaves the
-/// state bit for bit as evaluating their pairs one by one does, while part of the bed is woken
-/// and the rest sleeps.
+/// Skipping the rows and gathers of sleeping grains whose partners all sleep, and of frozen work
+/// items (their grains and every partner asleep), leaves the state bit for bit as evaluating
+/// their pairs one by one does, while part of the bed is woken and the rest sleeps.
 #[test]
-fn skipping_frozen_work_items_changes_nothing() {
+fn skipping_sleeping_rows_and_frozen_work_items_changes_nothing() {
     // An 11×10×10 block of grains 1 µm apart on a floor: it rests at once, and its three work
     // items touch.
     let mut w = falling_lattice(1);
