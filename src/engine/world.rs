@@ -174,7 +174,8 @@ pub struct HeapBreakdown {
     /// Particle state: id, position, velocity, spin, force, torque, radius, mass, material,
     /// sleep counter.
     pub particles: usize,
-    /// Per-grain step scratch: predicted velocity and spin, wake flags.
+    /// Per-grain step scratch: predicted velocity and spin, wake flags (and with sleeping, the
+    /// flags of the rows evaluated).
     pub predicted: usize,
     /// Positions at the last neighbour rebuild (the skin test).
     pub rebuild_ref: usize,
@@ -1450,7 +1451,7 @@ impl World {
         let v3 = std::mem::size_of::<DVec3>();
         HeapBreakdown {
             particles: self.particles.heap_bytes(),
-            predicted: (s.vpred.capacity() + s.wpred.capacity()) * v3 + s.wake.capacity(),
+            predicted: (s.vpred.capacity() + s.wpred.capacity()) * v3 + s.wake.capacity() + s.live.capacity(),
             rebuild_ref: self.nl.ref_pos_bytes(),
             pair_index: self.nl.pair_index_bytes(),
             pair_history: self.nl.pair_history_bytes(),
