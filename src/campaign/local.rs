@@ -123,9 +123,7 @@ pub fn command_args(c: &Campaign, i: usize, action: Action, opts: &LocalOptions)
         a.push(b.clone().into_os_string());
     }
     a.extend(["--threads".into(), opts.threads_per_job.max(1).to_string().into(), "--quiet".into()]);
-    if super::checkpoints(&m.engine) {
-        a.extend(["--checkpoint-every".into(), opts.checkpoint_every_s.to_string().into()]);
-    }
+    a.extend(["--checkpoint-every".into(), opts.checkpoint_every_s.to_string().into()]);
     a
 }
 

@@ -499,7 +499,7 @@ impl Campaign {
         for (i, _) in &self.planned {
             let m = &self.manifest.members[*i];
             let obs = observe(&self.dir, m);
-            let a = action(&self.dir, m, &obs, retry_failed);
+            let a = action(&obs, retry_failed);
             let m = &mut self.manifest.members[*i];
             m.state = obs.state;
             out.push((*i, a));
@@ -645,20 +645,15 @@ pub fn observe(dir: &Path, m: &Member) -> Observed {
     Observed { state, t_s: series.map(|s| s.t_s), ejected_g, wall_s, checkpoint, result }
 }
 
-/// Whether runs of `engine` stop with a checkpoint and resume from it: native runs, and LIGGGHTS
-/// runs through their restart files (one per hundredth of the run's steps, or per series sample
-/// with `--checkpoint-every 0`). YADE runs start again.
-pub fn checkpoints(engine: &str) -> bool {
-    engine == Engine::Native.name() || engine == Engine::Liggghts.name()
-}
-
-/// What a sweep does with a member given what its run directory says.
-pub fn action(_dir: &Path, m: &Member, obs: &Observed, retry_failed: bool) -> Action {
+/// What a sweep does with a member given what its run directory says (`obs`).
+pub fn action(obs: &Observed, retry_failed: bool) -> Action {
     match obs.state {
         State::Done => Action::Skip,
         State::Failed if !retry_failed => Action::Skip,
         State::Failed => Action::Run,
-        _ if obs.checkpoint && checkpoints(&m.engine) => Action::Resume,
+        // Every engine resumes: native runs from their checkpoint, LIGGGHTS and YADE from the
+        // restart it names.
+        _ if obs.checkpoint => Action::Resume,
         _ => Action::Run,
     }
 }

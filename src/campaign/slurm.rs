@@ -201,50 +201,49 @@ pub fn scripts(c: &Campaign, todo: &[(usize, Action)], beds_to_prepare: &[String
         t += "task=\"${SLURM_ARRAY_JOB_ID}_${SLURM_ARRAY_TASK_ID}\"\n";
         t += &format!("campaign={}\n", path_word(&dir));
         t += &format!("run=\"$campaign/runs/$id/{engine}\"\n");
-        let checkpointed = engine == "native";
-        if checkpointed {
-            t += "if [ -f \"$run/checkpoint.bin\" ]; then\n    args=(run --resume \"$run\")\nelse\n";
-            t += &format!("    args=(run \"$campaign/cases/$id.toml\" --engine {engine} --out \"$run\"{beds_arg})\nfi\n");
+        // Every member resumes from its checkpoint when it has one; a native checkpoint holds
+        // its bed, an external code's resume reads it from the cache again.
+        let native = engine == "native";
+        let resume_beds = if native { "" } else { beds_arg.as_str() };
+        t += &format!(
+            "if [ -f \"$run/checkpoint.bin\" ]; then\n    args=(run --resume \"$run\"{resume_beds})\nelse\n    \
+             args=(run \"$campaign/cases/$id.toml\" --engine {engine} --out \"$run\"{beds_arg})\nfi\n"
+        );
+        let every = opts.checkpoint_every_s;
+        if native {
             t += &format!(
-                "srun {} \"${{args[@]}}\" --threads \"$SLURM_CPUS_PER_TASK\" --checkpoint-every {} --checkpoint-signal USR1 --quiet\n",
+                "srun {} \"${{args[@]}}\" --threads \"$SLURM_CPUS_PER_TASK\" --checkpoint-every {every} --checkpoint-signal USR1 --quiet\n",
                 path_word(&opts.exe),
-                opts.checkpoint_every_s
             );
-        } else if engine == "liggghts" {
-            // LIGGGHTS' ranks are tasks of the allocation, one CPU each, started by the run itself
-            // as a job step (`--launcher srun`); ejecta runs in the batch step.
-            t = t.replacen(
-                &format!("#SBATCH --cpus-per-task={}\n", opts.cpus_per_task.max(1)),
-                &format!("#SBATCH --ntasks={}\n#SBATCH --cpus-per-task=1\n", opts.cpus_per_task.max(1)),
-                1,
-            );
+            t += "code=$?\n";
+        } else {
+            let threads = if engine == "liggghts" {
+                // LIGGGHTS' ranks are tasks of the allocation, one CPU each, started by the run
+                // itself as a job step (`--launcher srun`); ejecta runs in the batch step.
+                t = t.replacen(
+                    &format!("#SBATCH --cpus-per-task={}\n", opts.cpus_per_task.max(1)),
+                    &format!("#SBATCH --ntasks={}\n#SBATCH --cpus-per-task=1\n", opts.cpus_per_task.max(1)),
+                    1,
+                );
+                "\"$SLURM_NTASKS\" --launcher srun"
+            } else {
+                // YADE's OpenMP threads run in the batch step, as children of the run.
+                "\"$SLURM_CPUS_PER_TASK\""
+            };
             // The warning goes to this shell only (`B:`), which passes it on to the run: the run
-            // stops LIGGGHTS and keeps its last restart as the checkpoint (the ranks, a job step,
-            // would die of it).
+            // stops the code and keeps its last restart as the checkpoint (the code, signalled
+            // as well, would die of it).
             t = t.replacen(
                 &format!("#SBATCH --signal=USR1@{}\n", opts.signal_lead_s),
                 &format!("#SBATCH --signal=B:USR1@{}\n", opts.signal_lead_s),
                 1,
             );
-            t += &format!(
-                "if [ -f \"$run/checkpoint.bin\" ]; then\n    args=(run --resume \"$run\"{beds_arg})\nelse\n    \
-                 args=(run \"$campaign/cases/$id.toml\" --engine {engine} --out \"$run\"{beds_arg})\nfi\n"
-            );
             t += FORWARD_WARNING;
             t += &format!(
-                "{} \"${{args[@]}}\" --threads \"$SLURM_NTASKS\" --launcher srun --checkpoint-every {} --checkpoint-signal USR1 --quiet &\n",
+                "{} \"${{args[@]}}\" --threads {threads} --checkpoint-every {every} --checkpoint-signal USR1 --quiet &\n",
                 path_word(&opts.exe),
-                opts.checkpoint_every_s
             );
             t += WAIT_RUN;
-        } else {
-            t += &format!(
-                "srun {} run \"$campaign/cases/$id.toml\" --engine {engine} --out \"$run\"{beds_arg} --threads \"$SLURM_CPUS_PER_TASK\" --quiet\n",
-                path_word(&opts.exe)
-            );
-        }
-        if engine != "liggghts" {
-            t += "code=$?\n";
         }
         t += REQUEUE;
         Script { path: slurm.join("array.sh"), text: t }
@@ -487,6 +486,37 @@ mod tests {
         assert!(!t.contains("srun /opt") && !t.contains("--cpus-per-task=2"), "{t}");
         assert!(!t.contains("#SBATCH --signal=USR1"), "the ranks never get the warning: {t}");
         assert!(t.contains(&format!("campaign={}\n", camp.display())), "{t}");
+    }
+
+    /// A YADE member's task runs its OpenMP threads in the batch step, as children of the run,
+    /// which it starts in the background and passes the warning to; it resumes from a
+    /// checkpoint, reading the bed from the cache.
+    #[test]
+    fn yade_members_take_the_warning_in_the_batch_shell_and_resume() {
+        let tmp = tempfile::tempdir().unwrap();
+        let mut c = campaign(tmp.path());
+        c.manifest.engine = "yade".into();
+        let opts = SlurmOptions {
+            exe: "/opt/ejecta/bin/ejecta".into(),
+            cpus_per_task: 2,
+            beds: Some("/data/beds".into()),
+            ..Default::default()
+        };
+        let s = scripts(&c, &[(0, Action::Resume)], &[], &opts);
+        let t = &s.array.as_ref().unwrap().text;
+        for line in [
+            "#SBATCH --cpus-per-task=2\n",
+            "#SBATCH --signal=B:USR1@60\n",
+            "    args=(run --resume \"$run\" --beds /data/beds)\n",
+            "    args=(run \"$campaign/cases/$id.toml\" --engine yade --out \"$run\" --beds /data/beds)\n",
+            "\n/opt/ejecta/bin/ejecta \"${args[@]}\" --threads \"$SLURM_CPUS_PER_TASK\" --checkpoint-every 60 --checkpoint-signal USR1 --quiet &\n",
+            FORWARD_WARNING,
+            WAIT_RUN,
+            "scontrol requeue \"$task\"",
+        ] {
+            assert!(t.contains(line), "{line:?} missing from\n{t}");
+        }
+        assert!(!t.contains("srun ") && !t.contains("--ntasks") && !t.contains("--launcher"), "{t}");
     }
 
     /// The batch shell of a LIGGGHTS task passes the warning on to the run it started in the

@@ -1,14 +1,14 @@
 //! `ejecta run CASE [--engine native|liggghts|yade] [--out DIR] [--threads N] [--json]` and
-//! `ejecta run --resume DIR` (native). External engines: `--threads` is the MPI ranks (LIGGGHTS)
+//! `ejecta run --resume DIR`. External engines: `--threads` is the MPI ranks (LIGGGHTS)
 //! or OpenMP threads (YADE), `--wall-limit` the hard wall-clock limit (default 6 h), `--launcher
 //! srun` starts LIGGGHTS' ranks as a Slurm job step.
 //!
 //! A native run stopped by SIGINT, SIGTERM or `--checkpoint-signal` ([`super::signals`]) writes
 //! a checkpoint and an interim result.json (status `interrupted`) and exits 3; `--resume`
-//! continues it bit for bit. A LIGGGHTS run given `--checkpoint-every` writes restart files as it
-//! goes (one per hundredth of its steps, or per series sample with 0); stopped, it keeps the last
-//! complete one in a checkpoint, and `--resume` continues from it (`--bed`/`--beds` as for the
-//! first part).
+//! continues it bit for bit. A LIGGGHTS or YADE run given `--checkpoint-every` writes restart
+//! files as it goes (one per hundredth of its steps, or per series sample with 0); stopped, it
+//! keeps the last complete one in a checkpoint, and `--resume` continues from it (`--bed`/`--beds`
+//! as for the first part).
 
 use super::progress::Bar;
 use super::signals::{self, SignalArgs};
@@ -42,16 +42,16 @@ pub struct Args {
     #[arg(long)]
     json: bool,
     /// Write a checkpoint every this many wall-clock seconds (0 = at every series sample;
-    /// LIGGGHTS: given at all, a restart file at every hundredth of the run's steps, or at every
-    /// series sample with 0).
+    /// LIGGGHTS and YADE: given at all, a restart file at every hundredth of the run's steps, or
+    /// at every series sample with 0).
     #[arg(long)]
     checkpoint_every: Option<f64>,
     /// Continue the run in this directory from its checkpoint.
     #[arg(long, conflicts_with = "case")]
     resume: Option<PathBuf>,
     /// Stop after this many wall-clock seconds, leaving a checkpoint to resume from (external
-    /// engines: kill the code; LIGGGHTS with --checkpoint-every keeps its last restart as the
-    /// checkpoint, otherwise the run fails).
+    /// engines: kill the code; with --checkpoint-every its last restart becomes the checkpoint,
+    /// otherwise the run fails).
     #[arg(long)]
     wall_limit: Option<f64>,
     /// Bed cache directory (default: $EJECTA_BED_DIR or ./beds).
@@ -133,10 +133,7 @@ pub fn run(a: Args) -> Result<Outcome, InputError> {
         Some(dir) => checkpoint_tag(dir)? == *external::EXT_TAG,
         None => false,
     };
-    let restarts = external_engine == Some(Engine::Liggghts) && a.checkpoint_every.is_some();
-    if external_engine == Some(Engine::Yade) && a.checkpoint_every.is_some() {
-        return Err(anyhow!("--checkpoint-every: YADE runs write no restarts yet, so they cannot be resumed").into());
-    }
+    let restarts = external_engine.is_some() && a.checkpoint_every.is_some();
     let what = match external_engine {
         Some(e) if a.resume.is_none() && !restarts => format!(
             "stopping {e} (its bed preparation: with a checkpoint); without --checkpoint-every it cannot be resumed (again to exit at once)"

@@ -134,8 +134,8 @@ pub struct DeckOptions {
     pub box_headroom: f64,
     /// MPI ranks (LIGGGHTS) or OpenMP threads (YADE); 1 = serial.
     pub threads: usize,
-    /// Steps between the restart files a LIGGGHTS deck writes (a multiple of the series stride),
-    /// so that a stopped run can be resumed; `None` writes none. See [`restart_every`].
+    /// Steps between the restart files a deck writes (a multiple of the series stride), so that
+    /// a stopped run can be resumed; `None` writes none. See [`restart_every`].
     #[serde(default)]
     pub restart_every: Option<u64>,
 }
@@ -146,6 +146,52 @@ pub struct DeckOptions {
 pub fn restart_every(case: &Case, every_sample: bool) -> u64 {
     let s = Schedule::of(case, 0);
     if every_sample { s.every } else { s.max_steps.div_ceil(100).div_ceil(s.every) * s.every }
+}
+
+/// Marker a deck prints after each restart file is complete: `EJECTA_RESTART <step> <file>`.
+pub const RESTART_MARK: &str = "EJECTA_RESTART";
+
+/// The two restart files of `engine`'s decks, written in turn (relative to the deck
+/// directory): the one the last [`RESTART_MARK`] names is always complete.
+pub fn restart_files(engine: Engine) -> [&'static str; 2] {
+    match engine {
+        Engine::Yade => yade::deck::RESTART_FILES,
+        _ => liggghts::deck::RESTART_FILES,
+    }
+}
+
+/// The last restart a run's log announces complete: (step, file), from its last
+/// [`RESTART_MARK`].
+pub fn last_restart(log: &str) -> Option<(u64, String)> {
+    log.lines().rev().find_map(|l| {
+        let mut w = l.trim().strip_prefix(RESTART_MARK)?.split_whitespace();
+        let step = w.next()?.parse().ok()?;
+        Some((step, w.next()?.to_string()))
+    })
+}
+
+/// Where a deck's input starts: from the bed at step 0, or from a restart file written at `step`.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Start {
+    /// The bed, step 0.
+    Bed,
+    /// The code's restart `file` (relative to the deck directory), continuing at `step`.
+    Restart {
+        /// Step the restart was written at.
+        step: u64,
+        /// The restart file.
+        file: String,
+    },
+}
+
+impl Start {
+    /// The step the input starts at.
+    pub fn step(&self) -> u64 {
+        match self {
+            Start::Bed => 0,
+            Start::Restart { step, .. } => *step,
+        }
+    }
 }
 
 impl Default for DeckOptions {
@@ -643,7 +689,7 @@ fn finish_part(
     if r.status == Status::Ok {
         // Done: the checkpoint and the restart files are of no further use.
         let _ = std::fs::remove_file(dir.join("checkpoint.bin"));
-        for f in liggghts::deck::RESTART_FILES {
+        for f in restart_files(engine) {
             let _ = std::fs::remove_file(dir.join("deck").join(f));
         }
     } else if opts.deck.restart_every.is_some() {
@@ -664,7 +710,7 @@ fn write_checkpoint(
     let Part { engine, case, bed, deck, dir, opts } = *part;
     let log = dir.join("log");
     let text = std::fs::read(&log).map(|b| String::from_utf8_lossy(&b).into_owned()).unwrap_or_default();
-    let Some((step, file)) = liggghts::parse::last_restart(&text) else { return Ok(None) };
+    let Some((step, file)) = last_restart(&text) else { return Ok(None) };
     let path = dir.join("deck").join(&file);
     let bytes = std::fs::read(&path).map_err(io_err(&path))?;
     let cp = ExternalCheckpoint {
@@ -784,17 +830,29 @@ pub fn resume(dir: &Path, bed: &Bed, opts: &RunOptions) -> Result<RunResult, Ext
             message: "damaged restart file: its SHA-256 does not match the one recorded in the checkpoint".into(),
         });
     }
-    let start = liggghts::deck::Start::Restart { step: cp.step, file: cp.restart_file.clone() };
-    let cont = liggghts::deck::generate_from(&case, bed, &deck_opts, &start)?;
+    let start = Start::Restart { step: cp.step, file: cp.restart_file.clone() };
+    let cont = match engine {
+        Engine::Liggghts => liggghts::deck::generate_from(&case, bed, &deck_opts, &start)?,
+        Engine::Yade => yade::deck::generate_from(&case, bed, &deck_opts, &start)?,
+        Engine::Native => unreachable!("external checkpoints only"),
+    };
     let (name, input) = cont.files.iter().find(|(n, _)| *n == cont.manifest.input).expect("the input is in the deck");
     let ipath = deck_dir.join(name);
     crate::atomic::write(&ipath, input.as_bytes()).map_err(io_err(&ipath))?;
-    // Trajectories of parts after this restart (a part continued from it and stopped again
-    // before its next restart) are run again.
-    for s in liggghts::parse::trajectory_starts(&deck_dir)?.into_iter().filter(|&s| s > cp.step) {
-        let _ = std::fs::remove_file(deck_dir.join(liggghts::deck::traj_file(s)));
-    }
-    let mut cmd = liggghts::run::command(&binary, &cont.manifest, deck_opts.threads, opts.launcher);
+    // What parts after this restart wrote (a part continued from it and stopped again before its
+    // next restart) is run again.
+    let mut cmd = match engine {
+        Engine::Liggghts => {
+            for s in liggghts::parse::trajectory_starts(&deck_dir)?.into_iter().filter(|&s| s > cp.step) {
+                let _ = std::fs::remove_file(deck_dir.join(liggghts::deck::traj_file(s)));
+            }
+            liggghts::run::command(&binary, &cont.manifest, deck_opts.threads, opts.launcher)
+        }
+        _ => {
+            yade::parse::keep_trajectory_to(&deck_dir, cp.step, case.h)?;
+            yade::run::command(&binary, &cont.manifest, deck_opts.threads)
+        }
+    };
     cmd.current_dir(&deck_dir);
     let end = supervise(engine, &mut cmd, &dir.join("log"), opts)?;
     let opts = RunOptions { deck: deck_opts, ..opts.clone() };
@@ -908,7 +966,7 @@ fn collect(part: &Part, end: &ProcessEnd, started: String, resumed: bool) -> Res
     } else {
         match engine {
             Engine::Liggghts => liggghts::parse::log_error(liggghts::parse::last_part(&log_text)),
-            Engine::Yade => yade::parse::log_error(&log_text),
+            Engine::Yade => yade::parse::log_error(yade::parse::last_part(&log_text)),
             Engine::Native => unreachable!("external runs only"),
         }
     };

@@ -110,9 +110,9 @@ pub fn assert_resumed_like(resumed: &Path, straight: &Path) {
     );
 }
 
-/// The step of the last restart a LIGGGHTS run with restarts logged in run directory `run`
+/// The step of the last restart an external run with restarts logged in run directory `run`
 /// (`EJECTA_RESTART <step> <file>`), if any yet.
-pub fn last_liggghts_restart(run: &Path) -> Option<u64> {
+pub fn last_external_restart(run: &Path) -> Option<u64> {
     let log = std::fs::read_to_string(run.join("log")).unwrap_or_default();
     log.lines().rev().find_map(|l| l.strip_prefix("EJECTA_RESTART ")?.split(' ').next()?.parse::<u64>().ok())
 }
@@ -121,15 +121,43 @@ pub fn last_liggghts_restart(run: &Path) -> Option<u64> {
 /// `straight` did: status ok and marked resumed, the same metrics and steps, the same
 /// series.csv, and no checkpoint left.
 pub fn assert_liggghts_resumed_like(resumed: &Path, straight: &Path) {
+    assert_external_resumed_like(resumed, straight, 0.0);
+}
+
+/// Asserts that the resumed external run in `resumed` ended as the uninterrupted one in
+/// `straight` did: status ok and marked resumed, the same steps and ejected grains, every other
+/// metric and every series.csv value within `rel` of the uninterrupted one's (relative to the
+/// column's largest magnitude; 0 = the same series.csv byte for byte), and no checkpoint left.
+pub fn assert_external_resumed_like(resumed: &Path, straight: &Path, rel: f64) {
     let (a, b) = (result(straight), result(resumed));
     assert_eq!((b["status"].as_str(), b["provenance"]["resumed"].as_bool()), (Some("ok"), Some(true)), "{b}");
-    for key in ["ejected_mass_g", "ejected_grains", "penetration_depth_mm_final", "penetration_depth_mm_max", "steps"] {
+    for key in ["ejected_grains", "steps"] {
         assert_eq!(a[key], b[key], "{key}");
     }
-    assert_eq!(
+    for key in ["ejected_mass_g", "penetration_depth_mm_final", "penetration_depth_mm_max"] {
+        let (x, y) = (a[key].as_f64().unwrap(), b[key].as_f64().unwrap());
+        assert!((x - y).abs() <= rel * x.abs().max(y.abs()), "{key}: {y} resumed, {x} uninterrupted");
+    }
+    let (sa, sb) = (
         std::fs::read_to_string(straight.join("series.csv")).unwrap(),
         std::fs::read_to_string(resumed.join("series.csv")).unwrap(),
-        "the resumed run's series is the uninterrupted one's"
     );
+    if rel == 0.0 {
+        assert_eq!(sa, sb, "the resumed run's series is the uninterrupted one's");
+    } else {
+        let rows = |s: &str| -> Vec<Vec<f64>> {
+            s.lines().skip(1).map(|l| l.split(',').map(|x| x.parse().unwrap_or(f64::NAN)).collect()).collect()
+        };
+        let (ra, rb) = (rows(&sa), rows(&sb));
+        assert_eq!(ra.len(), rb.len(), "series rows");
+        for c in 0..ra[0].len() {
+            // Empty cells (no frame at that sample) must be empty in both.
+            let scale = ra.iter().map(|r| r[c].abs()).filter(|x| !x.is_nan()).fold(0.0, f64::max);
+            for (x, y) in ra.iter().zip(&rb) {
+                let same = (x[c].is_nan() && y[c].is_nan()) || (x[c] - y[c]).abs() <= rel * scale;
+                assert!(same, "column {c}: {} resumed, {} uninterrupted", y[c], x[c]);
+            }
+        }
+    }
     assert!(!resumed.join("checkpoint.bin").exists(), "a finished run keeps no checkpoint");
 }

@@ -320,7 +320,7 @@ fn processes_in(dir: &Path) -> Vec<u32> {
 
 /// The tiny cross-code cup run to `max_time` (s) on a lattice bed, written into `dir`: the case
 /// file and the bed file.
-fn tiny_liggghts_case(dir: &Path, max_time: f64) -> (PathBuf, PathBuf) {
+fn tiny_external_case(dir: &Path, max_time: f64) -> (PathBuf, PathBuf) {
     let text = std::fs::read_to_string(root().join("tests/cases/cross-tiny.toml"))
         .unwrap()
         .replace("max_time = 0.004", &format!("max_time = {max_time}"));
@@ -344,7 +344,7 @@ fn sigint_stops_an_external_code_and_its_run_leaves_no_result() {
         return;
     }
     let tmp = tempfile::tempdir().unwrap();
-    let (case_file, bed_csv) = tiny_liggghts_case(tmp.path(), 0.5);
+    let (case_file, bed_csv) = tiny_external_case(tmp.path(), 0.5);
     let out = tmp.path().join("run");
     let child = ejecta_process(
         &[
@@ -418,16 +418,34 @@ fn sigint_stops_a_validation_without_a_report() {
 /// restart file behind.
 #[test]
 fn a_killed_liggghts_run_resumes_to_the_uninterrupted_result() {
-    let test = "a_killed_liggghts_run_resumes_to_the_uninterrupted_result";
-    if let Err(e) = ejecta::external::locate(ejecta::case::Engine::Liggghts) {
+    // Stopped in the second half, after the projectile's strike: a restart written while it
+    // still strikes the bed does not continue bit for bit (docs/cross-code.md).
+    killed_external_run_resumes("a_killed_liggghts_run_resumes_to_the_uninterrupted_result", "liggghts", 0.012, 0.0);
+}
+
+/// The same for YADE (`O.save`/`O.load`). Its continuation is not bit for bit: YADE sums a
+/// loaded scene's contact forces in another order (docs/cross-code.md), so the series is
+/// compared to 1e-9 of each column's largest value.
+#[test]
+fn a_killed_yade_run_resumes_to_the_uninterrupted_result() {
+    killed_external_run_resumes("a_killed_yade_run_resumes_to_the_uninterrupted_result", "yade", 0.006, 1e-9);
+}
+
+/// Runs the tiny cup to `max_time` (s) with `engine` and `--checkpoint-every 0` straight, and
+/// again stopped by SIGTERM after a restart in the second half, checks the interim result and
+/// that a damaged restart is refused, resumes it and compares it with the straight run (`rel`,
+/// as [`super::common::assert_external_resumed_like`]).
+fn killed_external_run_resumes(test: &str, engine: &str, max_time: f64, rel: f64) {
+    let code = ejecta::case::Engine::from_name(engine).expect("an engine");
+    if let Err(e) = ejecta::external::locate(code) {
         super::common::skip(test, &e.to_string());
         return;
     }
     let tmp = tempfile::tempdir().unwrap();
-    let (case_file, bed_csv) = tiny_liggghts_case(tmp.path(), 0.012);
+    let (case_file, bed_csv) = tiny_external_case(tmp.path(), max_time);
     let args = |out: &Path| -> Vec<std::ffi::OsString> {
         let mut v: Vec<std::ffi::OsString> =
-            ["run", "--engine", "liggghts", "--threads", "1", "--quiet"].iter().map(Into::into).collect();
+            ["run", "--engine", engine, "--threads", "1", "--quiet"].iter().map(Into::into).collect();
         v.extend([case_file.as_os_str().into(), "--bed".into(), bed_csv.as_os_str().into()]);
         v.extend(["--checkpoint-every".into(), "0".into(), "--out".into(), out.as_os_str().into()]);
         v
@@ -439,11 +457,9 @@ fn a_killed_liggghts_run_resumes_to_the_uninterrupted_result() {
     let a = args(&out);
     let child = ejecta_process(&a.iter().map(|s| s.as_os_str()).collect::<Vec<_>>(), &[]);
     let total = result(&straight)["steps"].as_u64().unwrap();
-    // Stopped in the second half, after the projectile's strike: a restart written while it
-    // still strikes the bed does not continue bit for bit (docs/cross-code.md).
     let t0 = Instant::now();
-    while super::common::last_liggghts_restart(&out).is_none_or(|s| s < total / 2) {
-        assert!(t0.elapsed() < Duration::from_secs(120), "LIGGGHTS wrote no restarts in {}", out.display());
+    while super::common::last_external_restart(&out).is_none_or(|s| s < total / 2) {
+        assert!(t0.elapsed() < Duration::from_secs(120), "{engine} wrote no restarts in {}", out.display());
         std::thread::sleep(Duration::from_millis(5));
     }
     signal(&child, libc::SIGTERM);
@@ -455,10 +471,10 @@ fn a_killed_liggghts_run_resumes_to_the_uninterrupted_result() {
     assert!(steps >= total / 2 && steps < total, "stopped at step {steps} of {total}");
     assert!(out.join("checkpoint.bin").exists());
 
-    // The restart the checkpoint names is checked before LIGGGHTS reads it.
-    let restart = ["deck/out/restart.a", "deck/out/restart.b"]
+    // The restart the checkpoint names is checked before the code reads it.
+    let restart = ejecta::external::restart_files(code)
         .iter()
-        .map(|f| out.join(f))
+        .map(|f| out.join("deck").join(f))
         .find(|p| {
             let log = std::fs::read_to_string(out.join("log")).unwrap();
             let name = p.strip_prefix(out.join("deck")).unwrap().to_str().unwrap().to_string();
@@ -483,6 +499,6 @@ fn a_killed_liggghts_run_resumes_to_the_uninterrupted_result() {
 
     let o = resume(&out);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    super::common::assert_liggghts_resumed_like(&out, &straight);
+    super::common::assert_external_resumed_like(&out, &straight, rel);
     assert!(!restart.exists(), "a finished run keeps no restart files");
 }

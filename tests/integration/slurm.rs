@@ -9,7 +9,7 @@
 //! the members that are signalled or cancelled while they run, 1.5 s for the one that Slurm's
 //! own time limit cuts into segments.
 
-use super::common::{assert_liggghts_resumed_like, assert_resumed_like, ejecta, last_liggghts_restart, skip};
+use super::common::{assert_liggghts_resumed_like, assert_resumed_like, ejecta, last_external_restart, skip};
 use super::sweep::{collect, csv_rows, fixture_with, manifest, result, sweep, text};
 use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
@@ -561,7 +561,7 @@ fn slurm_warning_to_a_liggghts_member_checkpoints_requeues_and_resumes() {
     // Signalled after the projectile's strike: a restart written while it still strikes the bed
     // does not continue bit for bit (docs/cross-code.md).
     let t0 = Instant::now();
-    while last_liggghts_restart(&run_of(&camp)).is_none_or(|s| s < total / 2) {
+    while last_external_restart(&run_of(&camp)).is_none_or(|s| s < total / 2) {
         assert!(!run_of(&camp).join("result.json").exists(), "the member ended before it was signalled");
         assert!(t0.elapsed() < PATIENCE, "no restart in the second half:\n{}", logs(&camp));
         std::thread::sleep(Duration::from_millis(5));

@@ -414,7 +414,7 @@ fn a_liggghts_member_stopped_by_sigterm_is_resumed_by_the_next_sweep() {
     // Stopped after the projectile's strike: a restart written while it still strikes the bed
     // does not continue bit for bit (docs/cross-code.md).
     let t0 = Instant::now();
-    while super::common::last_liggghts_restart(&run_of(&camp)).is_none_or(|s| s < total / 2) {
+    while super::common::last_external_restart(&run_of(&camp)).is_none_or(|s| s < total / 2) {
         assert!(child.try_wait().unwrap().is_none(), "the sweep ended before its member's second half");
         assert!(t0.elapsed() < Duration::from_secs(180), "no restart in the second half");
         std::thread::sleep(Duration::from_millis(5));

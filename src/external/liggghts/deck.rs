@@ -15,8 +15,8 @@
 use crate::bed::Bed;
 use crate::case::{Case, ProjectileModel};
 use crate::external::{
-    DeckOptions, Engine, ExternalError, Manifest, Pair, PairConstants, ProjectileForm, Schedule, check_case, meshes,
-    native_only_notes, num,
+    DeckOptions, Engine, ExternalError, Manifest, Pair, PairConstants, ProjectileForm, RESTART_MARK, Schedule, Start,
+    check_case, meshes, native_only_notes, num,
 };
 use std::f64::consts::PI;
 use std::fmt::Write;
@@ -28,9 +28,6 @@ pub const INPUT: &str = "in.liggghts";
 pub fn traj_file(start: u64) -> String {
     format!("out/traj_{start:09}.txt")
 }
-
-/// Marker printed after each restart file is complete: `EJECTA_RESTART <step> <file>`.
-pub const RESTART_MARK: &str = "EJECTA_RESTART";
 
 /// The two restart files, written in turn: the one the last marker names is always complete.
 pub const RESTART_FILES: [&str; 2] = ["out/restart.a", "out/restart.b"];
@@ -96,20 +93,6 @@ pub fn contact_section(case: &Case, nt: usize) -> String {
         writeln!(s, "pair_style gran model hooke/stiffness tangential history{roll_kw} absolute_damping on{limit_kw}");
     s.push_str("pair_coeff * *\n");
     s
-}
-
-/// Where a deck's input starts: from the bed at step 0, or from a restart file written at `step`.
-#[derive(Clone, Debug, PartialEq)]
-pub enum Start {
-    /// `read_data bed.data`, step 0.
-    Bed,
-    /// `read_restart file` (relative to the deck directory), continuing at `step`.
-    Restart {
-        /// Step the restart was written at.
-        step: u64,
-        /// The restart file.
-        file: String,
-    },
 }
 
 /// Name of the input that continues a run from the restart written at `step`.

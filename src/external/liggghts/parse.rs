@@ -1,7 +1,7 @@
 //! Reading a finished LIGGGHTS run: the version from the log header, ERROR lines, the trajectory
 //! written by `fix print` and the `write_dump` frames.
 
-use super::deck::{DONE, RESTART_MARK, TRAJ_LAST, frame_file, traj_file};
+use super::deck::{DONE, TRAJ_LAST, frame_file, traj_file};
 use crate::external::{ExternalError, Manifest, Outputs, parse_frame, parse_trajectory};
 use std::path::Path;
 
@@ -32,15 +32,6 @@ pub fn log_error(log: &str) -> Option<String> {
 
 fn read(path: &Path) -> Result<String, ExternalError> {
     std::fs::read_to_string(path).map_err(|e| ExternalError::Io { path: path.to_path_buf(), source: e })
-}
-
-/// The last restart the log announces complete: (step, file), from its last [`RESTART_MARK`].
-pub fn last_restart(log: &str) -> Option<(u64, String)> {
-    log.lines().rev().find_map(|l| {
-        let mut w = l.trim().strip_prefix(RESTART_MARK)?.split_whitespace();
-        let step = w.next()?.parse().ok()?;
-        Some((step, w.next()?.to_string()))
-    })
 }
 
 /// The steps the trajectory files in `deck_dir` start at, ascending: 0 and the step of every

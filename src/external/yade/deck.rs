@@ -14,8 +14,8 @@
 use crate::bed::Bed;
 use crate::case::{Case, ProjectileModel};
 use crate::external::{
-    Deck, DeckOptions, Engine, ExternalError, Manifest, Pair, PairConstants, ProjectileForm, Schedule, check_case,
-    meshes, native_only_notes, num,
+    Deck, DeckOptions, Engine, ExternalError, Manifest, Pair, PairConstants, ProjectileForm, RESTART_MARK, Schedule,
+    Start, check_case, meshes, native_only_notes, num,
 };
 pub use crate::model::yade::{ViscElPair, viscel_pair};
 
@@ -30,6 +30,15 @@ pub const TRAJ: &str = "out/traj.txt";
 pub const DONE: &str = "out/done.txt";
 /// Line printed with the YADE version.
 pub const VERSION_TAG: &str = "EJECTA_ENGINE_VERSION";
+
+/// The two restart files (`O.save`, YADE's binary format), written in turn: the one the last
+/// [`RESTART_MARK`] names is always complete.
+pub const RESTART_FILES: [&str; 2] = ["out/restart.a.yade", "out/restart.b.yade"];
+
+/// Name of the script that continues a run from the restart written at `step`.
+pub fn resume_input(step: u64) -> String {
+    format!("impact_resume_{step:09}.py")
+}
 
 /// Frame file at `step`.
 pub fn frame_file(step: u64) -> String {
@@ -95,6 +104,17 @@ pub fn materials_section(case: &Case, vp: &[(PairConstants, ViscElPair)]) -> Str
 
 /// Generates the deck (see the module docs).
 pub fn generate(case: &Case, bed: &Bed, opts: &DeckOptions) -> Result<Deck, ExternalError> {
+    generate_from(case, bed, opts, &Start::Bed)
+}
+
+/// Generates the deck with its script starting at `start`. For a restart the script is named
+/// [`resume_input`]: it builds the same scene from the bed (so that every body id and the
+/// projectile's initial height are the first run's), then `O.load`s the restart (bodies,
+/// contacts with their history, engines, step and time) and runs the steps left, appending to the
+/// trajectory. With `opts.restart_every` the script `O.save`s a restart after every such step
+/// (after the step's trajectory row and frame), to the next of [`RESTART_FILES`], and prints its
+/// [`RESTART_MARK`].
+pub fn generate_from(case: &Case, bed: &Bed, opts: &DeckOptions, start: &Start) -> Result<Deck, ExternalError> {
     let engine = Engine::Yade;
     let form = check_case(engine, case, bed)?;
     if [case.materials.grain, case.materials.wall, case.materials.projectile].iter().any(|m| m.mu_r > 0.0) {
@@ -195,6 +215,7 @@ pub fn generate(case: &Case, bed: &Bed, opts: &DeckOptions) -> Result<Deck, Exte
         let _ = writeln!(s, "# - {nline}");
     }
     s.push_str("import sys, time\nimport yade, yade.config\nfrom yade import ymport, utils\n");
+    let _ = writeln!(s, "RESTART_MARK = '{RESTART_MARK}'");
     let _ = writeln!(s, "print('{VERSION_TAG}', 'YADE ' + yade.config.version, flush=True)");
     let _ = writeln!(s, "H_STEP = {}", num(case.h));
     let _ = writeln!(s, "EVERY = {}", sched.every);
@@ -271,7 +292,25 @@ pub fn generate(case: &Case, bed: &Bed, opts: &DeckOptions) -> Result<Deck, Exte
         num(-case.gravity)
     );
     s.push_str("O.dt = H_STEP\n");
-    let _ = writeln!(s, "traj = open('{TRAJ}', 'w')\ntraj.write('# t_s tip_z_m vz_m_s fz_n\\n')");
+    let pid = if form == ProjectileForm::Mesh { "cid" } else { "pid" };
+    match start {
+        Start::Bed => {
+            let _ = writeln!(s, "traj = open('{TRAJ}', 'w')\ntraj.write('# t_s tip_z_m vz_m_s fz_n\\n')");
+        }
+        Start::Restart { step, file } => {
+            let _ = writeln!(
+                s,
+                "# Continue from the restart of step {step}: the scene built above gives the body ids and ZC0.\nO.load('{file}')\nif O.iter != {step}:\n    raise SystemExit('EJECTA_ERROR the restart {file} is of step %d, not {step}' % O.iter)\npb = O.bodies[{pid}]\ntraj = open('{TRAJ}', 'a')"
+            );
+        }
+    }
+    // The frames up to the start are written (a restart's step after its frame).
+    let _ = match start {
+        Start::Bed => writeln!(s, "nf = 0"),
+        Start::Restart { step, .. } => writeln!(s, "nf = len([f for f in FRAMES if f <= {step}])"),
+    };
+    let _ = writeln!(s, "RESTART_EVERY = {}", opts.restart_every.unwrap_or(0));
+    let _ = writeln!(s, "RESTARTS = ['{}', '{}']", RESTART_FILES[0], RESTART_FILES[1]);
     s.push_str(
         "def record():
     if BLOCKED and (abs(pb.state.pos[0] - XY0[0]) > 1e-12 or abs(pb.state.pos[1] - XY0[1]) > 1e-12 or pb.state.angVel.norm() > 1e-9):
@@ -288,7 +327,6 @@ def frame(step):
             x, v, w = b.state.pos, b.state.vel, b.state.angVel
             f.write('%d %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g\\n' % (k, x[0], x[1], x[2], v[0], v[1], v[2], w[0], w[1], w[2], b.shape.radius, b.state.mass))
 t0 = time.time()
-nf = 0
 while O.iter < MAX_STEPS:
     n = min(EVERY - O.iter % EVERY, MAX_STEPS - O.iter, (FRAMES[nf] if nf < len(FRAMES) else MAX_STEPS) - O.iter)
     O.run(n, True)
@@ -297,6 +335,11 @@ while O.iter < MAX_STEPS:
     while nf < len(FRAMES) and FRAMES[nf] == O.iter:
         frame(O.iter)
         nf += 1
+    if RESTART_EVERY and O.iter % RESTART_EVERY == 0 and O.iter < MAX_STEPS:
+        traj.flush()   # every row up to the restart is on disk before its marker
+        f = RESTARTS[(O.iter // RESTART_EVERY - 1) % 2]
+        O.save(f)
+        print('%s %d %s' % (RESTART_MARK, O.iter, f), flush=True)
     if O.iter % (EVERY*50) == 0:
         print('step %d of %d, %.1f s' % (O.iter, MAX_STEPS, time.time() - t0), flush=True)
 traj.close()
@@ -323,7 +366,12 @@ traj.close()
         pairs: vp.iter().map(|(c, _)| *c).collect(),
         notes,
     };
-    let mut files = vec![(INPUT.to_string(), s), ("bed.txt".to_string(), bedtxt)];
+    let input = match start {
+        Start::Bed => INPUT.to_string(),
+        Start::Restart { step, .. } => resume_input(*step),
+    };
+    let manifest = Manifest { input: input.clone(), ..manifest };
+    let mut files = vec![(input, s), ("bed.txt".to_string(), bedtxt)];
     files.extend(meshes(case, opts, form, engine)?);
     files.push(("deck.json".into(), serde_json::to_string_pretty(&manifest).expect("manifest serialises") + "\n"));
     Ok(Deck { files, manifest })
@@ -365,6 +413,45 @@ mod tests {
         }
         let free = script("sphere15", Some("free_sphere"));
         assert!(!free.contains("blockedDOFs = 'xyXYZ'") && free.contains("BLOCKED = False"));
+    }
+
+    /// With restarts the script saves one after every `restart_every` steps (but the last), to
+    /// the two files in turn, after the step's row and frame; the continuation builds the same
+    /// scene, loads the restart, checks its step, appends to the trajectory and skips the frames
+    /// already written.
+    #[test]
+    fn restarts_alternate_and_a_continuation_loads_the_restart() {
+        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+        let case = Case::from_file(&root.join("cases/ci/cone90-ps2.toml")).unwrap();
+        let bed = Bed::load_cached(&root.join("beds"), &case.bed).unwrap().expect("CI bed committed");
+        let every = crate::external::restart_every(&case, false);
+        let opts = DeckOptions { restart_every: Some(every), ..DeckOptions::default() };
+        let fresh = generate(&case, &bed, &opts).unwrap();
+        let py = &fresh.files.iter().find(|(n, _)| n == INPUT).expect("impact.py").1;
+        assert!(py.contains(&format!("RESTART_EVERY = {every}\n")), "restart stride");
+        let (row, frame, save) = (
+            py.find("        record()").unwrap(),
+            py.find("        frame(O.iter)").unwrap(),
+            py.find("O.save(f)").unwrap(),
+        );
+        assert!(row < save && frame < save, "a restart comes after its step's row and frame");
+        assert!(py.contains("traj.flush()"), "the rows are on disk before the marker");
+        assert!(py.contains("traj = open('out/traj.txt', 'w')") && py.contains("nf = 0\n") && !py.contains("O.load"));
+        let plain = generate(&case, &bed, &DeckOptions::default()).unwrap();
+        assert!(plain.files[0].1.contains("RESTART_EVERY = 0\n"), "no restarts without restart_every");
+
+        let start = Start::Restart { step: 4 * every, file: RESTART_FILES[1].into() };
+        let cont = generate_from(&case, &bed, &opts, &start).unwrap();
+        assert_eq!(cont.manifest.input, resume_input(4 * every));
+        let py2 = &cont.files.iter().find(|(n, _)| *n == cont.manifest.input).expect("the continuation").1;
+        let load = py2.find("O.load('out/restart.b.yade')").expect("loads the restart");
+        assert!(py2.find("grains.append(O.bodies.append(b))").unwrap() < load, "the scene is built first");
+        assert!(py2.contains(&format!("if O.iter != {}:", 4 * every)) && py2.contains("pb = O.bodies[cid]"));
+        assert!(py2.contains("traj = open('out/traj.txt', 'a')") && !py2.contains("traj.write('# t_s"));
+        assert!(py2.contains(&format!("nf = len([f for f in FRAMES if f <= {}])", 4 * every)));
+        // Everything else is the first script's.
+        let strip = |s: &str| s.lines().filter(|l| !l.contains("traj") && !l.starts_with("nf =")).count();
+        assert_eq!(strip(py2), strip(py) + 5, "a comment, the load, its check and the projectile's handle");
     }
 
     #[test]

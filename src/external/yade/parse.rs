@@ -12,6 +12,32 @@ pub fn version(log: &str) -> Option<String> {
     Some(l[VERSION_TAG.len()..].trim().to_string())
 }
 
+/// The log of the last part of a run continued from restarts (each part appends to the log):
+/// from its last version line on.
+pub fn last_part(log: &str) -> &str {
+    log.rfind(VERSION_TAG).map_or(log, |k| &log[k..])
+}
+
+/// Cuts the trajectory of the run in `deck_dir` after the row of `step` (time step `h`, s), for
+/// a continuation from the restart written at `step`: the part that wrote the restart may have
+/// run on, and its last line may be cut off.
+pub fn keep_trajectory_to(deck_dir: &Path, step: u64, h: f64) -> Result<(), ExternalError> {
+    let p = deck_dir.join(TRAJ);
+    let text = read(&p)?;
+    let mut kept = String::new();
+    for l in text.split_inclusive('\n') {
+        let w: Vec<&str> = l.split_whitespace().collect();
+        let t = w.first().and_then(|t| t.parse::<f64>().ok());
+        let keep = l.trim_start().starts_with('#')
+            || (l.ends_with('\n') && w.len() == 4 && t.is_some_and(|t| (t / h).round() as u64 <= step));
+        if !keep {
+            break;
+        }
+        kept.push_str(l);
+    }
+    crate::atomic::write(&p, kept.as_bytes()).map_err(|e| ExternalError::Io { path: p.clone(), source: e })
+}
+
 /// A failure visible in the log: a Python traceback, an assertion, or no end marker.
 pub fn log_error(log: &str) -> Option<String> {
     if let Some(l) = log.lines().find(|l| l.starts_with("EJECTA_ERROR")) {
@@ -68,6 +94,28 @@ mod tests {
         assert_eq!(loop_time("steps in 3.417 s"), None);
         assert_eq!(loop_time("2000 steps in fast s"), None);
         assert_eq!(loop_time(""), None);
+    }
+
+    /// A continuation keeps the rows up to its restart's step; a later row, a cut-off line and
+    /// what follows them go.
+    #[test]
+    fn the_trajectory_is_cut_after_the_restart_s_row() {
+        let dir = tempfile::tempdir().unwrap();
+        std::fs::create_dir_all(dir.path().join("out")).unwrap();
+        let h = 0.5e-6;
+        let rows = "# t_s tip_z_m vz_m_s fz_n\n5e-05 0.1 -11 0\n0.0001 0.09 -10 3\n0.00015 0.08 -9 4\n0.0002 0.07";
+        std::fs::write(dir.path().join(TRAJ), rows).unwrap();
+        keep_trajectory_to(dir.path(), 200, h).unwrap();
+        let kept = std::fs::read_to_string(dir.path().join(TRAJ)).unwrap();
+        assert_eq!(kept, "# t_s tip_z_m vz_m_s fz_n\n5e-05 0.1 -11 0\n0.0001 0.09 -10 3\n");
+        std::fs::write(dir.path().join(TRAJ), rows).unwrap();
+        keep_trajectory_to(dir.path(), 400, h).unwrap();
+        let kept = std::fs::read_to_string(dir.path().join(TRAJ)).unwrap();
+        assert!(kept.ends_with("-9 4\n"), "the cut-off last line goes: {kept:?}");
+        assert_eq!(
+            last_part("EJECTA_ENGINE_VERSION YADE\nx\nEJECTA_ENGINE_VERSION YADE\ny\n"),
+            "EJECTA_ENGINE_VERSION YADE\ny\n"
+        );
     }
 
     #[test]
