@@ -16,6 +16,7 @@
 import sys, time
 import yade, yade.config
 from yade import ymport, utils
+RESTART_MARK = 'EJECTA_RESTART'
 print('EJECTA_ENGINE_VERSION', 'YADE ' + yade.config.version, flush=True)
 H_STEP = 5.673049216623408e-7
 EVERY = 176
@@ -69,6 +70,9 @@ O.engines = [
 O.dt = H_STEP
 traj = open('out/traj.txt', 'w')
 traj.write('# t_s tip_z_m vz_m_s fz_n\n')
+nf = 0
+RESTART_EVERY = 0
+RESTARTS = ['out/restart.a.yade', 'out/restart.b.yade']
 def record():
     if BLOCKED and (abs(pb.state.pos[0] - XY0[0]) > 1e-12 or abs(pb.state.pos[1] - XY0[1]) > 1e-12 or pb.state.angVel.norm() > 1e-9):
         raise SystemExit('EJECTA_ERROR the 1-DOF projectile moved sideways or turned: pos %s, angVel %s' % (pb.state.pos, pb.state.angVel))
@@ -84,7 +88,6 @@ def frame(step):
             x, v, w = b.state.pos, b.state.vel, b.state.angVel
             f.write('%d %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n' % (k, x[0], x[1], x[2], v[0], v[1], v[2], w[0], w[1], w[2], b.shape.radius, b.state.mass))
 t0 = time.time()
-nf = 0
 while O.iter < MAX_STEPS:
     n = min(EVERY - O.iter % EVERY, MAX_STEPS - O.iter, (FRAMES[nf] if nf < len(FRAMES) else MAX_STEPS) - O.iter)
     O.run(n, True)
@@ -93,6 +96,11 @@ while O.iter < MAX_STEPS:
     while nf < len(FRAMES) and FRAMES[nf] == O.iter:
         frame(O.iter)
         nf += 1
+    if RESTART_EVERY and O.iter % RESTART_EVERY == 0 and O.iter < MAX_STEPS:
+        traj.flush()   # every row up to the restart is on disk before its marker
+        f = RESTARTS[(O.iter // RESTART_EVERY - 1) % 2]
+        O.save(f)
+        print('%s %d %s' % (RESTART_MARK, O.iter, f), flush=True)
     if O.iter % (EVERY*50) == 0:
         print('step %d of %d, %.1f s' % (O.iter, MAX_STEPS, time.time() - t0), flush=True)
 traj.close()
