@@ -55,6 +55,9 @@ pub struct PhaseResult {
     /// all), from [`crate::external::ProcessEnd::peak_rss_bytes`]; `None` for native rows (the
     /// bench's own process peak is `peak_rss_bytes` of the JSON document).
     pub peak_rss_bytes: Option<u64>,
+    /// Share of the grains asleep at the start of a phase from a run's checkpoint
+    /// ([`checkpoint_phase`]); `None` for the other phases.
+    pub asleep_fraction: Option<f64>,
 }
 
 fn measure(
@@ -95,7 +98,26 @@ fn measure(
         heap: Some(w.heap_breakdown()),
         state_hash: w.state_hash(),
         peak_rss_bytes: None,
+        asleep_fraction: None,
     })
+}
+
+/// `steps` timed steps of a run's state at its checkpoint (`world`, as
+/// [`native::checkpoint_world`] loads it), after `warmup`; the phase is named by its simulated
+/// time, `t=0.4200s`, and its share of sleeping grains is in the row's `asleep_fraction`.
+pub fn checkpoint_phase(
+    label: &str,
+    world: World,
+    threads: usize,
+    warmup: u64,
+    steps: u64,
+) -> Result<PhaseResult, crate::engine::Diverged> {
+    let phase = format!("t={:.4}s", world.time);
+    let sleep = world.cfg.sleep;
+    let asleep =
+        world.particles.quiet.iter().filter(|&&q| sleep.asleep(q)).count() as f64 / world.particles.len().max(1) as f64;
+    let r = measure(label, &phase, world, threads, warmup, steps)?;
+    Ok(PhaseResult { asleep_fraction: Some(asleep), ..r })
 }
 
 /// The static variant of an impact case: the same bed, constants and projectile, but the
@@ -248,6 +270,7 @@ pub fn external_phase(
         heap: None,
         state_hash: String::new(),
         peak_rss_bytes: r.peak_rss_bytes,
+        asleep_fraction: None,
     })
 }
 

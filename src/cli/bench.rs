@@ -1,5 +1,5 @@
 //! `ejecta bench [--case CASE ...] [--threads 1,2] [--static-steps N] [--impact-ms T]
-//! [--vs liggghts|yade] [--json]`.
+//! [--vs liggghts|yade] [--json]` and `ejecta bench --from-run RUNDIR [--run-steps N]`.
 
 use super::{InputError, Outcome};
 use anyhow::anyhow;
@@ -48,6 +48,14 @@ pub struct Args {
     /// Override the case's time step (s) (e.g. 3e-7 with --kn 1e7).
     #[arg(long)]
     h: Option<f64>,
+    /// Measure a run's own state instead of a case's bed: the run directory's checkpoint (a run
+    /// stopped with `--wall-limit` or a signal, or one still running with `--checkpoint-every`),
+    /// `--run-steps` steps at each thread count. Repeatable; replaces `--case`.
+    #[arg(long = "from-run", conflicts_with_all = ["cases", "vs", "tiles"])]
+    from_run: Vec<PathBuf>,
+    /// Timed steps of each `--from-run` phase.
+    #[arg(long, default_value_t = 2000)]
+    run_steps: u64,
     /// Also measure the static phase of this many side-by-side copies of each bed (e.g. 40 copies
     /// of the 5,233-grain bed = 209,320 grains, for the cost-per-grain scaling to the 3-mm bed's
     /// ≈210k before that bed is prepared).
@@ -75,6 +83,20 @@ pub fn run(a: Args) -> Result<Outcome, InputError> {
     }
     let mut results: Vec<PhaseResult> = Vec::new();
     let mut ratios: Vec<Ratio> = Vec::new();
+    for dir in &a.from_run {
+        for &t in &a.threads {
+            let (case, world) = ejecta::runner::native::checkpoint_world(dir)?;
+            eprintln!(
+                "bench {}: its checkpoint at t = {:.4} s, {t} thread(s), {} steps",
+                case.name, world.time, a.run_steps
+            );
+            let r = bench::checkpoint_phase(&case.name, world, t, 0, a.run_steps)
+                .map_err(|e| anyhow!("the run's state diverged: {e}"))?;
+            print_row(&r, a.json);
+            results.push(r);
+        }
+    }
+    let cases = if a.from_run.is_empty() { cases } else { Vec::new() };
     for path in &cases {
         if !path.exists() && !explicit {
             continue;
@@ -283,8 +305,9 @@ fn print_row(r: &PhaseResult, json: bool) {
         println!("{head}  (the code's loop time)  memory: its own report {own}, peak resident {rss}");
         return;
     }
+    let asleep = r.asleep_fraction.map(|f| format!("  {:.1} % asleep", 100.0 * f)).unwrap_or_default();
     println!(
-        "{head}  [nbr {:4.1}% pairs {:4.1}% walls {:4.1}% integ {:4.1}%]  rebuilds {:5}  pairs/grain {:.2}  heap {:.0} B/grain",
+        "{head}  [nbr {:4.1}% pairs {:4.1}% walls {:4.1}% integ {:4.1}%]  rebuilds {:5}  pairs/grain {:.2}  heap {:.0} B/grain{asleep}",
         100.0 * r.neighbors_s / total,
         100.0 * r.pairs_s / total,
         100.0 * r.walls_s / total,

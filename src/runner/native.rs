@@ -320,8 +320,8 @@ pub fn run(
 /// Tag of run checkpoints ([`crate::checkpoint`]).
 const RUN_TAG: &[u8; 8] = b"EJ-RUN  ";
 
-/// Continues the run in `dir` from its last checkpoint.
-pub fn resume(dir: &Path, opts: &Options, progress: &mut dyn Progress) -> Result<RunResult, RunError> {
+/// The case and the run state of the run in `dir` at its last checkpoint, ready to step.
+fn load_checkpoint(dir: &Path) -> Result<(Case, RunState), RunError> {
     let case_path = dir.join("case.json");
     let text = std::fs::read_to_string(&case_path).map_err(|e| RunError::Io { path: case_path.clone(), source: e })?;
     let case: Case =
@@ -334,6 +334,18 @@ pub fn resume(dir: &Path, opts: &Options, progress: &mut dyn Progress) -> Result
     // The spring frame is not in the checkpoint (its layout predates the option): from the case.
     st.world.cfg.options.spring_frame = case.spring_frame;
     st.world.cfg.options.facet_point = case.facet_point;
+    Ok((case, st))
+}
+
+/// The case and the world of the run in `dir` at its last checkpoint (for `ejecta bench
+/// --from-run`: the speed of a run's own state, e.g. a bed mostly asleep late in a run).
+pub fn checkpoint_world(dir: &Path) -> Result<(Case, World), RunError> {
+    load_checkpoint(dir).map(|(case, st)| (case, st.world))
+}
+
+/// Continues the run in `dir` from its last checkpoint.
+pub fn resume(dir: &Path, opts: &Options, progress: &mut dyn Progress) -> Result<RunResult, RunError> {
+    let (case, mut st) = load_checkpoint(dir)?;
     st.resumed = true;
     st.check_stop |= opts.check_stop;
     drive(&case, st, dir, opts, progress)

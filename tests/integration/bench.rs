@@ -146,3 +146,46 @@ fn bench_vs_liggghts_runs_it_on_the_same_bed_and_steps() {
 fn bench_vs_yade_runs_it_on_the_same_bed_and_steps() {
     check_vs(Engine::Yade, "bench_vs_yade_runs_it_on_the_same_bed_and_steps");
 }
+
+/// `--from-run` measures a run's state at its checkpoint: one row per thread count, named by the
+/// checkpoint's simulated time, with the share asleep, and the thread counts agree bit for bit.
+#[test]
+fn bench_from_a_run_measures_its_checkpoint_state() {
+    let tmp = tempfile::tempdir().unwrap();
+    tiny_bed_cache(tmp.path());
+    let run = tmp.path().join("run");
+    let text = std::fs::read_to_string(root().join(CASE)).unwrap().replace("[run]\n", "[run]\nsleep_speed = 1e-4\n");
+    let case = tmp.path().join("sleepy.toml");
+    std::fs::write(&case, text).unwrap();
+    // Stopped early by its wall-time limit, it leaves a checkpoint (exit 3).
+    let o = ejecta()
+        .arg("run")
+        .arg(&case)
+        .args(["--threads", "1", "--quiet", "--wall-limit", "0.3", "--beds"])
+        .arg(tmp.path())
+        .arg("--out")
+        .arg(&run)
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(3), "{}", String::from_utf8_lossy(&o.stderr));
+    let out = ejecta()
+        .args(["bench", "--threads", "1,2", "--run-steps", "30", "--json", "--from-run"])
+        .arg(&run)
+        .assert()
+        .success()
+        .get_output()
+        .stdout
+        .clone();
+    let v: Value = serde_json::from_slice(&out).unwrap();
+    let r = v["results"].as_array().unwrap();
+    assert_eq!(r.len(), 2, "one row per thread count: {v}");
+    let t = super::common::result(&run)["sim_time_s"].as_f64().unwrap();
+    for row in r {
+        assert_eq!(row["phase"].as_str(), Some(format!("t={t:.4}s").as_str()), "{row}");
+        assert_eq!(row["steps"].as_u64(), Some(30));
+        let asleep = f(row, "asleep_fraction");
+        assert!((0.0..=1.0).contains(&asleep), "{row}");
+    }
+    assert_eq!(r[0]["state_hash"], r[1]["state_hash"], "1 and 2 threads agree bit for bit");
+    assert_ne!(r[0]["state_hash"].as_str().unwrap().len(), 0);
+}
