@@ -184,16 +184,6 @@ pub enum Start {
     },
 }
 
-impl Start {
-    /// The step the input starts at.
-    pub fn step(&self) -> u64 {
-        match self {
-            Start::Bed => 0,
-            Start::Restart { step, .. } => *step,
-        }
-    }
-}
-
 impl Default for DeckOptions {
     fn default() -> Self {
         Self {
