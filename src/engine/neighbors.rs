@@ -78,6 +78,82 @@ pub struct NeighborList {
     pub ref_pos: Vec<DVec3>,
     /// Number of rebuilds so far.
     pub rebuilds: u64,
+    /// Of those, rebuilds that redid only the rows touching grains that moved (see
+    /// [`NeighborList::rebuild`]). Not stored in checkpoints.
+    #[serde(skip)]
+    pub partial_rebuilds: u64,
+    /// Largest share of the grains (dimensionless, 0–1) that may have moved since the last
+    /// rebuild for the next one to be partial; 0 makes every rebuild full. Not stored in
+    /// checkpoints.
+    #[serde(skip, default = "default_partial_share")]
+    pub partial_share: f64,
+    /// The cell grid of the last rebuild, kept for a partial one. Not stored in checkpoints (a
+    /// loaded list's first rebuild is full).
+    #[serde(skip)]
+    grid: Option<Grid>,
+}
+
+/// The default of [`NeighborList::partial_share`]: a rebuild is partial while at most a quarter
+/// of the grains moved since the last one (docs/performance.md, sleeping).
+pub const PARTIAL_SHARE: f64 = 0.25;
+
+fn default_partial_share() -> f64 {
+    PARTIAL_SHARE
+}
+
+/// A cell grid: cells of edge `cell` from the corner `lo`, `dims` cells along each axis, with
+/// every grain's cell key at its position at the last rebuild, sorted.
+#[derive(Clone, Debug, Default)]
+struct Grid {
+    lo: DVec3,
+    cell: f64,
+    dims: [i64; 3],
+    skin: f64,
+    r_max: f64,
+    /// (cell key, grain), ascending.
+    keyed: Vec<(i64, u32)>,
+}
+
+impl Grid {
+    /// Cell coordinates of `x`, clamped to the grid's inner cells so that the ±1 neighbourhood
+    /// of every cell is inside the grid. Clamping is monotone and never widens a gap, so two
+    /// grains closer than a cell edge stay in neighbouring cells even outside the bounds the
+    /// grid was made for (a grain that flew off since).
+    #[inline]
+    fn coord(&self, x: DVec3) -> (i64, i64, i64) {
+        let c = ((x - self.lo) / self.cell).floor();
+        let clamp = |v: f64, d: i64| (v.clamp(0.0, (d - 3) as f64) as i64) + 1;
+        (clamp(c.x, self.dims[0]), clamp(c.y, self.dims[1]), clamp(c.z, self.dims[2]))
+    }
+
+    /// Cell order: slabs of SLAB cell rows in y, each slab layer by layer in z, rows in y, cells
+    /// in x. Consecutive x cells stay consecutive (the searches scan x ranges), and a work item
+    /// of CHUNK grains spans several layers of a narrow slab, so most of its pairs stay inside
+    /// it (docs/performance.md, memory per grain).
+    #[inline]
+    fn key(&self, (cx, cy, cz): (i64, i64, i64)) -> i64 {
+        let [nx, _, nz] = self.dims;
+        ((cy / SLAB * nz + cz) * SLAB + cy % SLAB) * nx + cx
+    }
+
+    /// Calls `f(b)` for every grain `b` of the 27 cells around grain position `x` (in `keyed`).
+    #[inline]
+    fn around(&self, x: DVec3, mut f: impl FnMut(usize)) {
+        let (cx, cy, cz) = self.coord(x);
+        for dz in -1..=1 {
+            for dy in -1..=1 {
+                let k0 = self.key((cx - 1, cy + dy, cz + dz));
+                let k1 = self.key((cx + 1, cy + dy, cz + dz));
+                let start = self.keyed.partition_point(|e| e.0 < k0);
+                for e in &self.keyed[start..] {
+                    if e.0 > k1 {
+                        break;
+                    }
+                    f(e.1 as usize);
+                }
+            }
+        }
+    }
 }
 
 /// Splits `0..n` into fixed chunks, runs `f` on each in parallel, and concatenates the per-chunk
@@ -102,7 +178,7 @@ pub fn chunked_collect<T: Send>(n: usize, f: impl Fn(std::ops::Range<usize>, &mu
 impl NeighborList {
     /// An empty list with the given skin (m).
     pub fn new(skin: f64, sort_particles: bool) -> Self {
-        Self { skin, sort_particles, ..Default::default() }
+        Self { skin, sort_particles, partial_share: PARTIAL_SHARE, ..Default::default() }
     }
 
     /// Number of candidate pairs.
@@ -202,10 +278,166 @@ impl NeighborList {
     }
 
     /// Rebuilds both lists from the current positions and the walls in their current placement
-    /// (`walls`, world frame). Re-orders `p` into cell order if enabled and returns the
-    /// permutation applied (new index → old index), so the caller can re-order its own per-particle
-    /// data. Histories of surviving pairs and wall contacts are carried over.
-    pub fn rebuild(&mut self, p: &mut Particles, walls: &[Shape]) -> Vec<u32> {
+    /// (`walls`, world frame). Histories of surviving pairs and wall contacts are carried over.
+    ///
+    /// A full rebuild sorts the grains into cells, re-orders `p` into cell order if enabled, and
+    /// returns the permutation applied (new index → old index), so the caller can re-order its
+    /// own per-particle data. When at most [`NeighborList::partial_share`] of the grains moved
+    /// since the last rebuild (sleeping grains do not move), the rebuild is partial: the order is
+    /// kept (`None` is returned), only the moved grains are searched, and every pair of two grains
+    /// that did not move keeps its row entry. The list is then exactly the one a full rebuild
+    /// without re-ordering would give.
+    pub fn rebuild(&mut self, p: &mut Particles, walls: &[Shape]) -> Option<Vec<u32>> {
+        let perm = if self.rebuild_partial(p) {
+            self.partial_rebuilds += 1;
+            None
+        } else {
+            Some(self.rebuild_full(p))
+        };
+        self.finish(p, walls, perm.as_deref());
+        perm
+    }
+
+    /// The grains whose position differs from the last rebuild's, if the rows can be rebuilt
+    /// from them: a grid of the same skin and largest radius exists, and they are at most
+    /// `partial_share` of the grains.
+    fn moved_grains(&self, p: &Particles) -> Option<Vec<u32>> {
+        let n = p.len();
+        let grid = self.grid.as_ref()?;
+        if self.ref_pos.len() != n || self.row_start.len() != n + 1 || grid.keyed.len() != n || grid.skin != self.skin {
+            return None;
+        }
+        if self.partial_share <= 0.0 || grid.r_max != p.max_radius() {
+            return None;
+        }
+        let moved: Vec<u32> = chunked_collect(n, |range, out| {
+            out.extend(range.filter(|&i| p.pos[i] != self.ref_pos[i]).map(|i| i as u32));
+        });
+        (moved.len() as f64 <= self.partial_share * n as f64).then_some(moved)
+    }
+
+    /// The partial rebuild (see [`NeighborList::rebuild`]); false, with nothing changed, if the
+    /// rebuild must be full.
+    fn rebuild_partial(&mut self, p: &Particles) -> bool {
+        let Some(moved) = self.moved_grains(p) else {
+            return false;
+        };
+        let n = p.len();
+        let mut grid = self.grid.take().expect("moved_grains checked the grid");
+        let mut is_moved = vec![false; n];
+        for &m in &moved {
+            is_moved[m as usize] = true;
+        }
+        // The grid at the current positions: the unmoved grains' entries as they were, merged
+        // with the moved grains' new ones.
+        let mut fresh: Vec<(i64, u32)> = moved.iter().map(|&m| (grid.key(grid.coord(p.pos[m as usize])), m)).collect();
+        fresh.sort_unstable();
+        let mut keyed = Vec::with_capacity(n);
+        {
+            let mut old = grid.keyed.iter().filter(|e| !is_moved[e.1 as usize]).peekable();
+            let mut new = fresh.into_iter().peekable();
+            loop {
+                let take_old = match (old.peek(), new.peek()) {
+                    (Some(o), Some(m)) => **o < *m,
+                    (Some(_), None) => true,
+                    (None, Some(_)) => false,
+                    (None, None) => break,
+                };
+                if take_old {
+                    keyed.push(*old.next().expect("peeked"));
+                } else {
+                    keyed.push(new.next().expect("peeked"));
+                }
+            }
+        }
+        grid.keyed = keyed;
+        // Every pair with a moved grain, as (row, partner), row < partner: a moved grain's whole
+        // row, and its entries in the rows of unmoved grains before it.
+        let (pos, rad, skin) = (&p.pos, &p.radius, self.skin);
+        let mut pairs: Vec<(u32, u32)> = moved
+            .par_chunks(CHUNK)
+            .flat_map_iter(|ms| {
+                let mut out = Vec::new();
+                for &m in ms {
+                    let a = m as usize;
+                    grid.around(pos[a], |b| {
+                        if b == a || (b < a && is_moved[b]) {
+                            return;
+                        }
+                        let cut = rad[a] + rad[b] + skin;
+                        if pos[a].distance_squared(pos[b]) < cut * cut {
+                            out.push(if b > a { (m, b as u32) } else { (b as u32, m) });
+                        }
+                    });
+                }
+                out
+            })
+            .collect();
+        pairs.par_sort_unstable();
+        // The new rows, in the same order: unmoved partners of unmoved grains as they were
+        // (history in place), merged with the pairs above (history looked up in the old row).
+        let (old_rows, old_partner, old_hist) = (&self.row_start, &self.partner, &self.history);
+        let lookup = |a: usize, b: u32| -> History {
+            let r = old_rows[a] as usize..old_rows[a + 1] as usize;
+            old_partner[r.clone()].binary_search(&b).map_or(History::default(), |k| old_hist[r.start + k])
+        };
+        let parts: Vec<(Vec<u32>, Vec<u32>, Vec<History>)> = (0..n.div_ceil(CHUNK))
+            .into_par_iter()
+            .map(|c| {
+                let range = c * CHUNK..((c + 1) * CHUNK).min(n);
+                let (mut counts, mut partner, mut hist) = (Vec::with_capacity(range.len()), Vec::new(), Vec::new());
+                let mut k = pairs.partition_point(|e| (e.0 as usize) < range.start);
+                for a in range {
+                    let before = partner.len();
+                    let k0 = k;
+                    while k < pairs.len() && pairs[k].0 as usize == a {
+                        k += 1;
+                    }
+                    let mut new = pairs[k0..k].iter().map(|e| e.1).peekable();
+                    if !is_moved[a] {
+                        for q in old_rows[a] as usize..old_rows[a + 1] as usize {
+                            let b = old_partner[q];
+                            if is_moved[b as usize] {
+                                continue;
+                            }
+                            while let Some(m) = new.next_if(|&m| m < b) {
+                                partner.push(m);
+                                hist.push(lookup(a, m));
+                            }
+                            partner.push(b);
+                            hist.push(old_hist[q]);
+                        }
+                    }
+                    for m in new {
+                        partner.push(m);
+                        hist.push(lookup(a, m));
+                    }
+                    counts.push((partner.len() - before) as u32);
+                }
+                (counts, partner, hist)
+            })
+            .collect();
+        let mut row_start = Vec::with_capacity(n + 1);
+        row_start.push(0u32);
+        let total = parts.iter().map(|x| x.1.len()).sum();
+        let (mut partner, mut history) = (Vec::with_capacity(total), Vec::with_capacity(total));
+        for (counts, pp, hh) in parts {
+            for c in counts {
+                row_start.push(row_start.last().expect("starts at 0") + c);
+            }
+            partner.extend(pp);
+            history.extend(hh);
+        }
+        self.row_start = row_start;
+        self.partner = partner;
+        self.history = history;
+        self.grid = Some(grid);
+        true
+    }
+
+    /// Sorts the grains into cells (re-ordering `p` if enabled; returns the permutation, new
+    /// index → old index) and finds every pair from scratch, carrying the histories over.
+    fn rebuild_full(&mut self, p: &mut Particles) -> Vec<u32> {
         let n = p.len();
         let r_max = p.max_radius();
         let cell = (2.0 * r_max + self.skin).max(1e-12);
@@ -215,21 +447,17 @@ impl NeighborList {
             lo = lo.min(*x);
             hi = hi.max(*x);
         }
-        let dims = if n > 0 { ((hi - lo) / cell).floor() + DVec3::splat(3.0) } else { DVec3::ONE };
-        let nx = dims.x as i64;
-        let coord = |x: DVec3| -> (i64, i64, i64) {
-            let c = ((x - lo) / cell).floor();
-            (c.x as i64 + 1, c.y as i64 + 1, c.z as i64 + 1)
+        let dims = if n > 0 { ((hi - lo) / cell).floor() + DVec3::splat(3.0) } else { DVec3::splat(3.0) };
+        let mut grid = Grid {
+            lo: if n > 0 { lo } else { DVec3::ZERO },
+            cell,
+            dims: [dims.x as i64, dims.y as i64, dims.z as i64],
+            skin: self.skin,
+            r_max,
+            keyed: Vec::new(),
         };
-        // Cell order: slabs of SLAB cell rows in y, each slab layer by layer in z, rows in y, cells
-        // in x. Consecutive x cells stay consecutive (the search below scans x ranges), and a work
-        // item of CHUNK grains spans several layers of a narrow slab, so most of its pairs stay
-        // inside it (docs/performance.md, memory per grain).
-        let nz = dims.z as i64;
-        let key = |(cx, cy, cz): (i64, i64, i64)| ((cy / SLAB * nz + cz) * SLAB + cy % SLAB) * nx + cx;
-
         let mut keyed: Vec<(i64, u32)> =
-            p.pos.par_iter().enumerate().map(|(i, x)| (key(coord(*x)), i as u32)).collect();
+            p.pos.par_iter().enumerate().map(|(i, x)| (grid.key(grid.coord(*x)), i as u32)).collect();
         keyed.par_sort_unstable();
 
         let perm: Vec<u32> =
@@ -240,7 +468,7 @@ impl NeighborList {
                 e.1 = k as u32;
             }
         }
-        let keys: Vec<i64> = keyed.iter().map(|k| k.0).collect();
+        grid.keyed = keyed;
         // New pair rows: for each particle, partners b > a within s_a + s_b + skin.
         let skin = self.skin;
         let pos = &p.pos;
@@ -249,26 +477,14 @@ impl NeighborList {
             let mut cand: Vec<u32> = Vec::with_capacity(64);
             for a in range {
                 cand.clear();
-                let (cx, cy, cz) = coord(pos[a]);
-                for dz in -1..=1 {
-                    for dy in -1..=1 {
-                        let k0 = key((cx - 1, cy + dy, cz + dz));
-                        let k1 = key((cx + 1, cy + dy, cz + dz));
-                        let start = keys.partition_point(|&k| k < k0);
-                        for e in &keyed[start..] {
-                            if e.0 > k1 {
-                                break;
-                            }
-                            let b = e.1 as usize;
-                            if b > a {
-                                let cut = rad[a] + rad[b] + skin;
-                                if pos[a].distance_squared(pos[b]) < cut * cut {
-                                    cand.push(b as u32);
-                                }
-                            }
+                grid.around(pos[a], |b| {
+                    if b > a {
+                        let cut = rad[a] + rad[b] + skin;
+                        if pos[a].distance_squared(pos[b]) < cut * cut {
+                            cand.push(b as u32);
                         }
                     }
-                }
+                });
                 cand.sort_unstable();
                 out.push((a as u32, cand.len() as u32));
                 out.extend(cand.iter().map(|&b| (u32::MAX, b)));
@@ -305,7 +521,19 @@ impl NeighborList {
                 }
             }
         });
+        self.row_start = row_start;
+        self.partner = partner;
+        self.history = history;
+        self.grid = Some(grid);
+        perm
+    }
 
+    /// After the rows: the cross-pair index, the wall candidates (histories carried through
+    /// `perm`, new index → old index, or in place), and the reference positions.
+    fn finish(&mut self, p: &Particles, walls: &[Shape], perm: Option<&[u32]>) {
+        let n = p.len();
+        let (row_start, partner) = (&self.row_start, &self.partner);
+        let (pos, rad, skin) = (&p.pos, &p.radius, self.skin);
         // Cross pairs: slots in pair order, and their transposed index by counting sort (slot
         // order preserved within each column).
         let chunks = n.div_ceil(CHUNK);
@@ -366,7 +594,7 @@ impl NeighborList {
                         continue;
                     }
                     if shape.closest_point(pos[a], reach).is_some() {
-                        let oa = perm[a];
+                        let oa = perm.map_or(a as u32, |perm| perm[a]);
                         let start = old_wp.partition_point(|&q| q < oa);
                         let mut h = History::default();
                         for k in start..old_wp.len() {
@@ -387,16 +615,12 @@ impl NeighborList {
         self.wall_index = wall_entries.iter().map(|e| e.1).collect();
         self.wall_history = wall_entries.into_iter().map(|e| e.2).collect();
 
-        self.row_start = row_start;
-        self.partner = partner;
-        self.history = history;
         self.cross_start = cross_start;
         self.col_start = col_start;
         self.col_slot = col_slot;
         self.item_reach_start.clear();
-        self.ref_pos = p.pos.clone();
+        self.ref_pos.clone_from(&p.pos);
         self.rebuilds += 1;
-        perm
     }
 
     /// Heap memory of the pair list's index arrays: row offsets, partners, the cross-pair slots,
@@ -427,8 +651,115 @@ impl NeighborList {
             + self.wall_history.capacity() * std::mem::size_of::<History>()
     }
 
-    /// Heap memory of the positions at the last rebuild (bytes).
+    /// Heap memory of the positions at the last rebuild and of its cell grid, kept for partial
+    /// rebuilds (bytes).
     pub fn ref_pos_bytes(&self) -> usize {
         self.ref_pos.capacity() * std::mem::size_of::<DVec3>()
+            + self.grid.as_ref().map_or(0, |g| g.keyed.capacity() * std::mem::size_of::<(i64, u32)>())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::engine::walls::Plane;
+
+    /// A jittered lattice of 1,680 grains of slightly different radii on a floor (four work
+    /// items), with numbered histories.
+    fn lattice(rnd: &mut impl FnMut() -> f64) -> (Particles, NeighborList, [Shape; 1]) {
+        let r = 1e-3;
+        let mut p = Particles::default();
+        for ix in 0..14 {
+            for iy in 0..12 {
+                for iz in 0..10 {
+                    let jitter = DVec3::new(rnd(), rnd(), rnd()) * 0.02 * r;
+                    let x = DVec3::new(ix as f64, iy as f64, iz as f64) * 2.02 * r + jitter + DVec3::Z * r;
+                    p.push(x, DVec3::ZERO, r * (0.95 + 0.05 * rnd()), 1e-5, 0);
+                }
+            }
+        }
+        let walls = [Shape::Plane(Plane { origin: DVec3::ZERO, normal: DVec3::Z })];
+        let mut nl = NeighborList::new(0.1 * r, true);
+        assert!(nl.rebuild(&mut p, &walls).is_some(), "the first rebuild is full");
+        for (k, h) in nl.history.iter_mut().enumerate() {
+            h.age = k as u32 + 1;
+            h.s = DVec3::splat(k as f64);
+        }
+        for (k, h) in nl.wall_history.iter_mut().enumerate() {
+            h.age = k as u32 + 1;
+        }
+        (p, nl, walls)
+    }
+
+    fn xorshift(mut seed: u64) -> impl FnMut() -> f64 {
+        move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        }
+    }
+
+    /// Every index and history of the two lists, and the pairs against a brute-force search.
+    fn assert_same_lists(a: &NeighborList, b: &NeighborList, p: &Particles) {
+        assert_eq!(a.row_start, b.row_start, "row offsets");
+        assert_eq!(a.partner, b.partner, "partners");
+        assert_eq!(a.history, b.history, "pair histories");
+        assert_eq!((&a.cross_start, &a.col_start, &a.col_slot), (&b.cross_start, &b.col_start, &b.col_slot));
+        assert_eq!((&a.wall_particle, &a.wall_index), (&b.wall_particle, &b.wall_index), "wall candidates");
+        assert_eq!(a.wall_history, b.wall_history, "wall histories");
+        assert_eq!(a.ref_pos, p.pos);
+        for i in 0..p.len() {
+            let expect: Vec<u32> = (i + 1..p.len())
+                .filter(|&j| {
+                    let cut = p.radius[i] + p.radius[j] + a.skin;
+                    p.pos[i].distance_squared(p.pos[j]) < cut * cut
+                })
+                .map(|j| j as u32)
+                .collect();
+            assert_eq!(&a.partner[a.row(i)], &expect[..], "row {i} against a brute-force search");
+        }
+    }
+
+    /// With a tenth of the grains moved (by up to a radius, and a few far outside the cells of
+    /// the last rebuild, above and below), a partial rebuild gives exactly the list of a full
+    /// rebuild that keeps the order: rows, carried histories, cross pairs and wall candidates;
+    /// twice in a row (the second from the grid the first one updated).
+    #[test]
+    fn a_partial_rebuild_is_the_full_rebuild_in_the_same_order() {
+        let mut rnd = xorshift(0x5eed);
+        let (mut p, mut nl, walls) = lattice(&mut rnd);
+        let n = p.len();
+        assert!(n.div_ceil(CHUNK) >= 4);
+        for round in 0..2 {
+            for k in 0..n / 10 {
+                let i = (k * 7919 + round * 31) % n;
+                p.pos[i] += match k % 40 {
+                    0 => DVec3::new(0.0, 0.0, 0.05),
+                    1 => DVec3::new(-0.03, 0.01, -0.02),
+                    _ => (DVec3::new(rnd(), rnd(), rnd()) - 0.5) * 2e-3,
+                };
+            }
+            let mut full = nl.clone();
+            full.partial_share = 0.0;
+            full.sort_particles = false;
+            let mut pf = p.clone();
+            assert!(full.rebuild(&mut pf, &walls).is_some());
+            assert!(nl.rebuild(&mut p, &walls).is_none(), "a tenth moved: the rebuild is partial");
+            assert_eq!(nl.partial_rebuilds, round as u64 + 1);
+            assert_eq!(pf, p, "a rebuild that keeps the order leaves the grains as they are");
+            assert_same_lists(&nl, &full, &p);
+            assert!(nl.history.iter().any(|h| h.age != 0) && nl.history.iter().any(|h| h.age == 0));
+        }
+        // More than the share moved: full, and sorted again.
+        for x in p.pos.iter_mut().step_by(3) {
+            *x += DVec3::new(1e-4, 0.0, 0.0);
+        }
+        assert!(nl.rebuild(&mut p, &walls).is_some(), "a third moved: the rebuild is full");
+        assert_eq!(nl.partial_rebuilds, 2);
+        // Nothing moved: partial, and nothing changes.
+        let before = nl.clone();
+        assert!(nl.rebuild(&mut p, &walls).is_none());
+        assert_same_lists(&nl, &before, &p);
     }
 }

@@ -177,7 +177,8 @@ pub struct HeapBreakdown {
     /// Per-grain step scratch: predicted velocity and spin, wake flags (and with sleeping, the
     /// flags of the rows evaluated).
     pub predicted: usize,
-    /// Positions at the last neighbour rebuild (the skin test).
+    /// Positions at the last neighbour rebuild (the skin test) and its cell grid (for partial
+    /// rebuilds).
     pub rebuild_ref: usize,
     /// Pair list: row offsets, partners and the transposed index of the gather.
     pub pair_index: usize,
@@ -899,8 +900,8 @@ impl World {
                     for k in 0..x.len() {
                         let i = base + k;
                         if sleep.asleep(quiet[i]) {
-                            vp[k] = v[k];
-                            wp[k] = w[k];
+                            // At rest: its predicted velocity and spin were set to zero when it
+                            // fell asleep (`update_sleep`) and stay so.
                             continue;
                         }
                         let inv_m = 1.0 / mass[i];
@@ -1026,7 +1027,7 @@ impl World {
         let s = &mut self.scratch;
         // After particles were added or removed (`invalidate`), the predicted velocities are stale
         // and `ensure_primed` recomputes them: only permute ones that belong to these particles.
-        if self.nl.sort_particles && s.vpred.len() == perm.len() {
+        if let Some(perm) = perm.filter(|perm| self.nl.sort_particles && s.vpred.len() == perm.len()) {
             s.vpred = perm.iter().map(|&i| s.vpred[i as usize]).collect();
             s.wpred = perm.iter().map(|&i| s.wpred[i as usize]).collect();
         }
@@ -1326,12 +1327,13 @@ impl World {
         }
         let d = sleep.speed * sleep.steps as f64 * self.cfg.h;
         let d2 = d * d;
+        let s = &mut self.scratch;
         p.quiet
             .par_chunks_mut(CHUNK)
             .zip(p.anchor.par_chunks_mut(CHUNK))
             .zip(p.vel.par_chunks_mut(CHUNK).zip(p.omega.par_chunks_mut(CHUNK)))
-            .zip(p.pos.par_chunks(CHUNK))
-            .for_each(|(((q, an), (v, w)), x)| {
+            .zip(p.pos.par_chunks(CHUNK).zip(s.vpred.par_chunks_mut(CHUNK).zip(s.wpred.par_chunks_mut(CHUNK))))
+            .for_each(|(((q, an), (v, w)), (x, (vp, wp)))| {
                 for a in 0..q.len() {
                     if sleep.asleep(q[a]) {
                         continue;
@@ -1339,8 +1341,11 @@ impl World {
                     if (x[a] - an[a]).length_squared() <= d2 {
                         q[a] += 1;
                         if q[a] >= sleep.steps {
+                            // Asleep from now: at rest, and so seen by its contacts.
                             v[a] = DVec3::ZERO;
                             w[a] = DVec3::ZERO;
+                            vp[a] = DVec3::ZERO;
+                            wp[a] = DVec3::ZERO;
                         }
                     } else {
                         an[a] = x[a];
