@@ -127,8 +127,10 @@ fn paper_suites_expand_to_the_papers_matrices() {
     let t2 = Suite::from_file(&root().join("cases/paper/table2-rolling.toml")).unwrap();
     assert!(t2.cases.iter().all(|c| c.materials.grain.mu_s == 0.1 && c.materials.grain.eps_n == 0.2));
     let s5 = Suite::from_file(&root().join("cases/paper/scatter-5mm.toml")).unwrap();
-    for c in &s5.cases[1..] {
+    for c in &s5.cases {
         let d = ((c.impact_point[0] - 1.14e-3).powi(2) + c.impact_point[1].powi(2)).sqrt();
-        assert!((d - 2e-3).abs() < 1e-12, "{}: {d}", c.name);
+        let circle = if c.name.ends_with("-p0") { 0.0 } else { 2e-3 };
+        assert!((d - circle).abs() < 1e-12, "{}: {d}", c.name);
     }
+    assert_eq!(s5.cases.iter().filter(|c| c.name.ends_with("-p0")).count(), 1, "one primary point");
 }
