@@ -93,9 +93,9 @@ pub struct NeighborList {
     grid: Option<Grid>,
 }
 
-/// The default of [`NeighborList::partial_share`]: a rebuild is partial while at most a quarter
-/// of the grains moved since the last one (docs/performance.md, sleeping).
-pub const PARTIAL_SHARE: f64 = 0.25;
+/// The default of [`NeighborList::partial_share`]: a rebuild is partial while at most half of
+/// the grains moved since the last one (docs/performance.md, sleeping).
+pub const PARTIAL_SHARE: f64 = 0.5;
 
 fn default_partial_share() -> f64 {
     PARTIAL_SHARE
@@ -752,11 +752,18 @@ mod tests {
             assert!(nl.history.iter().any(|h| h.age != 0) && nl.history.iter().any(|h| h.age == 0));
         }
         // More than the share moved: full, and sorted again.
+        for x in p.pos.iter_mut().skip(1).step_by(5) {
+            *x += DVec3::new(1e-4, 0.0, 0.0);
+        }
+        assert!(nl.rebuild(&mut p, &walls).is_none(), "a fifth moved: the rebuild is partial");
         for x in p.pos.iter_mut().step_by(3) {
             *x += DVec3::new(1e-4, 0.0, 0.0);
         }
-        assert!(nl.rebuild(&mut p, &walls).is_some(), "a third moved: the rebuild is full");
-        assert_eq!(nl.partial_rebuilds, 2);
+        for x in p.pos.iter_mut().skip(1).step_by(3) {
+            *x += DVec3::new(1e-4, 0.0, 0.0);
+        }
+        assert!(nl.rebuild(&mut p, &walls).is_some(), "two thirds moved: the rebuild is full");
+        assert_eq!(nl.partial_rebuilds, 3);
         // Nothing moved: partial, and nothing changes.
         let before = nl.clone();
         assert!(nl.rebuild(&mut p, &walls).is_none());
