@@ -101,6 +101,10 @@ fn default_partial_share() -> f64 {
     PARTIAL_SHARE
 }
 
+/// Most cells along one axis of a [`Grid`]: with at most this many along each, a cell key fits
+/// in 32 bits (grains beyond are clamped into the outer cells, which stays exact).
+const MAX_CELLS: i64 = 1600;
+
 /// A cell grid: cells of edge `cell` from the corner `lo`, `dims` cells along each axis, with
 /// every grain's cell key at its position at the last rebuild, sorted.
 #[derive(Clone, Debug, Default)]
@@ -110,8 +114,8 @@ struct Grid {
     dims: [i64; 3],
     skin: f64,
     r_max: f64,
-    /// (cell key, grain), ascending.
-    keyed: Vec<(i64, u32)>,
+    /// Cell key << 32 | grain, ascending.
+    keyed: Vec<u64>,
 }
 
 impl Grid {
@@ -131,9 +135,15 @@ impl Grid {
     /// of CHUNK grains spans several layers of a narrow slab, so most of its pairs stay inside
     /// it (docs/performance.md, memory per grain).
     #[inline]
-    fn key(&self, (cx, cy, cz): (i64, i64, i64)) -> i64 {
+    fn key(&self, (cx, cy, cz): (i64, i64, i64)) -> u64 {
         let [nx, _, nz] = self.dims;
-        ((cy / SLAB * nz + cz) * SLAB + cy % SLAB) * nx + cx
+        (((cy / SLAB * nz + cz) * SLAB + cy % SLAB) * nx + cx) as u64
+    }
+
+    /// The entry of `keyed` for grain `i` at `x`.
+    #[inline]
+    fn entry(&self, x: DVec3, i: usize) -> u64 {
+        self.key(self.coord(x)) << 32 | i as u64
     }
 
     /// Calls `f(b)` for every grain `b` of the 27 cells around grain position `x` (in `keyed`).
@@ -144,12 +154,12 @@ impl Grid {
             for dy in -1..=1 {
                 let k0 = self.key((cx - 1, cy + dy, cz + dz));
                 let k1 = self.key((cx + 1, cy + dy, cz + dz));
-                let start = self.keyed.partition_point(|e| e.0 < k0);
-                for e in &self.keyed[start..] {
-                    if e.0 > k1 {
+                let start = self.keyed.partition_point(|&e| e < k0 << 32);
+                for &e in &self.keyed[start..] {
+                    if e >> 32 > k1 {
                         break;
                     }
-                    f(e.1 as usize);
+                    f((e & u64::from(u32::MAX)) as usize);
                 }
             }
         }
@@ -330,11 +340,11 @@ impl NeighborList {
         }
         // The grid at the current positions: the unmoved grains' entries as they were, merged
         // with the moved grains' new ones.
-        let mut fresh: Vec<(i64, u32)> = moved.iter().map(|&m| (grid.key(grid.coord(p.pos[m as usize])), m)).collect();
+        let mut fresh: Vec<u64> = moved.iter().map(|&m| grid.entry(p.pos[m as usize], m as usize)).collect();
         fresh.sort_unstable();
         let mut keyed = Vec::with_capacity(n);
         {
-            let mut old = grid.keyed.iter().filter(|e| !is_moved[e.1 as usize]).peekable();
+            let mut old = grid.keyed.iter().filter(|&&e| !is_moved[(e & u64::from(u32::MAX)) as usize]).peekable();
             let mut new = fresh.into_iter().peekable();
             loop {
                 let take_old = match (old.peek(), new.peek()) {
@@ -448,6 +458,7 @@ impl NeighborList {
             hi = hi.max(*x);
         }
         let dims = if n > 0 { ((hi - lo) / cell).floor() + DVec3::splat(3.0) } else { DVec3::splat(3.0) };
+        let dims = dims.min(DVec3::splat(MAX_CELLS as f64));
         let mut grid = Grid {
             lo: if n > 0 { lo } else { DVec3::ZERO },
             cell,
@@ -456,16 +467,18 @@ impl NeighborList {
             r_max,
             keyed: Vec::new(),
         };
-        let mut keyed: Vec<(i64, u32)> =
-            p.pos.par_iter().enumerate().map(|(i, x)| (grid.key(grid.coord(*x)), i as u32)).collect();
+        let mut keyed: Vec<u64> = p.pos.par_iter().enumerate().map(|(i, x)| grid.entry(*x, i)).collect();
         keyed.par_sort_unstable();
 
-        let perm: Vec<u32> =
-            if self.sort_particles { keyed.iter().map(|k| k.1).collect() } else { (0..n as u32).collect() };
+        let perm: Vec<u32> = if self.sort_particles {
+            keyed.iter().map(|&e| (e & u64::from(u32::MAX)) as u32).collect()
+        } else {
+            (0..n as u32).collect()
+        };
         if self.sort_particles {
             p.permute(&perm);
             for (k, e) in keyed.iter_mut().enumerate() {
-                e.1 = k as u32;
+                *e = (*e >> 32) << 32 | k as u64;
             }
         }
         grid.keyed = keyed;
@@ -655,7 +668,7 @@ impl NeighborList {
     /// rebuilds (bytes).
     pub fn ref_pos_bytes(&self) -> usize {
         self.ref_pos.capacity() * std::mem::size_of::<DVec3>()
-            + self.grid.as_ref().map_or(0, |g| g.keyed.capacity() * std::mem::size_of::<(i64, u32)>())
+            + self.grid.as_ref().map_or(0, |g| g.keyed.capacity() * std::mem::size_of::<u64>())
     }
 }
 
@@ -719,6 +732,26 @@ mod tests {
                 .collect();
             assert_eq!(&a.partner[a.row(i)], &expect[..], "row {i} against a brute-force search");
         }
+    }
+
+    /// Grains far outside the bed (20 m away: ten thousand cells along an axis) make the grid
+    /// clamp them into its outer cells, and every pair is still found.
+    #[test]
+    fn grains_far_away_are_clamped_into_the_outer_cells() {
+        let mut rnd = xorshift(7);
+        let (mut p, mut nl, walls) = lattice(&mut rnd);
+        let (r5, r6) = (p.radius[5], p.radius[6]);
+        p.pos[5] = DVec3::new(20.0, 0.0, 0.0);
+        p.pos[6] = DVec3::new(20.0, 0.0, 0.99 * (r5 + r6));
+        p.pos[7] = DVec3::new(-5.0, -20.0, 3.0);
+        nl.partial_share = 0.0;
+        assert!(nl.rebuild(&mut p, &walls).is_some());
+        let grid = nl.grid.as_ref().expect("a full rebuild keeps its grid");
+        assert_eq!(grid.dims[0], MAX_CELLS, "{:?}", grid.dims);
+        assert_same_lists(&nl, &nl, &p);
+        let far = p.pos.iter().filter(|x| x.x > 10.0).count();
+        assert_eq!(far, 2);
+        assert!(nl.n_pairs() > 0 && (0..p.len()).any(|i| p.pos[i].x > 10.0 && !nl.partner[nl.row(i)].is_empty()));
     }
 
     /// With a tenth of the grains moved (by up to a radius, and a few far outside the cells of
