@@ -113,9 +113,7 @@ pub fn checkpoint_phase(
     steps: u64,
 ) -> Result<PhaseResult, crate::engine::Diverged> {
     let phase = format!("t={:.4}s", world.time);
-    let sleep = world.cfg.sleep;
-    let asleep =
-        world.particles.quiet.iter().filter(|&&q| sleep.asleep(q)).count() as f64 / world.particles.len().max(1) as f64;
+    let asleep = world.asleep_fraction();
     let r = measure(label, &phase, world, threads, warmup, steps)?;
     Ok(PhaseResult { asleep_fraction: Some(asleep), ..r })
 }

@@ -1470,6 +1470,13 @@ impl World {
         self.heap_breakdown().total()
     }
 
+    /// Share of the grains asleep now (dimensionless, 0–1; 0 with sleeping off or no grains).
+    pub fn asleep_fraction(&self) -> f64 {
+        let sleep = self.cfg.sleep;
+        let n = self.particles.quiet.iter().filter(|&&q| sleep.asleep(q)).count();
+        n as f64 / self.particles.len().max(1) as f64
+    }
+
     /// Work items (of 512 grains) whose pairs were skipped because their grains and all their
     /// partners slept, summed over the steps so far (a sleeping diagnostic; not checkpointed).
     pub fn frozen_item_steps(&self) -> u64 {

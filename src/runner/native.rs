@@ -246,10 +246,8 @@ fn progress_line(w: &World, row: &SeriesRow, undecided: usize) -> String {
         "ejected {:.2} g, depth {:.1} mm, v {:.3} m/s, {undecided} undecided",
         row.ejected_g, row.depth_mm, row.vz_m_s
     );
-    let sleep = w.cfg.sleep;
-    if sleep.on() {
-        let n = w.particles.quiet.iter().filter(|&&q| sleep.asleep(q)).count();
-        s.push_str(&format!(", {:.0} % asleep", 100.0 * n as f64 / w.particles.len().max(1) as f64));
+    if w.cfg.sleep.on() {
+        s.push_str(&format!(", {:.0} % asleep", 100.0 * w.asleep_fraction()));
     }
     s
 }
