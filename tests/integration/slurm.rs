@@ -9,7 +9,7 @@
 //! the members that are signalled or cancelled while they run, 1.5 s for the one that Slurm's
 //! own time limit cuts into segments.
 
-use super::common::{assert_liggghts_resumed_like, assert_resumed_like, ejecta, last_external_restart, skip};
+use super::common::{assert_external_resumed_like, assert_resumed_like, ejecta, last_external_restart, skip};
 use super::sweep::{collect, csv_rows, fixture_with, manifest, result, sweep, text};
 use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
@@ -67,10 +67,15 @@ fn slurm_available(test: &str) -> bool {
 
 /// True if both Slurm and LIGGGHTS are here; otherwise the test is skipped with the reason.
 fn slurm_and_liggghts(test: &str) -> bool {
+    slurm_and(ejecta::case::Engine::Liggghts, test)
+}
+
+/// Slurm (as [`slurm_available`]) and the external `code` installed, or the test is skipped.
+fn slurm_and(code: ejecta::case::Engine, test: &str) -> bool {
     if !slurm_available(test) {
         return false;
     }
-    match ejecta::external::locate(ejecta::case::Engine::Liggghts) {
+    match ejecta::external::locate(code) {
         Ok(_) => true,
         Err(e) => {
             skip(test, &e.to_string());
@@ -542,13 +547,38 @@ fn slurm_liggghts_member_runs_its_ranks_as_a_job_step() {
 /// never stopped.
 #[test]
 fn slurm_warning_to_a_liggghts_member_checkpoints_requeues_and_resumes() {
-    if !slurm_and_liggghts("slurm_warning_to_a_liggghts_member_checkpoints_requeues_and_resumes") {
+    warning_to_an_external_member(
+        ejecta::case::Engine::Liggghts,
+        "slurm_warning_to_a_liggghts_member_checkpoints_requeues_and_resumes",
+        0.0,
+    );
+}
+
+/// The same for a YADE member (its OpenMP threads in the batch step): the warning stops YADE
+/// with its last `O.save` restart kept, and the requeued task continues from it to the local
+/// executor's series within 1e-9 of each column's largest value (YADE sums a loaded scene's
+/// forces in another order: docs/cross-code.md).
+#[test]
+fn slurm_warning_to_a_yade_member_checkpoints_requeues_and_resumes() {
+    warning_to_an_external_member(
+        ejecta::case::Engine::Yade,
+        "slurm_warning_to_a_yade_member_checkpoints_requeues_and_resumes",
+        1e-9,
+    );
+}
+
+/// The tiny member with `code`, swept locally and under Slurm, warned after a restart in the
+/// second half of its steps; the requeued member must end as the local one within `rel`
+/// (as `assert_external_resumed_like`).
+fn warning_to_an_external_member(code: ejecta::case::Engine, test: &str, rel: f64) {
+    if !slurm_and(code, test) {
         return;
     }
     let tmp = tempfile::tempdir().unwrap();
     let (suite, beds) = fixture_with(tmp.path(), 0.012, &[11.0]);
-    let opts = ["--engine", "liggghts", "--checkpoint-every", "0"];
-    let run_of = |camp: &Path| camp.join("runs/tiny-v1/liggghts");
+    let engine = code.name();
+    let opts = ["--engine", engine, "--checkpoint-every", "0"];
+    let run_of = |camp: &Path| camp.join("runs/tiny-v1").join(engine);
     let read = |camp: &Path| super::common::result(&run_of(camp));
     let local = tmp.path().join("local");
     let (out, _) = sweep(&suite, &local, &beds, &[&opts[..], &["--quiet"]].concat());
@@ -572,5 +602,5 @@ fn slurm_warning_to_a_liggghts_member_checkpoints_requeues_and_resumes() {
     assert_eq!(interim["status"], "interrupted", "{interim}\n{}", logs(&camp));
     assert_eq!(interim["stop_reason"], "interrupted (SIGUSR1)");
     wait_status(&camp, "tiny-v1 done", |_| {}, |rows| row(rows, "tiny-v1")["state"] == "done");
-    assert_liggghts_resumed_like(&run_of(&camp), &run_of(&local));
+    assert_external_resumed_like(&run_of(&camp), &run_of(&local), rel);
 }
