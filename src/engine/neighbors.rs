@@ -2,9 +2,12 @@
 //! contact history stored alongside each pair, and the particle–wall candidate list.
 //!
 //! * Cells have edge 2 s_max + skin; particles are keyed by cell and (optionally) re-ordered into
-//!   cell order at every rebuild, which keeps neighbours close in memory.
+//!   cell order at every full rebuild, which keeps neighbours close in memory.
 //! * The list is rebuilt only when some grain moved more than half the skin since the last build,
 //!   or a grain and a wall together moved more than the skin (`docs/model.md` §6).
+//! * A rebuild after which at most [`PARTIAL_SHARE`] of the grains moved (with sleeping, most do
+//!   not) is partial: only the moved grains are searched, in the grid kept from the last rebuild,
+//!   and the order is kept. It gives exactly the list of a full rebuild without re-ordering.
 //! * Each pair (i, j > i) appears once. Rows are sorted by j, so the contact history of the old list
 //!   is carried to the new one by a binary search.
 //! * Work items are fixed chunks of [`CHUNK`] particles. A pair whose partner lies in the same work
