@@ -122,6 +122,32 @@ struct Grid {
 }
 
 impl Grid {
+    /// The grid that covers `pos` with cells of edge 2 `r_max` + `skin`, its keys sorted.
+    fn new(pos: &[DVec3], r_max: f64, skin: f64) -> Grid {
+        let cell = (2.0 * r_max + skin).max(1e-12);
+        let mut lo = DVec3::splat(f64::INFINITY);
+        let mut hi = DVec3::splat(f64::NEG_INFINITY);
+        for x in pos {
+            lo = lo.min(*x);
+            hi = hi.max(*x);
+        }
+        let n = pos.len();
+        let dims = if n > 0 { ((hi - lo) / cell).floor() + DVec3::splat(3.0) } else { DVec3::splat(3.0) };
+        let dims = dims.min(DVec3::splat(MAX_CELLS as f64));
+        let mut grid = Grid {
+            lo: if n > 0 { lo } else { DVec3::ZERO },
+            cell,
+            dims: [dims.x as i64, dims.y as i64, dims.z as i64],
+            skin,
+            r_max,
+            keyed: Vec::new(),
+        };
+        let mut keyed: Vec<u64> = pos.par_iter().enumerate().map(|(i, x)| grid.entry(*x, i)).collect();
+        keyed.par_sort_unstable();
+        grid.keyed = keyed;
+        grid
+    }
+
     /// Cell coordinates of `x`, clamped to the grid's inner cells so that the ±1 neighbourhood
     /// of every cell is inside the grid. Clamping is monotone and never widens a gap, so two
     /// grains closer than a cell edge stay in neighbouring cells even outside the bounds the
@@ -332,10 +358,15 @@ impl NeighborList {
     /// The partial rebuild (see [`NeighborList::rebuild`]); false, with nothing changed, if the
     /// rebuild must be full.
     fn rebuild_partial(&mut self, p: &Particles) -> bool {
+        let n = p.len();
+        if self.grid.is_none() && self.ref_pos.len() == n && self.row_start.len() == n + 1 {
+            // A loaded list has no grid: the grid is a cache of the positions at the last rebuild,
+            // so that a checkpoint changes neither the choice of a partial rebuild nor the order.
+            self.grid = Some(Grid::new(&self.ref_pos, p.max_radius(), self.skin));
+        }
         let Some(moved) = self.moved_grains(p) else {
             return false;
         };
-        let n = p.len();
         let mut grid = self.grid.take().expect("moved_grains checked the grid");
         let mut is_moved = vec![false; n];
         for &m in &moved {
@@ -452,27 +483,8 @@ impl NeighborList {
     /// index → old index) and finds every pair from scratch, carrying the histories over.
     fn rebuild_full(&mut self, p: &mut Particles) -> Vec<u32> {
         let n = p.len();
-        let r_max = p.max_radius();
-        let cell = (2.0 * r_max + self.skin).max(1e-12);
-        let mut lo = DVec3::splat(f64::INFINITY);
-        let mut hi = DVec3::splat(f64::NEG_INFINITY);
-        for x in &p.pos {
-            lo = lo.min(*x);
-            hi = hi.max(*x);
-        }
-        let dims = if n > 0 { ((hi - lo) / cell).floor() + DVec3::splat(3.0) } else { DVec3::splat(3.0) };
-        let dims = dims.min(DVec3::splat(MAX_CELLS as f64));
-        let mut grid = Grid {
-            lo: if n > 0 { lo } else { DVec3::ZERO },
-            cell,
-            dims: [dims.x as i64, dims.y as i64, dims.z as i64],
-            skin: self.skin,
-            r_max,
-            keyed: Vec::new(),
-        };
-        let mut keyed: Vec<u64> = p.pos.par_iter().enumerate().map(|(i, x)| grid.entry(*x, i)).collect();
-        keyed.par_sort_unstable();
-
+        let mut grid = Grid::new(&p.pos, p.max_radius(), self.skin);
+        let mut keyed = std::mem::take(&mut grid.keyed);
         let perm: Vec<u32> = if self.sort_particles {
             keyed.iter().map(|&e| (e & u64::from(u32::MAX)) as u32).collect()
         } else {

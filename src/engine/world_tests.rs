@@ -376,6 +376,14 @@ fn skipping_sleeping_rows_and_frozen_work_items_changes_nothing() {
         let f = skip.frozen_item_steps() - before;
         mixed += u32::from(f > 0 && f < items);
     }
+    // A checkpoint in the middle continues bit for bit: partial rebuilds go on after the load
+    // as they would have without it (a loaded list has no cell grid yet).
+    let mut resumed = World::from_bytes(&state).unwrap();
+    resumed.run_steps(700).unwrap();
+    let mut resumed = World::from_bytes(&resumed.to_bytes()).unwrap();
+    resumed.run_steps(1300).unwrap();
+    assert!(resumed.nl.partial_rebuilds > 0, "the kicked grains must set off partial rebuilds");
+    assert!(resumed.to_bytes() == skip.to_bytes(), "a checkpoint changed the run with partial rebuilds");
     assert_eq!(each.frozen_item_steps(), 0);
     assert!(skip.particles.quiet.iter().any(|&q| q < 100), "grains are awake at the end");
     assert!(skip.to_bytes() == each.to_bytes(), "skipping frozen work items changed the state");
