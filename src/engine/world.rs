@@ -304,6 +304,24 @@ struct Scratch {
     /// Per grain, with sleeping: 1 if it or a partner is awake (its row and its gather are
     /// evaluated), 0 if it and all its partners sleep.
     live: Vec<u8>,
+    /// Per work item, with sleeping: some grain of it is awake. Kept up to date from step to
+    /// step by the gather (wakes) and `update_sleep` (grains falling asleep) within one call of
+    /// `run_steps_until`; recomputed when `awake_valid` is false (at each call, and after a
+    /// rebuild that re-sorted the grains).
+    awake: Vec<bool>,
+    awake_valid: bool,
+    /// Per work item: it was frozen at the last step, with a gather that woke nothing and no
+    /// cross pair into it from a live work item, so its forces, torques, wake flags, cross-pair
+    /// flags and wall outputs are all zero and stay so while it stays frozen: its contact phase
+    /// and its gather are skipped whole. Cleared at each call of `run_steps_until` and by every
+    /// rebuild.
+    dormant: Vec<bool>,
+    /// Work items skipped as dormant, summed over steps.
+    dormant_items: u64,
+    /// Per work item: a wall candidate of it is on a moving body (such a candidate is evaluated
+    /// even when its grain sleeps). Valid while `wall_moving_valid`; recomputed after a rebuild.
+    wall_moving: Vec<bool>,
+    wall_moving_valid: bool,
 }
 
 /// Read-only inputs of the contact phase (phase A of [`World::compute_forces`]): grains, pairs
@@ -722,6 +740,25 @@ fn wall_rows(
     d
 }
 
+/// The per-work-item awake flags (`Scratch::awake`), recomputed from `quiet` unless `valid`;
+/// `None` when sleeping is off or `skip` is false (every work item is then taken as awake).
+fn awake_items<'a>(
+    awake: &'a mut Vec<bool>,
+    valid: &mut bool,
+    skip: bool,
+    quiet: &[u32],
+    sleep: Sleep,
+) -> Option<&'a [bool]> {
+    if !sleep.on() || !skip {
+        return None;
+    }
+    if !*valid || awake.len() != quiet.len().div_ceil(CHUNK) {
+        *awake = quiet.par_chunks(CHUNK).map(|q| q.iter().any(|&x| !sleep.asleep(x))).collect();
+        *valid = true;
+    }
+    Some(awake)
+}
+
 /// The whole simulation state and the step pipeline.
 #[derive(Serialize, Deserialize)]
 pub struct World {
@@ -840,6 +877,10 @@ impl World {
     /// steps is the same whether or not it stopped there.
     pub fn run_steps_until(&mut self, n: u64, stop: &(dyn Fn() -> bool + Sync)) -> Result<u64, Diverged> {
         self.in_pool(|w| {
+            // The particles, bodies or settings may have been changed by hand since the last call.
+            w.scratch.awake_valid = false;
+            w.scratch.dormant.clear();
+            w.scratch.wall_moving_valid = false;
             for k in 0..n {
                 if stop() {
                     return Ok(k);
@@ -888,6 +929,8 @@ impl World {
             let (pos, vel, omega) = (&mut p.pos, &mut p.vel, &mut p.omega);
             let (force, torque, mass, radius) = (&p.force, &p.torque, &p.mass, &p.radius);
             let (quiet, sleep) = (&p.quiet, self.cfg.sleep);
+            let skip = !s.no_frozen_skip;
+            let awake = awake_items(&mut s.awake, &mut s.awake_valid, skip, quiet, sleep);
             pos.par_chunks_mut(CHUNK)
                 .zip(vel.par_chunks_mut(CHUNK))
                 .zip(omega.par_chunks_mut(CHUNK))
@@ -897,6 +940,10 @@ impl World {
                     let base = c * CHUNK;
                     let mut d2max = 0.0f64;
                     let mut bad = None;
+                    if awake.is_some_and(|a| !a[c]) {
+                        // Every grain of the work item sleeps.
+                        return (if refs.is_some() { 0.0 } else { f64::INFINITY }, None);
+                    }
                     for k in 0..x.len() {
                         let i = base + k;
                         if sleep.asleep(quiet[i]) {
@@ -1027,6 +1074,12 @@ impl World {
         let s = &mut self.scratch;
         // After particles were added or removed (`invalidate`), the predicted velocities are stale
         // and `ensure_primed` recomputes them: only permute ones that belong to these particles.
+        // The rows and wall candidates changed; grains re-sorted changed work items.
+        s.dormant.clear();
+        s.wall_moving_valid = false;
+        if perm.is_some() {
+            s.awake_valid = false;
+        }
         if let Some(perm) = perm.filter(|perm| self.nl.sort_particles && s.vpred.len() == perm.len()) {
             s.vpred = perm.iter().map(|&i| s.vpred[i as usize]).collect();
             s.wpred = perm.iter().map(|&i| s.wpred[i as usize]).collect();
@@ -1056,11 +1109,11 @@ impl World {
         if sleep.on() {
             nl.ensure_sleep_index();
         }
-        let item_awake: Vec<bool> = if sleep.on() && !s.no_frozen_skip {
-            p.quiet.par_chunks(CHUNK).map(|q| q.iter().any(|&x| !sleep.asleep(x))).collect()
-        } else {
-            Vec::new()
-        };
+        let skip = !s.no_frozen_skip;
+        let item_awake: Vec<bool> = awake_items(&mut s.awake, &mut s.awake_valid, skip, &p.quiet, sleep)
+            .map(<[bool]>::to_vec)
+            .unwrap_or_default();
+        let n_items = n.div_ceil(CHUNK);
         // Likewise per grain: a row whose grain and partners all sleep is skipped, and so is the
         // gather of a grain that sleeps with all its partners (its pairs write nothing).
         if sleep.on() {
@@ -1068,7 +1121,11 @@ impl World {
             live.clear();
             live.resize(n, u8::from(s.no_frozen_skip));
             if !s.no_frozen_skip {
-                for i in (0..n).filter(|&i| !sleep.asleep(p.quiet[i])) {
+                let awake_grains = (0..n_items)
+                    .filter(|&c| item_awake[c])
+                    .flat_map(|c| c * CHUNK..((c + 1) * CHUNK).min(n))
+                    .filter(|&i| !sleep.asleep(p.quiet[i]));
+                for i in awake_grains {
                     live[i] = 1;
                     for &j in &nl.partner[nl.row(i)] {
                         live[j as usize] = 1;
@@ -1079,7 +1136,7 @@ impl World {
                 }
             }
         }
-        let frozen: Vec<bool> = (0..n.div_ceil(CHUNK))
+        let frozen: Vec<bool> = (0..n_items)
             .map(|c| {
                 !item_awake.is_empty() && !item_awake[c] && nl.item_reach(c).iter().all(|&d| !item_awake[d as usize])
             })
@@ -1095,6 +1152,23 @@ impl World {
                 }
             }
         }
+        // Dormant work items (see `Scratch::dormant`) need neither their contact phase nor
+        // their gather: everything either would write is zero already. A wall candidate on a
+        // moving body is evaluated whatever its grain does, so its work item is never dormant.
+        if !s.wall_moving_valid || s.wall_moving.len() != n_items {
+            let owners = &s.owners;
+            let moving = |e: usize| self.bodies[owners[nl.wall_index[e] as usize].0 as usize].moves();
+            s.wall_moving = vec![false; n_items];
+            for (e, &i) in nl.wall_particle.iter().enumerate() {
+                if moving(e) {
+                    s.wall_moving[i as usize / CHUNK] = true;
+                }
+            }
+            s.wall_moving_valid = true;
+        }
+        let dormant: Vec<bool> =
+            (0..n_items).map(|c| frozen[c] && s.dormant.get(c) == Some(&true) && !s.wall_moving[c]).collect();
+        s.dormant_items += dormant.iter().filter(|&&d| d).count() as u64;
 
         // Phase A: rows in parallel. Split histories and buffers at chunk boundaries. Only cross
         // pairs in contact write their partner-side force into the buffer; `pair_active` flags them.
@@ -1177,6 +1251,9 @@ impl World {
             .zip(s.wake.par_chunks_mut(CHUNK).zip(wall_parts.into_par_iter()))
             .enumerate()
             .map(|(c, (((fo, to), (hist, (buf, act))), (wk, (e0, whist, wout))))| {
+                if dormant[c] {
+                    return (ChunkDiag::NONE, Duration::ZERO, Duration::ZERO);
+                }
                 let t = Instant::now();
                 let d = if frozen[c] {
                     fo.fill(DVec3::ZERO);
@@ -1204,11 +1281,21 @@ impl World {
             b.force = DVec3::ZERO;
             b.torque = DVec3::ZERO;
         }
-        for (e, o) in self.scratch.wall_buf.iter().enumerate() {
-            let (b, _) = self.scratch.owners[self.nl.wall_index[e] as usize];
-            let body = &mut self.bodies[b as usize];
-            body.force -= o.f;
-            body.torque += o.body_torque;
+        // Dormant work items' outputs are zero: their candidates are left out.
+        let wp = &self.nl.wall_particle;
+        let mut e = 0;
+        while e < wp.len() {
+            let c = wp[e] as usize / CHUNK;
+            let end = e + wp[e..].partition_point(|&i| i as usize / CHUNK == c);
+            if !dormant[c] {
+                for (k, o) in self.scratch.wall_buf[e..end].iter().enumerate() {
+                    let (b, _) = self.scratch.owners[self.nl.wall_index[e + k] as usize];
+                    let body = &mut self.bodies[b as usize];
+                    body.force -= o.f;
+                    body.torque += o.body_torque;
+                }
+            }
+            e = end;
         }
         let t2 = Instant::now();
         let phase = (t1 - t0).as_secs_f64();
@@ -1218,7 +1305,8 @@ impl World {
         self.times.pairs += Duration::from_secs_f64(phase * (1.0 - wall_share));
 
         // Phase B: gather the partner side of the cross pairs in pair order, then the closing kick.
-        let bad = {
+        // Per work item: the first grain whose velocity is not finite, and whether a grain woke.
+        let gathered: Vec<(Option<usize>, bool)> = {
             let p = &mut self.particles;
             let nl = &self.nl;
             let (col_start, col_slot) = (&nl.col_start, &nl.col_slot);
@@ -1238,13 +1326,18 @@ impl World {
                 .map(|(c, (((fo, to), (v, w)), q))| {
                     let base = c * CHUNK;
                     let mut bad = None;
+                    let mut woke = false;
                     if quiet_gather[c] {
+                        if dormant[c] {
+                            return (None, false);
+                        }
                         for a in (0..fo.len()).filter(|&a| kick && wake[base + a] != 0) {
                             q[a] = 0;
                             fo[a] = -mass[base + a] * g;
                             to[a] = DVec3::ZERO;
+                            woke = true;
                         }
-                        return None;
+                        return (None, woke);
                     }
                     for a in 0..fo.len() {
                         let j = base + a;
@@ -1254,6 +1347,7 @@ impl World {
                                 q[a] = 0;
                                 fo[a] = -mass[j] * g;
                                 to[a] = DVec3::ZERO;
+                                woke = true;
                             }
                             continue;
                         }
@@ -1276,6 +1370,7 @@ impl World {
                                 q[a] = 0;
                                 fo[a] = -mass[j] * g;
                                 to[a] = DVec3::ZERO;
+                                woke = true;
                             }
                             continue;
                         }
@@ -1288,16 +1383,22 @@ impl World {
                             }
                         }
                     }
-                    bad
+                    (bad, woke)
                 })
-                .reduce(|| None, min_index)
+                .collect()
         };
         self.times.pairs += t2.elapsed();
-        if let Some(i) = bad {
+        if let Some(i) = gathered.iter().fold(None, |a, g| min_index(a, g.0)) {
             return Err(self.diverged(i, "non-finite velocity or spin".into()));
         }
+        let s = &mut self.scratch;
+        s.dormant.clear();
+        if !item_awake.is_empty() {
+            s.dormant.extend((0..n_items).map(|c| frozen[c] && quiet_gather[c] && !gathered[c].1));
+        }
         if kick && self.cfg.sleep.on() {
-            self.update_sleep();
+            let woke: Vec<bool> = gathered.iter().map(|g| g.1).collect();
+            self.update_sleep(&woke);
         }
 
         let total = diag;
@@ -1319,7 +1420,11 @@ impl World {
     /// After the closing kick: counts each awake grain's quiet steps (its centre within the sleep
     /// distance of its anchor; otherwise the anchor moves to it and the count restarts) and stops
     /// the grains whose count reaches the sleep length. Per grain, so the same for any threads.
-    fn update_sleep(&mut self) {
+    ///
+    /// `woke`: per work item, whether the gather woke one of its grains. A work item with no
+    /// grain awake before the gather and none woken by it is skipped; the per-item awake flags
+    /// are updated.
+    fn update_sleep(&mut self, woke: &[bool]) {
         let sleep = self.cfg.sleep;
         let p = &mut self.particles;
         if p.anchor.len() != p.len() {
@@ -1328,12 +1433,21 @@ impl World {
         let d = sleep.speed * sleep.steps as f64 * self.cfg.h;
         let d2 = d * d;
         let s = &mut self.scratch;
+        let n_items = p.len().div_ceil(CHUNK);
+        let tracked = s.awake_valid && s.awake.len() == n_items && woke.len() == n_items;
+        let mut awake = std::mem::take(&mut s.awake);
+        awake.resize(n_items, true);
         p.quiet
             .par_chunks_mut(CHUNK)
             .zip(p.anchor.par_chunks_mut(CHUNK))
             .zip(p.vel.par_chunks_mut(CHUNK).zip(p.omega.par_chunks_mut(CHUNK)))
             .zip(p.pos.par_chunks(CHUNK).zip(s.vpred.par_chunks_mut(CHUNK).zip(s.wpred.par_chunks_mut(CHUNK))))
-            .for_each(|(((q, an), (v, w)), (x, (vp, wp)))| {
+            .zip(awake.par_iter_mut().enumerate())
+            .for_each(|((((q, an), (v, w)), (x, (vp, wp))), (c, aw))| {
+                if tracked && !*aw && !woke[c] {
+                    // Asleep, every grain of it, before and after the gather.
+                    return;
+                }
                 for a in 0..q.len() {
                     if sleep.asleep(q[a]) {
                         continue;
@@ -1352,7 +1466,10 @@ impl World {
                         q[a] = 0;
                     }
                 }
+                *aw = q.iter().any(|&x| !sleep.asleep(x));
             });
+        s.awake = awake;
+        s.awake_valid = true;
     }
 
     /// Energy budget at the current state (J). Spring energy counts contacts active last step.
@@ -1481,6 +1598,13 @@ impl World {
     /// partners slept, summed over the steps so far (a sleeping diagnostic; not checkpointed).
     pub fn frozen_item_steps(&self) -> u64 {
         self.scratch.frozen_items
+    }
+
+    /// Frozen work items that were also dormant, their contact phase and gather skipped whole
+    /// (frozen at the step before too, with nothing woken and nothing written to them), summed
+    /// over the steps so far (a sleeping diagnostic; not checkpointed).
+    pub fn dormant_item_steps(&self) -> u64 {
+        self.scratch.dormant_items
     }
 
     /// Whether the rows and gathers of sleeping grains whose partners all sleep, and of frozen

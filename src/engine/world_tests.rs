@@ -311,18 +311,14 @@ fn contact_duration(kn: f64, m: f64, eps: f64) -> f64 {
     std::f64::consts::PI / (kn / m - a * a).sqrt()
 }
 
-/// Skipping the rows and gathers of sleeping grains whose partners all sleep, and of frozen work
-/// items (their grains and every partner asleep), leaves the state bit for bit as evaluating
-/// their pairs one by one does, while part of the bed is woken and the rest sleeps.
-#[test]
-fn skipping_sleeping_rows_and_frozen_work_items_changes_nothing() {
-    // An 11×10×10 block of grains 1 µm apart on a floor: it rests at once, and its three work
-    // items touch.
+/// A 16×10×10 block of grains 1 µm apart on a floor, sleeping (speed 0.02 m/s over 100 steps),
+/// rested until each of its four work items is frozen.
+fn sleeping_block() -> World {
     let mut w = falling_lattice(1);
     let r = w.particles.radius[0];
     let m = w.particles.mass[0];
     w.particles = Particles::default();
-    for ix in 0..11 {
+    for ix in 0..16 {
         for iy in 0..10 {
             for iz in 0..10 {
                 let x = DVec3::new(ix as f64, iy as f64, iz as f64) * (2.0 * r + 1e-6) + DVec3::new(0.0, 0.0, r);
@@ -332,19 +328,26 @@ fn skipping_sleeping_rows_and_frozen_work_items_changes_nothing() {
     }
     w.invalidate();
     let items = w.particles.len().div_ceil(CHUNK) as u64;
-    assert_eq!(items, 3);
+    assert_eq!(items, 4);
     w.cfg.sleep = super::world::Sleep { speed: 0.02, steps: 100, wake: 0.0 };
-    // Rested until every work item is frozen.
-    let mut settled = false;
     for _ in 0..400 {
         let before = w.frozen_item_steps();
         w.run_steps(100).unwrap();
         if w.frozen_item_steps() - before == 100 * items {
-            settled = true;
-            break;
+            return w;
         }
     }
-    assert!(settled, "the block never slept whole ({} frozen item-steps)", w.frozen_item_steps());
+    panic!("the block never slept whole ({} frozen item-steps)", w.frozen_item_steps());
+}
+
+/// Skipping the rows and gathers of sleeping grains whose partners all sleep, and of frozen work
+/// items (their grains and every partner asleep), leaves the state bit for bit as evaluating
+/// their pairs one by one does, while part of the bed is woken and the rest sleeps.
+#[test]
+fn skipping_sleeping_rows_and_frozen_work_items_changes_nothing() {
+    // Its work items touch.
+    let mut w = sleeping_block();
+    let items = w.particles.len().div_ceil(CHUNK) as u64;
     // Grains of the second work item are sent into neighbours in the first and in the third:
     // the first sleeps without being frozen (its pairs reach the second), and the third is
     // frozen while the second, whose cross pairs reach it, is not.
@@ -378,14 +381,84 @@ fn skipping_sleeping_rows_and_frozen_work_items_changes_nothing() {
     }
     // A checkpoint in the middle continues bit for bit: partial rebuilds go on after the load
     // as they would have without it (a loaded list has no cell grid yet).
+    // Stepped many steps to a call, frozen work items go dormant (skipped whole) until the
+    // kicked grains wake them.
     let mut resumed = World::from_bytes(&state).unwrap();
     resumed.run_steps(700).unwrap();
+    assert!(resumed.dormant_item_steps() > 0, "no work item went dormant");
     let mut resumed = World::from_bytes(&resumed.to_bytes()).unwrap();
     resumed.run_steps(1300).unwrap();
     assert!(resumed.nl.partial_rebuilds > 0, "the kicked grains must set off partial rebuilds");
+    assert_eq!(skip.dormant_item_steps(), 0, "one step to a call never goes dormant");
     assert!(resumed.to_bytes() == skip.to_bytes(), "a checkpoint changed the run with partial rebuilds");
     assert_eq!(each.frozen_item_steps(), 0);
     assert!(skip.particles.quiet.iter().any(|&q| q < 100), "grains are awake at the end");
     assert!(skip.to_bytes() == each.to_bytes(), "skipping frozen work items changed the state");
     assert!(mixed > 0, "some work items must stay frozen while others are awake");
+}
+
+/// Dormant work items (frozen at two steps in a row, nothing written to them) skip their contact
+/// phase and gather; a block nudged grain by grain between calls, so that work items fall asleep,
+/// go dormant and are woken again many times, ends bit for bit as when stepped one step to a
+/// call (never dormant) and as when every pair is evaluated.
+#[test]
+fn dormant_work_items_change_nothing() {
+    let mut rested = sleeping_block();
+    // Grains slower than 1 m/s wake no one: a nudged grain pushes on sleeping neighbours, in its
+    // own work item and in others, without waking them.
+    rested.cfg.sleep.wake = 1.0;
+    let state = rested.to_bytes();
+    let mut long = World::from_bytes(&state).unwrap();
+    let mut single = World::from_bytes(&state).unwrap();
+    let mut each = World::from_bytes(&state).unwrap();
+    each.set_frozen_skip(false);
+    let n = rested.particles.len();
+    for round in 0..24 {
+        // Every second round, one top-layer grain, somewhere else each time, is sent sideways.
+        if round % 2 == 0 {
+            let i = (round * 389 + 97) % n;
+            for w in [&mut long, &mut single, &mut each] {
+                let top =
+                    (0..n).map(|k| (i + k) % n).find(|&k| w.particles.pos[k].z > 8.0 * w.particles.radius[0] * 2.0);
+                let k = top.expect("a grain of the top layers");
+                w.particles.vel[k] = DVec3::new(0.05, 0.03, 0.0);
+                w.particles.quiet[k] = 0;
+            }
+        }
+        // Every other round, a grain next to a sleeping grain of a later work item is woken and
+        // sent slowly into it: that work item stays frozen while the cross pair into it carries
+        // a force.
+        if round % 2 == 1 {
+            for w in [&mut long, &mut single, &mut each] {
+                let c = (round / 2) % 3;
+                let cross = (c * CHUNK..(c + 1) * CHUNK).find_map(|i| {
+                    w.nl.row(i)
+                        .map(|k| w.nl.partner[k] as usize)
+                        .find(|&j| {
+                            j >= (c + 1) * CHUNK
+                                && w.particles.pos[i].distance(w.particles.pos[j])
+                                    < w.particles.radius[i] + w.particles.radius[j] + 2e-6
+                        })
+                        .map(|j| (i, j))
+                });
+                let (i, j) = cross.expect("a neighbour across the work items' boundary");
+                w.particles.vel[i] = 0.01 * (w.particles.pos[j] - w.particles.pos[i]).normalize();
+                w.particles.quiet[i] = 0;
+            }
+        }
+        long.run_steps(150).unwrap();
+        for _ in 0..150 {
+            single.step().unwrap();
+        }
+        each.run_steps(150).unwrap();
+    }
+    assert!(
+        long.dormant_item_steps() > 150,
+        "work items must go dormant ({} dormant item-steps)",
+        long.dormant_item_steps()
+    );
+    assert!(long.frozen_item_steps() > long.dormant_item_steps(), "and be woken again");
+    assert_eq!(single.dormant_item_steps(), 0);
+    assert!(long.to_bytes() == single.to_bytes(), "skipping dormant work items changed the state");
+    assert!(long.to_bytes() == each.to_bytes(), "skipping frozen work items changed the state");
 }
