@@ -106,6 +106,16 @@ pub enum CampaignError {
     /// A case file could not be read.
     #[error(transparent)]
     Case(#[from] crate::case::CaseError),
+    /// A run cannot be taken as a member's result.
+    #[error("cannot adopt {} as member {id}: {message}", from.display())]
+    Adopt {
+        /// Member id.
+        id: String,
+        /// The run directory offered.
+        from: PathBuf,
+        /// Why not.
+        message: String,
+    },
 }
 
 fn plural(n: usize) -> String {
@@ -211,6 +221,24 @@ pub struct Member {
     /// Why the last attempt failed or stopped, if it did.
     #[serde(default)]
     pub message: Option<String>,
+    /// The finished run made outside the campaign that was taken as this member's result
+    /// ([`Campaign::adopt`]), if one was.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub adopted: Option<Adopted>,
+}
+
+/// A run made outside a campaign and taken as a member's result: the same case but for its name
+/// and description, run to its end with status ok.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Adopted {
+    /// The run directory it was copied from, as given.
+    pub from: String,
+    /// Name of the run's case.
+    pub case: String,
+    /// Hash of the run's case (its result.json's `provenance.case_hash`).
+    pub case_hash: String,
+    /// When it was adopted (UTC).
+    pub utc: String,
 }
 
 /// A distinct bed of the campaign.
@@ -341,6 +369,7 @@ pub fn plan(suite: &ResolvedSuite, engine: Engine) -> Result<Vec<Planned>, Campa
                 started_unix_s: None,
                 ended_utc: None,
                 message: None,
+                adopted: None,
                 id,
             },
             case: case.clone(),
@@ -535,6 +564,108 @@ impl Campaign {
         Ok(true)
     }
 
+    /// Takes the finished run in `run` (a run directory made outside the campaign, e.g. by
+    /// `ejecta run`) as the result of member `id`, so that the member is done without running
+    /// it again. The run's case must be the member's but for its name and description, its
+    /// result final with status ok, its bed the member's (content hash, when the campaign knows
+    /// it). result.json, series.csv, case.json and snapshots/ are copied into the member's run
+    /// directory, and the manifest records where they came from. A member that is done already
+    /// is refused.
+    pub fn adopt(&mut self, id: &str, run: &Path) -> Result<(), CampaignError> {
+        let fail = |message: String| CampaignError::Adopt { id: id.to_string(), from: run.to_path_buf(), message };
+        let Some((i, p)) = self.planned.iter().find(|(_, p)| p.member.id == id) else {
+            let ids: Vec<&str> = self.planned.iter().map(|(_, p)| p.member.id.as_str()).collect();
+            return Err(fail(format!("the suite has no such member (its members: {})", ids.join(", "))));
+        };
+        let (i, member_case) = (*i, p.case.clone());
+        let obs = observe(&self.dir, &self.manifest.members[i]);
+        if obs.state == State::Done {
+            return Err(fail("the member is done already".into()));
+        }
+        if obs.state == State::Running {
+            return Err(fail("the member is running".into()));
+        }
+        let case_path = run.join("case.json");
+        let text = std::fs::read_to_string(&case_path)
+            .map_err(|e| fail(format!("{}: {e} (is it a run directory?)", case_path.display())))?;
+        let run_case: Case = serde_json::from_str(&text).map_err(|e| fail(format!("{}: {e}", case_path.display())))?;
+        let mut renamed = run_case.clone();
+        renamed.name = member_case.name.clone();
+        renamed.description = member_case.description.clone();
+        if renamed.hash() != self.manifest.members[i].case_hash {
+            let (a, b) = (
+                serde_json::to_value(&renamed).unwrap_or_default(),
+                serde_json::to_value(&member_case).unwrap_or_default(),
+            );
+            let differ: Vec<String> = match (a.as_object(), b.as_object()) {
+                (Some(a), Some(b)) => {
+                    let mut keys: Vec<&String> = a.keys().chain(b.keys()).collect();
+                    keys.sort();
+                    keys.dedup();
+                    keys.into_iter().filter(|k| a.get(*k) != b.get(*k)).cloned().collect()
+                }
+                _ => Vec::new(),
+            };
+            return Err(fail(format!(
+                "its case {} is not the member's case but for the name and description (they differ in: {})",
+                run_case.name,
+                if differ.is_empty() { "their serialised form".to_string() } else { differ.join(", ") }
+            )));
+        }
+        let result = rundir::read_result(run).map_err(|e| fail(e.to_string()))?;
+        if result.provenance.case_hash != run_case.hash() {
+            return Err(fail("its result.json is not of its case.json (the case hashes differ)".into()));
+        }
+        if !is_final(&result) || result.status != Status::Ok {
+            return Err(fail(format!(
+                "its run did not finish with status ok (status {:?}, stop reason {})",
+                result.status, result.stop_reason
+            )));
+        }
+        let member = &self.manifest.members[i];
+        if let Some(bed) = &member.bed_content_hash
+            && *bed != result.provenance.bed_content_hash
+        {
+            return Err(fail(format!(
+                "it ran on bed {}, the campaign's bed for this member is {bed}",
+                result.provenance.bed_content_hash
+            )));
+        }
+        let dest = self.dir.join(&member.run_dir);
+        let io = |path: &Path| {
+            let path = path.to_path_buf();
+            move |e| CampaignError::Io { path, source: e }
+        };
+        if dest.exists() {
+            std::fs::remove_dir_all(&dest).map_err(io(&dest))?;
+        }
+        std::fs::create_dir_all(&dest).map_err(io(&dest))?;
+        // result.json last, so that a copy cut short leaves no member that looks done.
+        for name in ["case.json", "series.csv", "snapshots", "result.json"] {
+            let from = run.join(name);
+            if from.is_dir() {
+                copy_dir(&from, &dest.join(name))?;
+            } else if from.exists() {
+                let bytes = std::fs::read(&from).map_err(io(&from))?;
+                crate::atomic::write(&dest.join(name), &bytes).map_err(io(&dest.join(name)))?;
+            }
+        }
+        let bed = result.provenance.bed_content_hash.clone();
+        let recipe = self.manifest.members[i].bed_recipe_hash.clone();
+        let m = &mut self.manifest.members[i];
+        m.adopted = Some(Adopted {
+            from: run.display().to_string(),
+            case: run_case.name.clone(),
+            case_hash: result.provenance.case_hash.clone(),
+            utc: crate::provenance::utc_now(),
+        });
+        m.state = State::Done;
+        m.job_id = None;
+        m.message = Some(format!("adopted from {}", run.display()));
+        self.record_bed(&recipe, &bed);
+        self.save()
+    }
+
     /// Records the content hash of the bed of recipe `recipe` on its entry and every member
     /// using it (written with the next [`Campaign::save`]).
     pub fn record_bed(&mut self, recipe: &str, content: &str) {
@@ -545,6 +676,25 @@ impl Campaign {
             b.content_hash = Some(content.to_string());
         }
     }
+}
+
+/// Copies the directory `from` to `to`, files and subdirectories.
+fn copy_dir(from: &Path, to: &Path) -> Result<(), CampaignError> {
+    let io = |path: &Path| {
+        let path = path.to_path_buf();
+        move |e| CampaignError::Io { path, source: e }
+    };
+    std::fs::create_dir_all(to).map_err(io(to))?;
+    for e in std::fs::read_dir(from).map_err(io(from))? {
+        let e = e.map_err(io(from))?;
+        let (src, dst) = (e.path(), to.join(e.file_name()));
+        if src.is_dir() {
+            copy_dir(&src, &dst)?;
+        } else {
+            std::fs::copy(&src, &dst).map_err(io(&src))?;
+        }
+    }
+    Ok(())
 }
 
 /// What a sweep does with a member.
@@ -600,7 +750,10 @@ fn local_job_alive(job: &str) -> bool {
 /// Reads a member's run directory (campaign directory `dir`).
 pub fn observe(dir: &Path, m: &Member) -> Observed {
     let run = dir.join(&m.run_dir);
-    let result = rundir::read_result(&run).ok().filter(|r| r.provenance.case_hash == m.case_hash);
+    let result = rundir::read_result(&run).ok().filter(|r| {
+        r.provenance.case_hash == m.case_hash
+            || m.adopted.as_ref().is_some_and(|a| a.case_hash == r.provenance.case_hash)
+    });
     let series = rundir::read_series(&run.join("series.csv")).ok().and_then(|s| s.last().copied());
     let checkpoint = run.join("checkpoint.bin").exists() && run_dir_case_hash(&run).as_deref() == Some(&m.case_hash);
     let mut state = match &result {

@@ -1,10 +1,11 @@
 //! `ejecta sweep SUITE --campaign DIR [--executor local|slurm] [--jobs N] [--threads-per-job T]
-//! [--retry-failed]`: expands the suite into members (id = case name) with run directories
+//! [--retry-failed] [--adopt ID=RUN_DIR]… [--no-run]`: expands the suite into members (id = case name) with run directories
 //! `DIR/runs/<id>/<engine>/`, records them in `DIR/manifest.json`, prepares each distinct bed once,
 //! and runs the members that are not done: fresh, or resumed from their checkpoints. Run again, it
 //! skips finished members and resumes interrupted ones; failed ones run again only with
 //! `--retry-failed`. A member whose case changed since the manifest recorded it is refused
-//! (exit 2).
+//! (exit 2). `--adopt` takes a finished run made outside the campaign as a member's result
+//! ([`Campaign::adopt`]); `--no-run` records the manifest and starts nothing.
 //!
 //! Local executor: `--jobs` members at once as child `ejecta run` processes with
 //! `--threads-per-job` threads each; SIGINT or SIGTERM of the sweep is forwarded to them (each
@@ -52,6 +53,14 @@ pub struct Args {
     /// Run failed members again (fresh).
     #[arg(long)]
     retry_failed: bool,
+    /// Take the finished run in RUN_DIR (e.g. made by `ejecta run`) as member ID's result instead
+    /// of running it: its case must be the member's but for name and description, its result
+    /// final with status ok, on the member's bed. Repeatable.
+    #[arg(long, value_name = "ID=RUN_DIR")]
+    adopt: Vec<String>,
+    /// Record the members (and any --adopt) in the manifest, but start nothing.
+    #[arg(long)]
+    no_run: bool,
     /// Bed cache directory (default: $EJECTA_BED_DIR or ./beds), also given to every run.
     #[arg(long)]
     beds: Option<PathBuf>,
@@ -108,6 +117,13 @@ pub fn run(a: Args) -> Result<Outcome, InputError> {
     for n in &c.notes {
         eprintln!("note: {n}");
     }
+    for spec in &a.adopt {
+        let Some((id, dir)) = spec.split_once('=').filter(|(id, dir)| !id.is_empty() && !dir.is_empty()) else {
+            return Err(anyhow!("--adopt {spec:?}: expected ID=RUN_DIR").into());
+        };
+        c.adopt(id, Path::new(dir)).map_err(input)?;
+        println!("[sweep] {id}: adopted the finished run in {dir}");
+    }
     let todo = c.actions(a.retry_failed);
     c.save().map_err(input)?;
     println!(
@@ -118,6 +134,10 @@ pub fn run(a: Args) -> Result<Outcome, InputError> {
         todo.iter().filter(|(_, x)| *x == Action::Resume).count(),
         todo.iter().filter(|(_, x)| *x == Action::Skip).count(),
     );
+    if a.no_run {
+        println!("--no-run: nothing started; status: ejecta status {}", a.campaign.display());
+        return Ok(Outcome::Ok);
+    }
     if a.executor == "slurm" { sweep_slurm(&a, &mut c, todo) } else { sweep_local(&a, &mut c, &todo) }
 }
 

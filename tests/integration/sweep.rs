@@ -437,3 +437,90 @@ fn a_liggghts_member_stopped_by_sigterm_is_resumed_by_the_next_sweep() {
     assert!(se.contains("tiny-v1: resuming from its checkpoint"), "{se}");
     super::common::assert_liggghts_resumed_like(&run_of(&camp), &run_of(&straight));
 }
+
+/// A finished run made outside a campaign (`ejecta run`) is taken as a member's result with
+/// `--adopt ID=RUN_DIR`: refused for a run of another case (the differing key named), for an
+/// unknown member and for a malformed spec; accepted for the member's case under another name;
+/// then status shows the member done, a second adoption is refused, the next sweep runs only the
+/// other member, and collect reports the adopted run's mass for the member.
+#[test]
+fn a_finished_outside_run_is_adopted_as_a_member() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path();
+    let (suite, beds) = fixture_with(dir, 0.004, &[9.0, 11.0]);
+    let camp = dir.join("camp");
+    // Two runs outside the campaign: the member tiny-v2's case (11 m/s) renamed, and one at 10 m/s.
+    let outside = |name: &str, speed: f64| {
+        let mut case: toml::Table = base_case(0.004).parse().unwrap();
+        case.insert("name".into(), name.into());
+        case.insert("description".into(), "the same impact, run on its own".into());
+        case["impact"].as_table_mut().unwrap().insert("speed".into(), speed.into());
+        let file = dir.join(format!("{name}.toml"));
+        std::fs::write(&file, toml::to_string(&case).unwrap()).unwrap();
+        let run = dir.join(name);
+        let out = ejecta()
+            .arg("run")
+            .arg(&file)
+            .arg("--beds")
+            .arg(&beds)
+            .arg("--out")
+            .arg(&run)
+            .args(["--threads", "1", "--quiet"])
+            .output()
+            .unwrap();
+        assert!(out.status.success(), "{}\n{}", text(&out.stdout), text(&out.stderr));
+        run
+    };
+    let same = outside("alone-11", 11.0);
+    let other = outside("alone-10", 10.0);
+    let adopt = |spec: String| sweep(&suite, &camp, &beds, &["--adopt", &spec, "--no-run"]).0;
+
+    let out = adopt(format!("tiny-v2={}", other.display()));
+    assert_eq!(out.status.code(), Some(2), "{}", text(&out.stderr));
+    let err = text(&out.stderr);
+    assert!(err.contains("cannot adopt") && err.contains("tiny-v2") && err.contains("impact"), "{err}");
+    let out = adopt(format!("tiny-v9={}", same.display()));
+    assert_eq!(out.status.code(), Some(2));
+    assert!(text(&out.stderr).contains("no such member"), "{}", text(&out.stderr));
+    let out = adopt(same.display().to_string());
+    assert_eq!(out.status.code(), Some(2));
+    assert!(text(&out.stderr).contains("ID=RUN_DIR"), "{}", text(&out.stderr));
+    assert!(!camp.join("runs/tiny-v2/native/result.json").exists(), "nothing adopted yet");
+
+    let out = adopt(format!("tiny-v2={}", same.display()));
+    assert!(out.status.success(), "{}\n{}", text(&out.stdout), text(&out.stderr));
+    let so = text(&out.stdout);
+    assert!(so.contains("tiny-v2: adopted") && so.contains("1 to run, 0 to resume, 1 left as they are"), "{so}");
+    assert!(!camp.join("runs/tiny-v1/native/result.json").exists(), "--no-run started nothing");
+    let m = manifest(&camp);
+    let v2 = &m["members"][1];
+    assert_eq!((v2["id"].as_str(), v2["state"].as_str()), (Some("tiny-v2"), Some("done")));
+    assert_eq!(v2["adopted"]["case"], "alone-11");
+    let adopted = result(&camp, "tiny-v2");
+    let original: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(same.join("result.json")).unwrap()).unwrap();
+    assert_eq!(adopted, original);
+    let st = text(&ejecta().arg("status").arg(&camp).output().unwrap().stdout);
+    let row = |id: &str| st.lines().find(|l| l.starts_with(id)).unwrap_or_else(|| panic!("{st}")).to_string();
+    assert_eq!(row("tiny-v2").split_whitespace().nth(1), Some("done"), "{st}");
+    assert_eq!(row("tiny-v1").split_whitespace().nth(1), Some("pending"), "{st}");
+
+    let out = adopt(format!("tiny-v2={}", same.display()));
+    assert_eq!(out.status.code(), Some(2));
+    assert!(text(&out.stderr).contains("done already"), "{}", text(&out.stderr));
+
+    let (out, _) = sweep(&suite, &camp, &beds, &["--quiet"]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let so = text(&out.stdout);
+    assert!(so.contains("1 to run, 0 to resume, 1 left as they are") && so.contains("2 done"), "{so}");
+    assert_eq!(result(&camp, "tiny-v2"), original, "the adopted result is left as it is");
+
+    collect(&camp);
+    let rows = csv_rows(&camp);
+    let col = rows[0].iter().position(|h| h == "ejected_mass_g").unwrap();
+    let v2 = rows.iter().find(|r| r[0] == "tiny-v2").unwrap();
+    assert_eq!(v2[3], "done");
+    let mass: f64 = v2[col].parse().unwrap();
+    let want = original["ejected_mass_g"].as_f64().unwrap();
+    assert!((mass - want).abs() <= 1e-9 * want.abs().max(1.0), "results.csv {mass} g, the adopted run {want} g");
+}
