@@ -58,6 +58,10 @@ pub struct PhaseResult {
     /// Share of the grains asleep at the start of a phase from a run's checkpoint
     /// ([`checkpoint_phase`]); `None` for the other phases.
     pub asleep_fraction: Option<f64>,
+    /// With sleeping on: the share of work item-steps (work items of 512 grains × timed steps)
+    /// that were frozen (all grains and partners asleep, rows skipped) and, of all, dormant (the
+    /// contact phase and gather skipped whole); `None` with sleeping off and for external codes.
+    pub items_frozen_dormant: Option<(f64, f64)>,
 }
 
 fn measure(
@@ -72,10 +76,16 @@ fn measure(
     w.run_steps(warmup)?;
     w.times = StageTimes::default();
     let r0 = w.nl.rebuilds;
+    let (f0, d0) = (w.frozen_item_steps(), w.dormant_item_steps());
     let t = Instant::now();
     w.run_steps(steps)?;
     let wall = t.elapsed().as_secs_f64();
     let n = w.particles.len();
+    let item_steps = (n.div_ceil(crate::engine::neighbors::CHUNK) as u64 * steps).max(1) as f64;
+    let items_frozen_dormant =
+        w.cfg.sleep.on().then(|| {
+            ((w.frozen_item_steps() - f0) as f64 / item_steps, (w.dormant_item_steps() - d0) as f64 / item_steps)
+        });
     let ps = n as f64 * steps as f64;
     Ok(PhaseResult {
         bed: bed_label.to_string(),
@@ -99,6 +109,7 @@ fn measure(
         state_hash: w.state_hash(),
         peak_rss_bytes: None,
         asleep_fraction: None,
+        items_frozen_dormant,
     })
 }
 
@@ -269,6 +280,7 @@ pub fn external_phase(
         state_hash: String::new(),
         peak_rss_bytes: r.peak_rss_bytes,
         asleep_fraction: None,
+        items_frozen_dormant: None,
     })
 }
 

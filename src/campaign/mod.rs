@@ -755,7 +755,7 @@ pub fn observe(dir: &Path, m: &Member) -> Observed {
             || m.adopted.as_ref().is_some_and(|a| a.case_hash == r.provenance.case_hash)
     });
     let series = rundir::read_series(&run.join("series.csv")).ok().and_then(|s| s.last().copied());
-    let checkpoint = run.join("checkpoint.bin").exists() && run_dir_case_hash(&run).as_deref() == Some(&m.case_hash);
+    let checkpoint = rundir::has_checkpoint(&run) && run_dir_case_hash(&run).as_deref() == Some(&m.case_hash);
     let mut state = match &result {
         Some(r) if is_final(r) => match r.status {
             Status::Ok => State::Done,

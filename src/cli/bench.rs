@@ -305,7 +305,10 @@ fn print_row(r: &PhaseResult, json: bool) {
         println!("{head}  (the code's loop time)  memory: its own report {own}, peak resident {rss}");
         return;
     }
-    let asleep = r.asleep_fraction.map(|f| format!("  {:.1} % asleep", 100.0 * f)).unwrap_or_default();
+    let mut asleep = r.asleep_fraction.map(|f| format!("  {:.1} % asleep", 100.0 * f)).unwrap_or_default();
+    if let Some((frozen, dormant)) = r.items_frozen_dormant {
+        asleep += &format!(", work items frozen {:.1} %, dormant {:.1} %", 100.0 * frozen, 100.0 * dormant);
+    }
     println!(
         "{head}  [nbr {:4.1}% pairs {:4.1}% walls {:4.1}% integ {:4.1}%]  rebuilds {:5}  pairs/grain {:.2}  heap {:.0} B/grain{asleep}",
         100.0 * r.neighbors_s / total,

@@ -81,8 +81,8 @@ fn checkpoint_tag(dir: &Path) -> Result<[u8; 8], InputError> {
     use std::io::Read;
     let path = dir.join("checkpoint.bin");
     let mut tag = [0u8; 8];
-    let mut f =
-        std::fs::File::open(&path).map_err(|_| anyhow!("{} has no checkpoint.bin to resume from", dir.display()))?;
+    let mut f = std::fs::File::open(&path)
+        .map_err(|_| anyhow!("{} has no checkpoint.bin (or checkpoint.bin.gz) to resume from", dir.display()))?;
     // A shorter file is left to the checkpoint's own checks (truncated).
     let _ = f.read(&mut tag);
     Ok(tag)
@@ -129,6 +129,11 @@ pub fn run(a: Args) -> Result<Outcome, InputError> {
     // external code is stopped (its process group: it never outlives ejecta) and the run exits
     // with 128 + the signal's number, leaving no result.
     let external_engine = Engine::from_name(&a.engine).filter(|e| e.is_external());
+    if let Some(dir) = &a.resume
+        && ejecta::rundir::unpack_checkpoint(dir)?
+    {
+        eprintln!("{}: checkpoint.bin.gz decompressed into checkpoint.bin", dir.display());
+    }
     let resume_external = match &a.resume {
         Some(dir) => checkpoint_tag(dir)? == *external::EXT_TAG,
         None => false,

@@ -242,6 +242,45 @@ pub fn write_file(path: &Path, bytes: &[u8]) -> Result<(), RunError> {
     crate::atomic::write(path, bytes).map_err(|e| RunError::Io { path: path.to_path_buf(), source: e })
 }
 
+/// The name of a run's checkpoint in its directory.
+pub const CHECKPOINT: &str = "checkpoint.bin";
+
+/// The name of a run's checkpoint stored gzip-compressed (as committed with a run under way).
+pub const CHECKPOINT_GZ: &str = "checkpoint.bin.gz";
+
+/// Whether `dir` holds a checkpoint, plain or gzip-compressed ([`CHECKPOINT_GZ`]).
+pub fn has_checkpoint(dir: &Path) -> bool {
+    dir.join(CHECKPOINT).exists() || dir.join(CHECKPOINT_GZ).exists()
+}
+
+/// The bytes of the checkpoint in `dir`: `checkpoint.bin`, or else `checkpoint.bin.gz`
+/// decompressed in memory (the directory is left as it is).
+pub fn read_checkpoint(dir: &Path) -> Result<Vec<u8>, RunError> {
+    use std::io::Read;
+    let (plain, gz) = (dir.join(CHECKPOINT), dir.join(CHECKPOINT_GZ));
+    if plain.exists() || !gz.exists() {
+        return std::fs::read(&plain).map_err(|e| RunError::Io { path: plain, source: e });
+    }
+    let io = |e| RunError::Io { path: gz.clone(), source: e };
+    let mut bytes = Vec::new();
+    flate2::read::GzDecoder::new(std::fs::File::open(&gz).map_err(io)?).read_to_end(&mut bytes).map_err(io)?;
+    Ok(bytes)
+}
+
+/// Makes a compressed checkpoint usable: when `dir` has `checkpoint.bin.gz` but no
+/// `checkpoint.bin`, decompresses it into `checkpoint.bin` (written atomically) and removes the
+/// compressed file, which the run's next checkpoint would leave stale. Returns whether it did.
+/// The checkpoint's own checks (tag, length, checksum) apply when it is read.
+pub fn unpack_checkpoint(dir: &Path) -> Result<bool, RunError> {
+    let (plain, gz) = (dir.join(CHECKPOINT), dir.join(CHECKPOINT_GZ));
+    if plain.exists() || !gz.exists() {
+        return Ok(false);
+    }
+    write_file(&plain, &read_checkpoint(dir)?)?;
+    std::fs::remove_file(&gz).map_err(|e| RunError::Io { path: gz.clone(), source: e })?;
+    Ok(true)
+}
+
 /// Writes result.json.
 pub fn write_result(dir: &Path, r: &RunResult) -> Result<(), RunError> {
     let json = serde_json::to_string_pretty(r).expect("result serialises");

@@ -325,7 +325,7 @@ fn load_checkpoint(dir: &Path) -> Result<(Case, RunState), RunError> {
     let case: Case =
         serde_json::from_str(&text).map_err(|e| RunError::Format { path: case_path, message: e.to_string() })?;
     let cp = dir.join("checkpoint.bin");
-    let bytes = std::fs::read(&cp).map_err(|e| RunError::Io { path: cp.clone(), source: e })?;
+    let bytes = crate::rundir::read_checkpoint(dir)?;
     let mut st: RunState = crate::checkpoint::decode(RUN_TAG, &bytes)
         .map_err(|e| RunError::Format { path: cp.clone(), message: format!("cannot resume this run: {e}") })?;
     st.world.refresh_shapes();
@@ -468,6 +468,7 @@ fn drive(
     write_series(&dir.join("series.csv"), &st.series)?;
     write_result(dir, &result)?;
     let _ = std::fs::remove_file(dir.join("checkpoint.bin"));
+    let _ = std::fs::remove_file(dir.join(crate::rundir::CHECKPOINT_GZ));
     progress.finish(
         "impact",
         &format!(

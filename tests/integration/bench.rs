@@ -148,7 +148,8 @@ fn bench_vs_yade_runs_it_on_the_same_bed_and_steps() {
 }
 
 /// `--from-run` measures a run's state at its checkpoint: one row per thread count, named by the
-/// checkpoint's simulated time, with the share asleep, and the thread counts agree bit for bit.
+/// checkpoint's simulated time, with the share asleep and the shares of work items frozen and
+/// dormant, and the thread counts agree bit for bit.
 #[test]
 fn bench_from_a_run_measures_its_checkpoint_state() {
     let tmp = tempfile::tempdir().unwrap();
@@ -185,6 +186,9 @@ fn bench_from_a_run_measures_its_checkpoint_state() {
         assert_eq!(row["steps"].as_u64(), Some(30));
         let asleep = f(row, "asleep_fraction");
         assert!((0.0..=1.0).contains(&asleep), "{row}");
+        let items = row["items_frozen_dormant"].as_array().unwrap_or_else(|| panic!("sleeping is on: {row}"));
+        let (frozen, dormant) = (items[0].as_f64().unwrap(), items[1].as_f64().unwrap());
+        assert!((0.0..=1.0).contains(&frozen) && (0.0..=frozen).contains(&dormant), "{row}");
     }
     assert_eq!(r[0]["state_hash"], r[1]["state_hash"], "1 and 2 threads agree bit for bit");
     assert_ne!(r[0]["state_hash"].as_str().unwrap().len(), 0);

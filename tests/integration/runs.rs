@@ -85,6 +85,39 @@ fn a_killed_run_resumes_to_a_bit_identical_end() {
     straight_and_resumed(&case, tmp.path());
 }
 
+/// A killed run whose checkpoint is stored gzip-compressed (`checkpoint.bin.gz`, as a run under
+/// way is committed) is measured by `bench --from-run` with the directory left as it is, and
+/// resumed by `run --resume`, which decompresses it, to the end of the run never killed; the
+/// finished run holds neither form of the checkpoint.
+#[test]
+fn a_compressed_checkpoint_is_benched_and_resumed() {
+    use std::io::Write;
+    let tmp = tempfile::tempdir().unwrap();
+    let case = short_case(tmp.path(), 0.01);
+    let bed = ci_bed();
+    let straight = tmp.path().join("straight");
+    ejecta().arg("run").arg(&case).arg("--quiet").arg("--bed").arg(&bed).arg("--out").arg(&straight).assert().success();
+    let killed = tmp.path().join("killed");
+    run_and_kill(&case, &bed, &killed);
+    let (plain, gz) = (killed.join("checkpoint.bin"), killed.join("checkpoint.bin.gz"));
+    let mut enc = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::default());
+    enc.write_all(&std::fs::read(&plain).unwrap()).unwrap();
+    std::fs::write(&gz, enc.finish().unwrap()).unwrap();
+    std::fs::remove_file(&plain).unwrap();
+
+    let out =
+        ejecta().args(["bench", "--threads", "1", "--run-steps", "5", "--from-run"]).arg(&killed).output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(String::from_utf8_lossy(&out.stdout).contains("5 steps"), "{}", String::from_utf8_lossy(&out.stdout));
+    assert!(gz.exists() && !plain.exists(), "bench leaves the run directory as it is");
+
+    let out = ejecta().args(["run", "--quiet", "--resume"]).arg(&killed).output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("checkpoint.bin.gz decompressed"));
+    assert_resumed_like(&killed, &straight);
+    assert!(!gz.exists() && !plain.exists(), "a finished run keeps no checkpoint");
+}
+
 /// Runs the short CI cone with `common` added to its `[contact]` table, with and without
 /// `key = "value"` on top: the run with the option, killed and resumed, ends as the same run
 /// straight, and differs from the run without it; case.json records the option.
