@@ -893,7 +893,7 @@ pub fn execute_from(
 /// checkpoint of an earlier run; returns the deck directory.
 fn prepare_dir(case: &Case, deck: &Deck, dir: &Path) -> Result<PathBuf, ExternalError> {
     std::fs::create_dir_all(dir).map_err(io_err(dir))?;
-    for stale in ["result.json", "log", "checkpoint.bin"] {
+    for stale in ["result.json", "log", "series.csv", crate::rundir::CHECKPOINT, crate::rundir::CHECKPOINT_GZ] {
         let _ = std::fs::remove_file(dir.join(stale));
     }
     let case_json = serde_json::to_string_pretty(case).expect("case serialises");

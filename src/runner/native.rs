@@ -280,7 +280,11 @@ pub fn run(
 ) -> Result<RunResult, RunError> {
     std::fs::create_dir_all(dir).map_err(|e| RunError::Io { path: dir.to_path_buf(), source: e })?;
     write_file(&dir.join("case.json"), serde_json::to_string_pretty(case).expect("case serialises").as_bytes())?;
-    let _ = std::fs::remove_file(dir.join("result.json"));
+    // An earlier run's files would be taken for this one's (status, a resume) until it writes
+    // its own.
+    for stale in ["result.json", "series.csv", crate::rundir::CHECKPOINT, crate::rundir::CHECKPOINT_GZ] {
+        let _ = std::fs::remove_file(dir.join(stale));
+    }
     let (world, packing, tip0) = build_world(case, bed);
     let initial: Vec<(u32, DVec3)> =
         (0..world.particles.len()).map(|i| (world.particles.id[i], world.particles.pos[i])).collect();

@@ -118,6 +118,51 @@ fn a_compressed_checkpoint_is_benched_and_resumed() {
     assert!(!gz.exists() && !plain.exists(), "a finished run keeps no checkpoint");
 }
 
+/// A fresh run into a directory that holds an earlier run's files removes its result.json,
+/// series.csv and checkpoints as it starts, before it writes its own: until then they would be
+/// taken for its own (by `status`, or by a resume after a kill).
+#[test]
+fn a_fresh_run_removes_an_earlier_runs_files_as_it_starts() {
+    let tmp = tempfile::tempdir().unwrap();
+    let case = short_case(tmp.path(), 0.05);
+    let out = tmp.path().join("run");
+    std::fs::create_dir_all(&out).unwrap();
+    let stale = ["result.json", "series.csv", "checkpoint.bin", "checkpoint.bin.gz"];
+    for name in stale {
+        std::fs::write(out.join(name), "an earlier run").unwrap();
+    }
+    let mut child = std::process::Command::new(assert_cmd::cargo::cargo_bin("ejecta"))
+        .current_dir(root())
+        .arg("run")
+        .arg(&case)
+        .args(["--quiet", "--threads", "1", "--bed"])
+        .arg(ci_bed())
+        .arg("--out")
+        .arg(&out)
+        .spawn()
+        .unwrap();
+    let earlier = |name: &str| std::fs::read_to_string(out.join(name)).is_ok_and(|t| t == "an earlier run");
+    let t0 = Instant::now();
+    let gone = loop {
+        if stale.iter().all(|n| !earlier(n)) {
+            break true;
+        }
+        if child.try_wait().unwrap().is_some() || t0.elapsed() > Duration::from_secs(120) {
+            break false;
+        }
+        std::thread::sleep(Duration::from_millis(5));
+    };
+    let running = child.try_wait().unwrap().is_none();
+    let _ = child.kill();
+    let _ = child.wait();
+    assert!(
+        gone,
+        "the earlier run's files were still there: {:?}",
+        stale.iter().filter(|n| earlier(n)).collect::<Vec<_>>()
+    );
+    assert!(running, "the run ended before it was seen to remove them; make the case longer");
+}
+
 /// Runs the short CI cone with `common` added to its `[contact]` table, with and without
 /// `key = "value"` on top: the run with the option, killed and resumed, ends as the same run
 /// straight, and differs from the run without it; case.json records the option.
