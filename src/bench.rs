@@ -59,9 +59,12 @@ pub struct PhaseResult {
     /// ([`checkpoint_phase`]); `None` for the other phases.
     pub asleep_fraction: Option<f64>,
     /// With sleeping on: the share of work item-steps (work items of 512 grains × timed steps)
-    /// that were frozen (all grains and partners asleep, rows skipped) and, of all, dormant (the
-    /// contact phase and gather skipped whole); `None` with sleeping off and for external codes.
-    pub items_frozen_dormant: Option<(f64, f64)>,
+    /// that were frozen (all grains and partners asleep, rows skipped); `None` with sleeping off
+    /// and for external codes.
+    pub items_frozen_fraction: Option<f64>,
+    /// With sleeping on: the share of work item-steps that were dormant (frozen, with the contact
+    /// phase and gather skipped whole); at most `items_frozen_fraction`.
+    pub items_dormant_fraction: Option<f64>,
 }
 
 fn measure(
@@ -82,10 +85,7 @@ fn measure(
     let wall = t.elapsed().as_secs_f64();
     let n = w.particles.len();
     let item_steps = (n.div_ceil(crate::engine::neighbors::CHUNK) as u64 * steps).max(1) as f64;
-    let items_frozen_dormant =
-        w.cfg.sleep.on().then(|| {
-            ((w.frozen_item_steps() - f0) as f64 / item_steps, (w.dormant_item_steps() - d0) as f64 / item_steps)
-        });
+    let share = |steps: u64| w.cfg.sleep.on().then_some(steps as f64 / item_steps);
     let ps = n as f64 * steps as f64;
     Ok(PhaseResult {
         bed: bed_label.to_string(),
@@ -109,7 +109,8 @@ fn measure(
         state_hash: w.state_hash(),
         peak_rss_bytes: None,
         asleep_fraction: None,
-        items_frozen_dormant,
+        items_frozen_fraction: share(w.frozen_item_steps() - f0),
+        items_dormant_fraction: share(w.dormant_item_steps() - d0),
     })
 }
 
@@ -280,7 +281,8 @@ pub fn external_phase(
         state_hash: String::new(),
         peak_rss_bytes: r.peak_rss_bytes,
         asleep_fraction: None,
-        items_frozen_dormant: None,
+        items_frozen_fraction: None,
+        items_dormant_fraction: None,
     })
 }
 

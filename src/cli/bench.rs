@@ -306,7 +306,7 @@ fn print_row(r: &PhaseResult, json: bool) {
         return;
     }
     let mut asleep = r.asleep_fraction.map(|f| format!("  {:.1} % asleep", 100.0 * f)).unwrap_or_default();
-    if let Some((frozen, dormant)) = r.items_frozen_dormant {
+    if let (Some(frozen), Some(dormant)) = (r.items_frozen_fraction, r.items_dormant_fraction) {
         asleep += &format!(", work items frozen {:.1} %, dormant {:.1} %", 100.0 * frozen, 100.0 * dormant);
     }
     println!(

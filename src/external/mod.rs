@@ -678,7 +678,7 @@ fn finish_part(
     let r = collect(part, &end, started.clone(), prior.is_some())?;
     if r.status == Status::Ok {
         // Done: the checkpoint and the restart files are of no further use.
-        let _ = std::fs::remove_file(dir.join("checkpoint.bin"));
+        rundir::remove_checkpoint(dir);
         for f in restart_files(engine) {
             let _ = std::fs::remove_file(dir.join("deck").join(f));
         }
@@ -893,9 +893,8 @@ pub fn execute_from(
 /// checkpoint of an earlier run; returns the deck directory.
 fn prepare_dir(case: &Case, deck: &Deck, dir: &Path) -> Result<PathBuf, ExternalError> {
     std::fs::create_dir_all(dir).map_err(io_err(dir))?;
-    for stale in ["result.json", "log", "series.csv", crate::rundir::CHECKPOINT, crate::rundir::CHECKPOINT_GZ] {
-        let _ = std::fs::remove_file(dir.join(stale));
-    }
+    rundir::remove_earlier_run(dir);
+    let _ = std::fs::remove_file(dir.join("log"));
     let case_json = serde_json::to_string_pretty(case).expect("case serialises");
     crate::atomic::write(&dir.join("case.json"), case_json.as_bytes()).map_err(io_err(dir))?;
     let deck_dir = dir.join("deck");

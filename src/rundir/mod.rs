@@ -267,6 +267,24 @@ pub fn read_checkpoint(dir: &Path) -> Result<Vec<u8>, RunError> {
     Ok(bytes)
 }
 
+/// Removes the checkpoint of the run in `dir`, plain and compressed (a finished run keeps
+/// neither).
+pub fn remove_checkpoint(dir: &Path) {
+    for name in [CHECKPOINT, CHECKPOINT_GZ] {
+        let _ = std::fs::remove_file(dir.join(name));
+    }
+}
+
+/// Removes the files an earlier run left in `dir` that a run starting there afresh would
+/// otherwise have taken for its own until it writes them (by `status`, or by a resume after a
+/// kill): result.json, series.csv and the checkpoint.
+pub fn remove_earlier_run(dir: &Path) {
+    for name in ["result.json", "series.csv"] {
+        let _ = std::fs::remove_file(dir.join(name));
+    }
+    remove_checkpoint(dir);
+}
+
 /// Makes a compressed checkpoint usable: when `dir` has `checkpoint.bin.gz` but no
 /// `checkpoint.bin`, decompresses it into `checkpoint.bin` (written atomically) and removes the
 /// compressed file, which the run's next checkpoint would leave stale. Returns whether it did.

@@ -280,11 +280,7 @@ pub fn run(
 ) -> Result<RunResult, RunError> {
     std::fs::create_dir_all(dir).map_err(|e| RunError::Io { path: dir.to_path_buf(), source: e })?;
     write_file(&dir.join("case.json"), serde_json::to_string_pretty(case).expect("case serialises").as_bytes())?;
-    // An earlier run's files would be taken for this one's (status, a resume) until it writes
-    // its own.
-    for stale in ["result.json", "series.csv", crate::rundir::CHECKPOINT, crate::rundir::CHECKPOINT_GZ] {
-        let _ = std::fs::remove_file(dir.join(stale));
-    }
+    crate::rundir::remove_earlier_run(dir);
     let (world, packing, tip0) = build_world(case, bed);
     let initial: Vec<(u32, DVec3)> =
         (0..world.particles.len()).map(|i| (world.particles.id[i], world.particles.pos[i])).collect();
@@ -328,7 +324,7 @@ fn load_checkpoint(dir: &Path) -> Result<(Case, RunState), RunError> {
     let text = std::fs::read_to_string(&case_path).map_err(|e| RunError::Io { path: case_path.clone(), source: e })?;
     let case: Case =
         serde_json::from_str(&text).map_err(|e| RunError::Format { path: case_path, message: e.to_string() })?;
-    let cp = dir.join("checkpoint.bin");
+    let cp = dir.join(crate::rundir::CHECKPOINT);
     let bytes = crate::rundir::read_checkpoint(dir)?;
     let mut st: RunState = crate::checkpoint::decode(RUN_TAG, &bytes)
         .map_err(|e| RunError::Format { path: cp.clone(), message: format!("cannot resume this run: {e}") })?;
@@ -471,8 +467,7 @@ fn drive(
     let result = finish(case, &st, status, failure, stop_reason, opts);
     write_series(&dir.join("series.csv"), &st.series)?;
     write_result(dir, &result)?;
-    let _ = std::fs::remove_file(dir.join("checkpoint.bin"));
-    let _ = std::fs::remove_file(dir.join(crate::rundir::CHECKPOINT_GZ));
+    crate::rundir::remove_checkpoint(dir);
     progress.finish(
         "impact",
         &format!(

@@ -186,8 +186,7 @@ fn bench_from_a_run_measures_its_checkpoint_state() {
         assert_eq!(row["steps"].as_u64(), Some(30));
         let asleep = f(row, "asleep_fraction");
         assert!((0.0..=1.0).contains(&asleep), "{row}");
-        let items = row["items_frozen_dormant"].as_array().unwrap_or_else(|| panic!("sleeping is on: {row}"));
-        let (frozen, dormant) = (items[0].as_f64().unwrap(), items[1].as_f64().unwrap());
+        let (frozen, dormant) = (f(row, "items_frozen_fraction"), f(row, "items_dormant_fraction"));
         assert!((0.0..=1.0).contains(&frozen) && (0.0..=frozen).contains(&dormant), "{row}");
     }
     assert_eq!(r[0]["state_hash"], r[1]["state_hash"], "1 and 2 threads agree bit for bit");
