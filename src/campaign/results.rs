@@ -159,3 +159,46 @@ pub fn write_csv(dir: &Path, c: &Collected) -> Result<std::path::PathBuf, Campai
     crate::atomic::write(&path, c.csv.as_bytes()).map_err(|e| CampaignError::Io { path: path.clone(), source: e })?;
     Ok(path)
 }
+
+/// Several campaigns collected for one report: each campaign as [`collect`] reads it, and their
+/// finished runs and unfinished members together, a run that two campaigns share counted once.
+#[derive(Clone, Debug)]
+pub struct Gathered {
+    /// Each campaign's directory and collection, in the order given.
+    pub campaigns: Vec<(std::path::PathBuf, Collected)>,
+    /// The finished runs of all campaigns. A run with the engine and final-state hash of an
+    /// earlier one (a member adopted from the same run in two campaigns) is left out.
+    pub runs: Vec<RunData>,
+    /// The unfinished members of all campaigns.
+    pub pending: Vec<Unfinished>,
+    /// One line per run left out as a duplicate.
+    pub duplicates: Vec<String>,
+}
+
+/// Collects every campaign directory of `dirs` ([`collect`]) and merges their runs.
+pub fn gather(dirs: &[std::path::PathBuf]) -> Result<Gathered, CampaignError> {
+    let mut g = Gathered { campaigns: Vec::new(), runs: Vec::new(), pending: Vec::new(), duplicates: Vec::new() };
+    for dir in dirs {
+        let c = collect(dir)?;
+        for run in &c.runs {
+            let hash = &run.result.final_state_hash;
+            let same = g
+                .runs
+                .iter()
+                .find(|x| !hash.is_empty() && x.engine == run.engine && &x.result.final_state_hash == hash);
+            match same {
+                Some(x) => g.duplicates.push(format!(
+                    "{} ({}) is the same run as {} ({}): identical final state, counted once",
+                    run.case.name,
+                    dir.display(),
+                    x.case.name,
+                    x.dir.display()
+                )),
+                None => g.runs.push(run.clone()),
+            }
+        }
+        g.pending.extend(c.pending.iter().cloned());
+        g.campaigns.push((dir.clone(), c));
+    }
+    Ok(g)
+}

@@ -1,6 +1,7 @@
 //! The validation report: `DIR/index.html` (self-contained: inline CSS, no scripts, no external
-//! resources), every figure as PNG and SVG next to it ([`plots`]), `verdicts.json`, and the JUnit
-//! XML with one test case per verdict ([`junit`]).
+//! resources), every figure as PNG and SVG next to it ([`plots`]), `verdicts.json`, the JUnit
+//! XML with one test case per verdict ([`junit`]), and `summary.md`, the table of the published
+//! values compared like for like ([`summary_table`]).
 
 pub mod html;
 pub mod junit;
@@ -110,6 +111,9 @@ pub fn write(dir: &Path, inp: &ReportInput) -> Result<Vec<plots::Figure>, Report
     let mut figs = vec![
         plot("ejected-mass", plots::ejected_mass(dir, inp))?,
         plot("depth", plots::depth(dir, inp))?,
+        plot("history", plots::history(dir, inp))?,
+        plot("crater", plots::crater(dir, inp))?,
+        plot("ejecta", plots::ejecta(dir, inp))?,
         plot("sweeps", plots::sweeps(dir, inp))?,
         plot("parity", plots::parity(dir, inp))?,
     ];
@@ -126,5 +130,107 @@ pub fn write(dir: &Path, inp: &ReportInput) -> Result<Vec<plots::Figure>, Report
     let json = serde_json::to_string_pretty(inp.evaluation).expect("verdicts serialise");
     write_bytes(&dir.join("verdicts.json"), json.as_bytes())?;
     write_bytes(&dir.join("junit.xml"), junit::xml(inp)?.as_bytes())?;
+    write_bytes(&dir.join("summary.md"), summary_table(inp).as_bytes())?;
     Ok(figs)
+}
+
+/// The paper table (`summary.md`): one row per published value the runs are compared with like
+/// for like (category paper, exact fit), with the reference, the native engine's value and
+/// LIGGGHTS', the gap (native − reference) and the verdicts. Rows that hold several runs (a
+/// per-run check over a campaign) give the range of the runs' values and gaps and count the
+/// verdicts; a statistical test of a sample is one row. Members not done are listed below it.
+pub fn summary_table(inp: &ReportInput) -> String {
+    use crate::compare::reference::Fit;
+    use crate::compare::{Category, fmt_num};
+    use std::fmt::Write;
+    let exact: Vec<&crate::compare::Verdict> =
+        inp.evaluation.verdicts.iter().filter(|v| v.category == Category::Paper && v.fit == Fit::Exact).collect();
+    let mut keys: Vec<(&str, &str)> = Vec::new();
+    for v in &exact {
+        if !keys.contains(&(v.check.as_str(), v.reference_id.as_str())) {
+            keys.push((&v.check, &v.reference_id));
+        }
+    }
+    let unit = |v: &crate::compare::Verdict| if v.unit == "1" { String::new() } else { format!(" {}", v.unit) };
+    // The value of one engine's verdicts of a row, in words.
+    let values = |vs: &[&&crate::compare::Verdict]| -> String {
+        match vs {
+            [] => "—".into(),
+            [v] => v.measured_text.clone(),
+            many => {
+                let xs: Vec<f64> = many.iter().filter_map(|v| v.measured).collect();
+                if xs.len() < many.len() {
+                    return format!("{} runs", many.len());
+                }
+                let lo = xs.iter().copied().fold(f64::INFINITY, f64::min);
+                let hi = xs.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+                let span = if lo == hi { fmt_num(lo) } else { format!("{}–{}", fmt_num(lo), fmt_num(hi)) };
+                format!("{span}{} ({} runs)", unit(many[0]), many.len())
+            }
+        }
+    };
+    let gaps = |vs: &[&&crate::compare::Verdict]| -> String {
+        let g: Vec<f64> = vs.iter().filter_map(|v| v.gap).collect();
+        match g.as_slice() {
+            [] => "—".into(),
+            [x] => format!("{:+.3}{}", x, unit(vs[0])),
+            xs => {
+                let lo = xs.iter().copied().fold(f64::INFINITY, f64::min);
+                let hi = xs.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+                if lo == hi {
+                    format!("{:+.3}{}", lo, unit(vs[0]))
+                } else {
+                    format!("{:+.3} to {:+.3}{}", lo, hi, unit(vs[0]))
+                }
+            }
+        }
+    };
+    let outcomes = |vs: &[&&crate::compare::Verdict]| -> String {
+        let mut counts: Vec<(&str, usize)> = Vec::new();
+        for v in vs {
+            match counts.iter_mut().find(|(l, _)| *l == v.outcome_label()) {
+                Some((_, n)) => *n += 1,
+                None => counts.push((v.outcome_label(), 1)),
+            }
+        }
+        match counts.as_slice() {
+            [] => "—".into(),
+            [(l, _)] if vs.len() == 1 => l.to_string(),
+            cs => cs.iter().map(|(l, n)| format!("{n} {l}")).collect::<Vec<_>>().join(", "),
+        }
+    };
+    let mut s = String::new();
+    let _ = writeln!(s, "| quantity (check) | reference | native | LIGGGHTS | gap, native − reference | verdict |");
+    let _ = writeln!(s, "|---|---|---|---|---|---|");
+    for (check, id) in keys {
+        let of = |engine: &str| -> Vec<&&crate::compare::Verdict> {
+            exact.iter().filter(|v| v.check == check && v.reference_id == id && v.engine == engine).collect()
+        };
+        let (native, lig) = (of("native"), of("liggghts"));
+        let first = native.first().or(lig.first()).expect("a row has a verdict");
+        let mut verdict = outcomes(&native);
+        if !lig.is_empty() {
+            verdict = format!("native {verdict}; LIGGGHTS {}", outcomes(&lig));
+        }
+        let cell = |t: String| t.replace('|', "\\|");
+        let _ = writeln!(
+            s,
+            "| {} (`{}`, `{}`) | {} | {} | {} | {} | {} |",
+            cell(first.quantity.clone()),
+            check,
+            id,
+            cell(first.reference_text.clone()),
+            cell(values(&native)),
+            cell(values(&lig)),
+            cell(gaps(&native)),
+            cell(verdict)
+        );
+    }
+    if !inp.pending.is_empty() {
+        let _ = writeln!(s, "\nNot done, not compared ({}):", inp.pending.len());
+        for p in &inp.pending {
+            let _ = writeln!(s, "- `{}` [{}]: {}", p.case.name, p.engine, p.state);
+        }
+    }
+    s
 }

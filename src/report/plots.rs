@@ -1275,6 +1275,279 @@ fn scatter_panel<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, p: &ScatterP
     Ok(())
 }
 
+// ------------------------------------------------------------------------------------------ 6
+
+/// The group of a run in the time-history, crater and ejecta figures: projectile, bed, parameter
+/// set, engine and conventions. Runs that differ only in the impact point (a scatter) share one.
+fn run_group(r: &RunData) -> String {
+    format!("{} {}, {}", r.case.projectile.name, bed_label(&r.case), mass_series(&r.case, &r.engine))
+}
+
+/// The runs grouped by [`run_group`], in order of first appearance.
+fn run_groups(runs: &[RunData]) -> Vec<(String, Vec<&RunData>)> {
+    let mut groups: Vec<(String, Vec<&RunData>)> = Vec::new();
+    for r in runs {
+        let g = run_group(r);
+        match groups.iter_mut().find(|(name, _)| *name == g) {
+            Some((_, v)) => v.push(r),
+            None => groups.push((g, vec![r])),
+        }
+    }
+    groups
+}
+
+fn runs_label(n: usize) -> String {
+    if n == 1 { "1 run".into() } else { format!("{n} runs") }
+}
+
+/// Ejected mass and penetration depth against time (the layout of S14's figure of both against
+/// time), one line per run, one colour per [`run_group`]; the paper's ejected masses of the runs'
+/// exact set-ups as dashed lines in the group's colour.
+pub fn history(dir: &Path, inp: &ReportInput) -> Result<Figure, String> {
+    let size = (1000, 900);
+    let stem = "fig-history";
+    let title = "Ejected mass and penetration depth against time";
+    let has_data = inp.runs.iter().any(|r| !r.series.is_empty());
+    let groups = run_groups(inp.runs);
+    // The paper's ejected masses of set-ups that a group's run matches exactly, in its colour.
+    let refs: Vec<(usize, f64, Option<f64>)> = inp
+        .references
+        .entries()
+        .filter(|r| r.quantity == Quantity::EjectedMass && r.kind != Kind::CrossCode)
+        .filter_map(|r| {
+            let v = r.value?;
+            let g = groups.iter().position(|(_, runs)| runs.iter().any(|x| r.setup.fit(&x.case) == Fit::Exact))?;
+            Some((g, v, r.uncertainty.as_ref().map(|u| u.sigma)))
+        })
+        .collect();
+    let tmax = inp.runs.iter().flat_map(|r| r.series.last().map(|s| s.t_s)).fold(1e-3, f64::max) * 1e3;
+    let series_max = |f: fn(&crate::rundir::SeriesRow) -> f64| {
+        inp.runs.iter().flat_map(|r| r.series.iter().map(f)).fold(1.0, f64::max)
+    };
+    let mmax =
+        series_max(|s| s.ejected_g).max(refs.iter().map(|(_, v, s)| v + s.unwrap_or(0.0)).fold(0.0, f64::max)) * 1.1;
+    let dmax = series_max(|s| s.depth_mm) * 1.1;
+    let dmin = inp.runs.iter().flat_map(|r| r.series.iter().map(|s| s.depth_mm)).fold(0.0, f64::min) - 1.0;
+    render!(dir, stem, size, |root| {
+        if !has_data {
+            return no_data(root, title, &["no run has a series.csv".into()]);
+        }
+        let body = titled(root, title)?;
+        let (top, bottom) = body.split_vertically(body.dim_in_pixel().1 / 2);
+        let panels: [(&DrawingArea<_, Shift>, &str, f64, f64); 2] = [
+            (&top, "ejected mass, paper criterion (g)", 0.0, mmax),
+            (&bottom, "depth of the tip below the initial surface (mm)", dmin, dmax),
+        ];
+        for (p, (area, ydesc, lo, hi)) in panels.iter().enumerate() {
+            let mut chart = ChartBuilder::on(*area)
+                .margin(12)
+                .x_label_area_size(40)
+                .y_label_area_size(60)
+                .build_cartesian_2d(0.0..tmax, *lo..*hi)?;
+            chart
+                .configure_mesh()
+                .x_desc("time after start (ms)")
+                .y_desc(*ydesc)
+                .label_style(font(14))
+                .axis_desc_style(font(15))
+                .draw()?;
+            for (g, (name, runs)) in groups.iter().enumerate() {
+                let c = color(g);
+                let width = if runs.len() > 3 { 1 } else { 2 };
+                for (k, r) in runs.iter().enumerate() {
+                    let pts: Vec<(f64, f64)> =
+                        r.series.iter().map(|s| (s.t_s * 1e3, if p == 0 { s.ejected_g } else { s.depth_mm })).collect();
+                    let drawn = if r.engine == "native" {
+                        chart.draw_series(LineSeries::new(pts, c.stroke_width(width)))?
+                    } else {
+                        chart.draw_series(DashedLineSeries::new(pts, 6, 4, c.stroke_width(width)))?
+                    };
+                    if k == 0 && p == 0 {
+                        drawn
+                            .label(format!("{name} ({})", runs_label(runs.len())))
+                            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
+                    }
+                }
+            }
+            if p == 0 {
+                for (k, (g, v, sigma)) in refs.iter().enumerate() {
+                    let c = color(*g);
+                    if let Some(s) = sigma {
+                        chart.draw_series(std::iter::once(Rectangle::new(
+                            [(0.0, v - s), (tmax, v + s)],
+                            c.mix(0.12).filled(),
+                        )))?;
+                    }
+                    let line = chart.draw_series(DashedLineSeries::new(
+                        vec![(0.0, *v), (tmax, *v)],
+                        8,
+                        5,
+                        c.stroke_width(1),
+                    ))?;
+                    if k == 0 {
+                        line.label("S14 ejected mass of the set-up (± 1σ band where stated)")
+                            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], PAPER.stroke_width(1)));
+                    }
+                }
+                legend(&mut chart, SeriesLabelPosition::LowerRight, 13)?;
+            }
+        }
+        Ok(())
+    })?;
+    let caption = format!(
+        "Top: ejected mass by the paper's criterion (grains outside the container, and grains above its rim whose parabola lands outside) against time; bottom: depth of the projectile tip below the initial surface. One line per run (solid native, dashed other engines), one colour per projectile, bed, parameter set and engine ({} group{}; runs that differ only in the impact point share a colour). Dashed horizontal lines: the paper's ejected mass for a set-up a run matches exactly, with its ± 1σ band where the paper gives one.",
+        groups.len(),
+        if groups.len() == 1 { "" } else { "s" }
+    );
+    Ok(Figure { stem: stem.into(), title: title.into(), caption, size, has_data })
+}
+
+/// Crater profiles: the change of the surface height against the distance from the impact axis
+/// at the end of each run (result.json's `crater_profile_mm`), one colour per [`run_group`].
+pub fn crater(dir: &Path, inp: &ReportInput) -> Result<Figure, String> {
+    let size = (1000, 520);
+    let stem = "fig-crater";
+    let title = "Crater profile at the end of the run";
+    let has_data = inp.runs.iter().any(|r| !r.result.crater_profile_mm.is_empty());
+    let groups = run_groups(inp.runs);
+    let pts = || inp.runs.iter().flat_map(|r| r.result.crater_profile_mm.iter());
+    let rmax = pts().map(|p| p[0]).fold(1.0, f64::max) + 2.5;
+    let lo = pts().map(|p| p[1]).fold(0.0, f64::min) * 1.1 - 0.5;
+    let hi = pts().map(|p| p[1]).fold(0.0, f64::max) * 1.1 + 1.0;
+    render!(dir, stem, size, |root| {
+        if !has_data {
+            return no_data(root, title, &["no run has a crater profile".into()]);
+        }
+        let mut chart = ChartBuilder::on(root)
+            .caption(title, font(20))
+            .margin(12)
+            .x_label_area_size(40)
+            .y_label_area_size(60)
+            .build_cartesian_2d(0.0..rmax, lo..hi)?;
+        chart
+            .configure_mesh()
+            .x_desc("distance from the impact axis (mm)")
+            .y_desc("surface height change (mm)")
+            .label_style(font(14))
+            .axis_desc_style(font(15))
+            .draw()?;
+        chart.draw_series(std::iter::once(PathElement::new(vec![(0.0, 0.0), (rmax, 0.0)], GREY.stroke_width(1))))?;
+        for (g, (name, runs)) in groups.iter().enumerate() {
+            let c = color(g);
+            for (k, r) in runs.iter().enumerate() {
+                let line: Vec<(f64, f64)> = r.result.crater_profile_mm.iter().map(|p| (p[0], p[1])).collect();
+                let drawn = chart
+                    .draw_series(LineSeries::new(line.clone(), c.stroke_width(if runs.len() > 3 { 1 } else { 2 })))?;
+                if k == 0 {
+                    drawn
+                        .label(format!("{name} ({})", runs_label(runs.len())))
+                        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
+                }
+                chart.draw_series(line.into_iter().map(|p| Circle::new(p, 2, c.filled())))?;
+            }
+        }
+        legend(&mut chart, SeriesLabelPosition::LowerRight, 13)?;
+        Ok(())
+    })?;
+    let caption = "The top of the highest grain in each square column of the bed one grain diameter wide at the end of each run, averaged over the columns in each ring one grain diameter wide around the impact axis, minus the same ring's height before the impact (the grains present at the end, at their initial positions; negative: the crater, positive: its lip); one line per run, one colour per projectile, bed, parameter set and engine.".to_string();
+    Ok(Figure { stem: stem.into(), title: title.into(), caption, size, has_data })
+}
+
+/// Fractions of `values` in `bins` equal bins over [lo, hi) (values outside are left out of the
+/// bins but not of the total).
+fn histogram(values: &[f64], lo: f64, hi: f64, bins: usize) -> Vec<f64> {
+    let mut h = vec![0.0; bins];
+    let w = (hi - lo) / bins as f64;
+    for v in values {
+        let k = ((v - lo) / w).floor();
+        if k >= 0.0 && (k as usize) < bins {
+            h[k as usize] += 1.0;
+        }
+    }
+    let n = values.len().max(1) as f64;
+    h.iter().map(|c| c / n).collect()
+}
+
+/// Speed and angle distributions of the ejecta as they rise through the rim plane (result.json's
+/// `ejecta.crossings`), the crossings of each [`run_group`]'s runs pooled.
+pub fn ejecta(dir: &Path, inp: &ReportInput) -> Result<Figure, String> {
+    let size = (1100, 520);
+    let stem = "fig-ejecta";
+    let title = "Ejecta speed and angle as they rise through the rim plane";
+    let groups: Vec<(String, usize, Vec<f64>, Vec<f64>)> = run_groups(inp.runs)
+        .into_iter()
+        .map(|(name, runs)| {
+            let cr = || runs.iter().flat_map(|r| r.result.ejecta.crossings.iter());
+            (name, runs.len(), cr().map(|c| c.speed).collect(), cr().map(|c| c.angle_deg).collect())
+        })
+        .collect();
+    let has_data = groups.iter().any(|g| !g.2.is_empty());
+    let mut all: Vec<f64> = groups.iter().flat_map(|g| g.2.iter().copied()).collect();
+    all.sort_by(f64::total_cmp);
+    // The speed axis to the 99th percentile, so that a few fast grains do not squeeze the rest.
+    let vmax = all.get((all.len() as f64 * 0.99) as usize).copied().unwrap_or(1.0).max(1e-3) * 1.05;
+    let (vbins, abins) = (30, 18);
+    let hists: Vec<(Vec<f64>, Vec<f64>)> =
+        groups.iter().map(|g| (histogram(&g.2, 0.0, vmax, vbins), histogram(&g.3, 0.0, 90.0, abins))).collect();
+    let fmax = hists.iter().flat_map(|(a, b)| a.iter().chain(b)).fold(0.01f64, |m, x| m.max(*x)) * 1.15;
+    render!(dir, stem, size, |root| {
+        if !has_data {
+            return no_data(root, title, &["no run recorded a grain rising through the rim plane".into()]);
+        }
+        let body = titled(root, title)?;
+        let (left, right) = body.split_horizontally(body.dim_in_pixel().0 / 2);
+        for (p, area) in [left, right].iter().enumerate() {
+            let (hi, bins, xdesc) =
+                if p == 0 { (vmax, vbins, "speed (m/s)") } else { (90.0, abins, "angle above the horizontal (°)") };
+            let mut chart = ChartBuilder::on(area)
+                .margin(12)
+                .x_label_area_size(40)
+                .y_label_area_size(60)
+                .build_cartesian_2d(0.0..hi, 0.0..fmax)?;
+            chart
+                .configure_mesh()
+                .x_desc(xdesc)
+                .y_desc("fraction of the crossings per bin")
+                .label_style(font(13))
+                .axis_desc_style(font(14))
+                .draw()?;
+            let w = hi / bins as f64;
+            for (g, ((name, n_runs, speeds, angles), (hv, ha))) in groups.iter().zip(&hists).enumerate() {
+                if speeds.is_empty() {
+                    continue;
+                }
+                let c = color(g);
+                let h = if p == 0 { hv } else { ha };
+                // A step outline over the bins.
+                let mut line = vec![(0.0, 0.0)];
+                for (k, f) in h.iter().enumerate() {
+                    line.push((k as f64 * w, *f));
+                    line.push(((k + 1) as f64 * w, *f));
+                }
+                line.push((hi, 0.0));
+                let med = crate::rundir::median(if p == 0 { speeds.clone() } else { angles.clone() });
+                let drawn = chart.draw_series(LineSeries::new(line, c.stroke_width(2)))?;
+                drawn
+                    .label(format!(
+                        "{name} ({}, {} crossings, median {})",
+                        runs_label(*n_runs),
+                        speeds.len(),
+                        if p == 0 { format!("{} m/s", fmt_num(med)) } else { format!("{:.1}°", med) }
+                    ))
+                    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
+                chart.draw_series(DashedLineSeries::new(vec![(med, 0.0), (med, fmax)], 4, 4, c.stroke_width(1)))?;
+            }
+            legend(&mut chart, SeriesLabelPosition::UpperRight, 11)?;
+        }
+        Ok(())
+    })?;
+    let caption = format!(
+        "Every grain seen rising through the plane of the container's rim inside its radius, once per grain, with the velocity of the first series sample above the plane: the distribution of its speed (left, {vbins} bins to the 99th percentile of all crossings, {} m/s) and of its angle above the horizontal (right, 5° bins); the crossings of runs of one projectile, bed, parameter set and engine pooled, each bin as a fraction of the group's crossings. Dashed vertical lines: the group's medians.",
+        fmt_num(vmax)
+    );
+    Ok(Figure { stem: stem.into(), title: title.into(), caption, size, has_data })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -108,6 +108,7 @@ fn paper_suites_expand_to_the_papers_matrices() {
         ("table2-rolling.toml", 7),
         ("scatter-5mm.toml", 9),
         ("scatter-3mm.toml", 9),
+        ("projectiles-5mm-ps2.toml", 7),
         ("microgravity.toml", 1),
         ("penetrate-sphere.toml", 2),
     ];
@@ -133,4 +134,27 @@ fn paper_suites_expand_to_the_papers_matrices() {
         assert!((d - circle).abs() < 1e-12, "{}: {d}", c.name);
     }
     assert_eq!(s5.cases.iter().filter(|c| c.name.ends_with("-p0")).count(), 1, "one primary point");
+    // The projectile row: every projectile once, at the primary point, on the scatter's bed and
+    // material; its 90° cone member is the scatter's primary point (the same case but the name).
+    let row = Suite::from_file(&root().join("cases/paper/projectiles-5mm-ps2.toml")).unwrap();
+    let mut shapes: Vec<&str> = row.cases.iter().map(|c| c.projectile.name.as_str()).collect();
+    shapes.sort();
+    let mut all = ejecta::case::presets::PROJECTILES.to_vec();
+    all.sort();
+    assert_eq!(shapes, all);
+    let p0 = s5.cases.iter().find(|c| c.name.ends_with("-p0")).unwrap();
+    for c in &row.cases {
+        assert_eq!(
+            (c.impact_point, c.bed.hash(), &c.materials),
+            (p0.impact_point, p0.bed.hash(), &p0.materials),
+            "{}",
+            c.name
+        );
+    }
+    let mut cone = row.cases.iter().find(|c| c.projectile.name == "cone90").unwrap().clone();
+    cone.name = p0.name.clone();
+    cone.description = p0.description.clone();
+    assert_eq!(&cone, p0);
+    // Table 2's rows run as the fast baseline too.
+    assert!(t2.cases.iter().all(|c| c.run == p0.run), "Table 2 members stop and sleep as the scatter's");
 }

@@ -524,3 +524,61 @@ fn a_finished_outside_run_is_adopted_as_a_member() {
     let want = original["ejected_mass_g"].as_f64().unwrap();
     assert!((mass - want).abs() <= 1e-9 * want.abs().max(1.0), "results.csv {mass} g, the adopted run {want} g");
 }
+
+/// Two campaigns collected into one report (`ejecta collect A B --report R`): each gets its
+/// results.csv, the report holds the runs of both, a run both campaigns hold (the same impact in
+/// each, identical final states) counted once with a note, the time-history, crater and ejecta
+/// figures, and the paper table `summary.md`. Without `--report` the command is refused (exit 2).
+#[test]
+fn several_campaigns_are_collected_into_one_report() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path();
+    let (suite_a, beds) = fixture_with(dir, 0.004, &[9.0, 11.0]);
+    let suite_b = dir.join("suite-b.toml");
+    std::fs::write(&suite_b, suite_text(&[11.0, 12.0])).unwrap();
+    let (a, b) = (dir.join("camp-a"), dir.join("camp-b"));
+    for (suite, camp) in [(&suite_a, &a), (&suite_b, &b)] {
+        let (out, _) = sweep(suite, camp, &beds, &["--jobs", "2", "--quiet"]);
+        assert!(out.status.success(), "{}\n{}", text(&out.stdout), text(&out.stderr));
+    }
+    assert_eq!(
+        result(&a, "tiny-v2")["final_state_hash"],
+        result(&b, "tiny-v1")["final_state_hash"],
+        "the 11-m/s member of each campaign is the same run"
+    );
+    let collect = |extra: &[&str]| {
+        ejecta().arg("collect").arg(&a).arg(&b).args(["--no-restitution", "--quiet"]).args(extra).output().unwrap()
+    };
+    let out = collect(&[]);
+    assert_eq!(out.status.code(), Some(2), "{}", text(&out.stdout));
+    assert!(text(&out.stderr).contains("--report"), "{}", text(&out.stderr));
+    assert!(!a.join("results.csv").exists() && !a.join("report").exists(), "nothing written on a refusal");
+
+    let report = dir.join("report");
+    let out = collect(&["--report", report.to_str().unwrap()]);
+    assert!(matches!(out.status.code(), Some(0 | 1)), "{}\n{}", text(&out.stdout), text(&out.stderr));
+    let so = text(&out.stdout);
+    for camp in [&a, &b] {
+        assert_eq!(csv_rows(camp).len(), 3, "a header and two members in {}", camp.display());
+        assert!(so.contains(&camp.join("results.csv").display().to_string()), "{so}");
+    }
+    let html = std::fs::read_to_string(report.join("index.html")).unwrap();
+    assert!(html.contains("3 runs."), "three distinct runs in the report");
+    assert!(html.contains("is the same run as tiny-v2"), "the duplicate is named in a note");
+    // A few milliseconds of impact may lift no grain through the rim plane yet.
+    let crossings: u64 = [(&a, "tiny-v1"), (&a, "tiny-v2"), (&b, "tiny-v2")]
+        .iter()
+        .map(|(c, id)| result(c, id)["ejecta"]["n_crossings"].as_u64().unwrap())
+        .sum();
+    for fig in ["fig-history", "fig-crater", "fig-ejecta"] {
+        assert!(html.contains(&format!("id=\"{fig}\"")), "{fig} not in the page");
+        let svg = std::fs::read_to_string(report.join(format!("{fig}.svg"))).unwrap();
+        if fig == "fig-ejecta" && crossings == 0 {
+            assert!(svg.contains("no run recorded a grain rising"), "{fig} without crossings");
+        } else {
+            assert!(svg.contains("(3 runs"), "{fig}: the three runs are one group");
+        }
+    }
+    let summary = std::fs::read_to_string(report.join("summary.md")).unwrap();
+    assert!(summary.starts_with("| quantity (check) | reference | native | LIGGGHTS |"), "{summary}");
+}
