@@ -261,6 +261,7 @@ impl PrepState {
             });
         }
         st.world.refresh_shapes();
+        st.world.shrink_to_fit();
         Ok(st)
     }
 }

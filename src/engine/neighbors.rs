@@ -679,6 +679,33 @@ impl NeighborList {
             + self.wall_history.capacity() * std::mem::size_of::<History>()
     }
 
+    /// Releases the spare capacity of the lists (a list decoded from a checkpoint is allocated by
+    /// doubling and holds up to twice its length); the lists' contents are unchanged.
+    pub fn shrink_to_fit(&mut self) {
+        for v in [
+            &mut self.row_start,
+            &mut self.partner,
+            &mut self.cross_start,
+            &mut self.col_start,
+            &mut self.col_slot,
+            &mut self.item_reach_start,
+            &mut self.item_reach,
+            &mut self.col_row_start,
+            &mut self.col_row,
+            &mut self.row_slot,
+            &mut self.wall_particle,
+            &mut self.wall_index,
+        ] {
+            v.shrink_to_fit();
+        }
+        self.history.shrink_to_fit();
+        self.wall_history.shrink_to_fit();
+        self.ref_pos.shrink_to_fit();
+        if let Some(g) = self.grid.as_mut() {
+            g.keyed.shrink_to_fit();
+        }
+    }
+
     /// Heap memory of the positions at the last rebuild and of its cell grid, kept for partial
     /// rebuilds (bytes).
     pub fn ref_pos_bytes(&self) -> usize {

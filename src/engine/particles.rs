@@ -118,6 +118,19 @@ impl Particles {
         idx
     }
 
+    /// Releases the arrays' spare capacity (arrays decoded from a checkpoint are allocated by
+    /// doubling and hold up to twice their length); their contents are unchanged.
+    pub fn shrink_to_fit(&mut self) {
+        self.id.shrink_to_fit();
+        for v in [&mut self.pos, &mut self.vel, &mut self.omega, &mut self.force, &mut self.torque, &mut self.anchor] {
+            v.shrink_to_fit();
+        }
+        self.radius.shrink_to_fit();
+        self.mass.shrink_to_fit();
+        self.material.shrink_to_fit();
+        self.quiet.shrink_to_fit();
+    }
+
     /// Approximate heap memory of the particle arrays (bytes).
     pub fn heap_bytes(&self) -> usize {
         self.id.capacity() * 4

@@ -830,7 +830,16 @@ impl World {
     pub fn from_bytes(bytes: &[u8]) -> Result<World, postcard::Error> {
         let mut w: World = postcard::from_bytes(bytes)?;
         w.refresh_shapes();
+        w.shrink_to_fit();
         Ok(w)
+    }
+
+    /// Releases the spare capacity of the particle arrays and the neighbour lists: call it on a
+    /// world decoded from a checkpoint, whose arrays the decoder grew by doubling (up to twice
+    /// the heap of the world that was saved). Changes no result.
+    pub fn shrink_to_fit(&mut self) {
+        self.particles.shrink_to_fit();
+        self.nl.shrink_to_fit();
     }
 
     /// Must be called after bodies are added, removed or re-shaped by hand.

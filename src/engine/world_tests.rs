@@ -69,6 +69,45 @@ fn checkpoint_with_walls_and_a_dynamic_body_continues_identically() {
     assert_eq!(w.state_hash(), restored.state_hash());
 }
 
+/// A world restored from a checkpoint holds no more heap than the world saved: the decoder grows
+/// an array of more than 1 MiB by doubling (up to twice its length) unless the restored world
+/// releases the spare capacity. 50,000 grains in a touching lattice, so that the particle arrays
+/// and the pair history are above that size; the restored world continues bit for bit.
+#[test]
+fn a_restored_world_holds_no_more_heap_than_the_world_saved() {
+    let (r, m) = (1e-3, 1e-5);
+    let mat = PairMaterial { kn: 1e4, kt: 2.0 / 7.0 * 1e4, eps_n: 0.5, eps_t: 0.5, mu_s: 0.5, mu_r: 0.0, mu_t: 0.0 };
+    let mut p = Particles::default();
+    for k in 0..20 {
+        for j in 0..50 {
+            for i in 0..50 {
+                let x = DVec3::new(i as f64, j as f64, k as f64) * 1.999 * r + DVec3::splat(r);
+                p.push(x, DVec3::ZERO, r, m, 0);
+            }
+        }
+    }
+    let plane =
+        BodyPart { shape: Shape::Plane(Plane { origin: DVec3::ZERO, normal: DVec3::Z }), material: 1, spin: 0.0 };
+    let bodies = vec![Body::walls("floor", vec![plane], Prescribed::default())];
+    let cfg = WorldConfig { h: 1e-6, gravity: DVec3::new(0.0, 0.0, -9.81), skin: 2e-4, ..WorldConfig::default() };
+    let mut w = World::new(p, bodies, MaterialTable::uniform(2, PairLaw::from(&mat)), cfg);
+    w.run_steps(2).unwrap();
+    assert!(w.nl.history.len() > 100_000, "{} pairs", w.nl.history.len());
+    let mut restored = World::from_bytes(&w.to_bytes()).unwrap();
+    let (saved, back) = (w.heap_breakdown(), restored.heap_breakdown());
+    assert!(back.particles <= saved.particles, "particles {} B restored, {} B saved", back.particles, saved.particles);
+    assert!(
+        back.pair_history <= saved.pair_history,
+        "pair history {} B restored, {} B saved",
+        back.pair_history,
+        saved.pair_history
+    );
+    assert!(back.total() <= saved.total(), "{back:?} restored, {saved:?} saved");
+    w.run_steps(3).unwrap();
+    restored.run_steps(3).unwrap();
+    assert_eq!(w.state_hash(), restored.state_hash());
+}
+
 /// Sleeping: a grain at rest on a plane falls asleep after the quiet steps and
 /// stays frozen bit for bit; a grain falling onto it wakes it, and both then move.
 #[test]

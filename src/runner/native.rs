@@ -329,6 +329,8 @@ fn load_checkpoint(dir: &Path) -> Result<(Case, RunState), RunError> {
     let mut st: RunState = crate::checkpoint::decode(RUN_TAG, &bytes)
         .map_err(|e| RunError::Format { path: cp.clone(), message: format!("cannot resume this run: {e}") })?;
     st.world.refresh_shapes();
+    st.world.shrink_to_fit();
+    st.initial.shrink_to_fit();
     // The spring frame is not in the checkpoint (its layout predates the option): from the case.
     st.world.cfg.options.spring_frame = case.spring_frame;
     st.world.cfg.options.facet_point = case.facet_point;
