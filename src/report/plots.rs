@@ -197,6 +197,16 @@ fn mass_series(case: &crate::case::Case, engine: &str) -> String {
     }
 }
 
+/// The case with its name, description and impact point cleared: runs whose cases agree on it
+/// are one set-up at several impact points.
+fn but_the_impact_point(case: &crate::case::Case) -> crate::case::Case {
+    let mut c = case.clone();
+    c.name.clear();
+    c.description.clear();
+    c.impact_point = [0.0, 0.0];
+    c
+}
+
 /// What one bar slot shows: a run's ejected mass (g), or the state of a member without one.
 enum Slot {
     Mass(f64),
@@ -251,19 +261,30 @@ pub fn ejected_mass(dir: &Path, inp: &ReportInput) -> Result<Figure, String> {
             .chain(pending.iter().map(|p| (&p.case, p.engine.as_str())))
             .collect();
         // Runs of one projectile that share a parameter set, engine and conventions but differ
-        // otherwise (impact point, speed, …) each get their own bar, named by their case.
+        // otherwise (speed, …) each get their own bar, named by their case; runs that differ only
+        // in the impact point (a scatter) share one bar, their mean ± 1σ.
         let mut cases_of: std::collections::HashMap<(String, String), std::collections::BTreeSet<String>> =
             Default::default();
+        let mut setups_of: std::collections::HashMap<(String, String), Vec<crate::case::Case>> = Default::default();
         for (case, engine) in &members {
-            cases_of
-                .entry((case.projectile.name.clone(), mass_series(case, engine)))
-                .or_default()
-                .insert(case.name.clone());
+            let key = (case.projectile.name.clone(), mass_series(case, engine));
+            cases_of.entry(key.clone()).or_default().insert(case.name.clone());
+            let setups = setups_of.entry(key).or_default();
+            let setup = but_the_impact_point(case);
+            if !setups.contains(&setup) {
+                setups.push(setup);
+            }
         }
         let series_of = |case: &crate::case::Case, engine: &str| {
             let base = mass_series(case, engine);
-            let shared = cases_of.get(&(case.projectile.name.clone(), base.clone())).is_some_and(|c| c.len() > 1);
-            if shared { format!("{base} · {}", case.name) } else { base }
+            let key = (case.projectile.name.clone(), base.clone());
+            let n = cases_of.get(&key).map_or(0, |c| c.len());
+            let one_setup = setups_of.get(&key).is_some_and(|s| s.len() == 1);
+            match (n, one_setup) {
+                (0 | 1, _) => base,
+                (n, true) => format!("{base} · {n} impact points"),
+                (_, false) => format!("{base} · {}", case.name),
+            }
         };
         let mut series: Vec<String> = members.iter().map(|(c, e)| series_of(c, e)).collect();
         series.sort();
@@ -350,7 +371,7 @@ pub fn ejected_mass(dir: &Path, inp: &ReportInput) -> Result<Figure, String> {
         .filter(|r| r.kind == Kind::Experiment && r.quantity == Quantity::EjectedMass)
         .collect();
     let mut caption = format!(
-        "Bars: ejected mass (paper criterion) of each run, grouped by projectile{}; one colour per parameter set and engine (and, for native runs in another code's conventions, those conventions). {n_paper} paper values drawn; grey markers and bands are paper-scale values shown for orientation only where the run is not the paper's set-up. {n_xcode} recorded values of the other codes drawn as diamonds on the bar of the case they were recorded for.",
+        "Bars: ejected mass (paper criterion) of each run, grouped by projectile{}; one colour per parameter set and engine (and, for native runs in another code's conventions, those conventions). Runs that differ only in the impact point share one bar: their mean, each run a white dot, ± 1σ in black, and how many of the members are done. {n_paper} paper values drawn; grey markers and bands are paper-scale values shown for orientation only where the run is not the paper's set-up. {n_xcode} recorded values of the other codes drawn as diamonds on the bar of the case they were recorded for.",
         if n_panels > 1 { ", one panel per bed" } else { "" }
     );
     if n_pending > 0 {
@@ -418,30 +439,80 @@ fn mass_panel<DB: DrawingBackend>(
     }
     for (si, name) in panel.series.iter().enumerate() {
         let c = color(si);
-        let bars: Vec<Rectangle<(f64, f64)>> = panel
-            .bars
-            .iter()
-            .filter(|b| b.1 == si)
-            .filter_map(|(gi, _, slot)| match slot {
-                Slot::Mass(m) => {
-                    let x0 = bar_x0(*gi, si);
-                    Some(Rectangle::new([(x0, 0.0), (x0 + width * 0.92, *m)], c.filled()))
+        // Each projectile's bar of this series: the mean of its runs (one run: its mass), with
+        // the runs as dots and ± 1σ when there are several (a scatter).
+        let mut slots: Vec<(usize, Vec<f64>, usize)> = Vec::new();
+        for (gi, _, slot) in panel.bars.iter().filter(|b| b.1 == si) {
+            let k = match slots.iter().position(|x| x.0 == *gi) {
+                Some(k) => k,
+                None => {
+                    slots.push((*gi, Vec::new(), 0));
+                    slots.len() - 1
                 }
-                Slot::Pending(_) => None,
+            };
+            match slot {
+                Slot::Mass(m) => slots[k].1.push(*m),
+                Slot::Pending(_) => slots[k].2 += 1,
+            }
+        }
+        let bars: Vec<Rectangle<(f64, f64)>> = slots
+            .iter()
+            .filter(|x| !x.1.is_empty())
+            .map(|(gi, ms, _)| {
+                let x0 = bar_x0(*gi, si);
+                let mean = ms.iter().sum::<f64>() / ms.len() as f64;
+                Rectangle::new([(x0, 0.0), (x0 + width * 0.92, mean)], c.filled())
             })
             .collect();
         chart
             .draw_series(bars)?
             .label(name.clone())
             .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 18, y + 5)], c.filled()));
-        for (gi, _, slot) in panel.bars.iter().filter(|b| b.1 == si) {
-            let Slot::Pending(state) = slot else { continue };
+        for (gi, ms, n_pending) in slots.iter().filter(|x| !x.1.is_empty()) {
+            let xc = bar_x0(*gi, si) + width * 0.46;
+            let s = crate::compare::stats::Sample::of(ms);
+            if ms.len() > 1 {
+                chart.draw_series(ms.iter().map(|m| Circle::new((xc, *m), 3, WHITE.filled())))?;
+                chart.draw_series(std::iter::once(ErrorBar::new_vertical(
+                    xc,
+                    s.mean - s.sd,
+                    s.mean,
+                    s.mean + s.sd,
+                    BLACK.stroke_width(1),
+                    8,
+                )))?;
+            }
+            if *n_pending > 0 {
+                chart.draw_series(std::iter::once(Text::new(
+                    format!("{} of {} done", ms.len(), ms.len() + n_pending),
+                    (xc, ms.iter().copied().fold(s.mean + s.sd.max(0.0), f64::max) + 0.03 * ymax),
+                    font(11).color(&c).transform(FontTransform::Rotate270).pos(Pos::new(HPos::Left, VPos::Center)),
+                )))?;
+            }
+        }
+        // A bar without any run: an outline labelled with its members' states.
+        for (gi, _, _) in slots.iter().filter(|x| x.1.is_empty()) {
+            let mut states: Vec<&str> = Vec::new();
+            for (_, _, slot) in panel.bars.iter().filter(|b| b.1 == si && b.0 == *gi) {
+                if let Slot::Pending(state) = slot {
+                    states.push(state);
+                }
+            }
+            let label = match states.as_slice() {
+                [one] => one.to_string(),
+                many => format!("{} members: {}", many.len(), {
+                    let mut u = many.to_vec();
+                    u.sort();
+                    u.dedup();
+                    u.join(", ")
+                }),
+            };
             let x0 = bar_x0(*gi, si);
             let h = 0.06 * ymax;
             chart
                 .draw_series(std::iter::once(Rectangle::new([(x0, 0.0), (x0 + width * 0.92, h)], c.stroke_width(2))))?;
             chart.draw_series(std::iter::once(Text::new(
-                state.clone(),
+                label,
                 (x0 + width * 0.46, h * 1.15),
                 font(12).color(&c).transform(FontTransform::Rotate270).pos(Pos::new(HPos::Left, VPos::Center)),
             )))?;

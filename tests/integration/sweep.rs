@@ -312,8 +312,8 @@ fn sweep_interrupted_by_sigterm_resumes_and_unfinished_members_are_marked() {
 }
 
 /// `collect` draws a scatter that is tested against a published mean ± σ as its own figure
-/// (each run, their mean ± 1σ, the reference, the test), and a campaign without such a test has
-/// no scatter figure.
+/// (each run, their mean ± 1σ, the reference, the test), and as one bar of the ejected-mass
+/// figure; a campaign without such a test has no scatter figure.
 #[test]
 fn collect_draws_the_impact_point_scatter_tested_against_a_reference() {
     let tmp = tempfile::tempdir().unwrap();
@@ -368,6 +368,10 @@ fn collect_draws_the_impact_point_scatter_tested_against_a_reference() {
     for word in ["3 runs [native] against lab.tiny.depth", "mean", "reference", "Welch", "n = 3"] {
         assert!(svg.contains(word), "{word} not in the scatter figure");
     }
+    // The ejected-mass figure draws the three impact points as one bar (their mean ± 1σ).
+    let bars = std::fs::read_to_string(camp.join("report/fig-ejected-mass.svg")).unwrap();
+    assert!(bars.contains("PS2 [native] · 3 impact points"), "the scatter is one series");
+    assert!(!bars.contains("· tiny-scatter-p1"), "no bar of its own for a scatter member");
 
     // Without the reference there is no statistical test and no scatter figure.
     let out = collect_with(None);
