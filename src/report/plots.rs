@@ -1372,8 +1372,8 @@ fn runs_label(n: usize) -> String {
 }
 
 /// Ejected mass and penetration depth against time (the layout of S14's figure of both against
-/// time), one line per run, one colour per [`run_group`]; the paper's ejected masses of the runs'
-/// exact set-ups as dashed lines in the group's colour.
+/// time), one line per run, one colour per projectile, bed, parameter set and engine; the
+/// paper's ejected masses of the runs' exact set-ups as dashed lines in the group's colour.
 pub fn history(dir: &Path, inp: &ReportInput) -> Result<Figure, String> {
     let size = (1000, 900);
     let stem = "fig-history";
@@ -1474,7 +1474,8 @@ pub fn history(dir: &Path, inp: &ReportInput) -> Result<Figure, String> {
 }
 
 /// Crater profiles: the change of the surface height against the distance from the impact axis
-/// at the end of each run (result.json's `crater_profile_mm`), one colour per [`run_group`].
+/// at the end of each run (result.json's `crater_profile_mm`), one colour per projectile, bed,
+/// parameter set and engine.
 pub fn crater(dir: &Path, inp: &ReportInput) -> Result<Figure, String> {
     let size = (1000, 520);
     let stem = "fig-crater";
@@ -1540,7 +1541,8 @@ fn histogram(values: &[f64], lo: f64, hi: f64, bins: usize) -> Vec<f64> {
 }
 
 /// Speed and angle distributions of the ejecta as they rise through the rim plane (result.json's
-/// `ejecta.crossings`), the crossings of each [`run_group`]'s runs pooled.
+/// `ejecta.crossings`), the crossings of the runs of one projectile, bed, parameter set and
+/// engine pooled.
 pub fn ejecta(dir: &Path, inp: &ReportInput) -> Result<Figure, String> {
     let size = (1100, 520);
     let stem = "fig-ejecta";
