@@ -106,8 +106,12 @@ pub fn run(a: Args) -> Result<Outcome, InputError> {
         .map(|(dir, c)| format!("campaign {} of {}: {}", dir.display(), c.manifest.source, c.manifest.description))
         .collect::<Vec<_>>()
         .join("; ");
-    let mut engines: Vec<String> = manifests.iter().map(|m| m.engine.clone()).collect();
-    engines.dedup();
+    let mut engines: Vec<String> = Vec::new();
+    for m in &manifests {
+        if !engines.contains(&m.engine) {
+            engines.push(m.engine.clone());
+        }
+    }
     let input = ReportInput {
         suite: suite_name,
         description,

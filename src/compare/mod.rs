@@ -311,6 +311,13 @@ enum Varying {
     ImpactPoint,
 }
 
+/// The key of a statistical sample: runs share it when their cases differ only in the impact
+/// point (and their names), in the same contact conventions; the runs of one engine with one key
+/// are tested as one sample against a published mean ± σ.
+pub fn sample_key(case: &Case) -> String {
+    group_key(case, Varying::ImpactPoint)
+}
+
 /// Runs that differ only in `varying` share a key. A sample's key (`ImpactPoint`) also holds the
 /// contact conventions (contact options, wall mesh, k_t convention), so that runs in different
 /// conventions are tested as separate samples.
@@ -580,7 +587,7 @@ fn evaluate_check(r: &Reference, c: &Check, runs: &[RunData], out: &mut Vec<Verd
                     // One sample per set-up: runs that differ only in the impact point.
                     let mut samples: BTreeMap<String, Vec<&RunData>> = BTreeMap::new();
                     for x in &sel {
-                        samples.entry(group_key(&x.0.case, Varying::ImpactPoint)).or_default().push(x.0);
+                        samples.entry(sample_key(&x.0.case)).or_default().push(x.0);
                     }
                     for sample in samples.values() {
                         made.push(statistical(&ctx, sample, *alpha));

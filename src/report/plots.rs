@@ -197,16 +197,6 @@ fn mass_series(case: &crate::case::Case, engine: &str) -> String {
     }
 }
 
-/// The case with its name, description and impact point cleared: runs whose cases agree on it
-/// are one set-up at several impact points.
-fn but_the_impact_point(case: &crate::case::Case) -> crate::case::Case {
-    let mut c = case.clone();
-    c.name.clear();
-    c.description.clear();
-    c.impact_point = [0.0, 0.0];
-    c
-}
-
 /// What one bar slot shows: a run's ejected mass (g), or the state of a member without one.
 enum Slot {
     Mass(f64),
@@ -262,18 +252,14 @@ pub fn ejected_mass(dir: &Path, inp: &ReportInput) -> Result<Figure, String> {
             .collect();
         // Runs of one projectile that share a parameter set, engine and conventions but differ
         // otherwise (speed, …) each get their own bar, named by their case; runs that differ only
-        // in the impact point (a scatter) share one bar, their mean ± 1σ.
-        let mut cases_of: std::collections::HashMap<(String, String), std::collections::BTreeSet<String>> =
-            Default::default();
-        let mut setups_of: std::collections::HashMap<(String, String), Vec<crate::case::Case>> = Default::default();
+        // in the impact point (one statistical sample, `compare::sample_key`) share one bar, their
+        // mean ± 1σ.
+        type Names = std::collections::HashMap<(String, String), std::collections::BTreeSet<String>>;
+        let (mut cases_of, mut setups_of) = (Names::default(), Names::default());
         for (case, engine) in &members {
             let key = (case.projectile.name.clone(), mass_series(case, engine));
             cases_of.entry(key.clone()).or_default().insert(case.name.clone());
-            let setups = setups_of.entry(key).or_default();
-            let setup = but_the_impact_point(case);
-            if !setups.contains(&setup) {
-                setups.push(setup);
-            }
+            setups_of.entry(key).or_default().insert(crate::compare::sample_key(case));
         }
         let series_of = |case: &crate::case::Case, engine: &str| {
             let base = mass_series(case, engine);

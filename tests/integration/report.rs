@@ -86,25 +86,30 @@ fn verdict(check: &str, cases: &[&str], gated: bool, within: bool, measured: f64
     }
 }
 
-/// The page of these verdicts (no runs, no references) with two figures.
-fn html_of(verdicts: Vec<Verdict>) -> String {
-    let ev = Evaluation { verdicts, coverage: Vec::new() };
-    let refs = ReferenceSet::default();
-    let inp = ReportInput {
+/// A report of the evaluation `ev` without runs.
+fn input_of<'a>(ev: &'a Evaluation, refs: &'a ReferenceSet) -> ReportInput<'a> {
+    ReportInput {
         suite: "test".into(),
         description: "synthetic verdicts".into(),
         command: "test".into(),
         engines: vec!["native".into()],
         runs: &[],
-        evaluation: &ev,
-        references: &refs,
+        evaluation: ev,
+        references: refs,
         tolerances_path: "reference/tolerances.toml".into(),
         notes: vec!["a note".into()],
         restitution: Vec::new(),
         wall_time_s: 1.0,
         generated_utc: "2025-01-01T00:00:00Z".into(),
         pending: Vec::new(),
-    };
+    }
+}
+
+/// The page of these verdicts (no runs, no references) with two figures.
+fn html_of(verdicts: Vec<Verdict>) -> String {
+    let ev = Evaluation { verdicts, coverage: Vec::new() };
+    let refs = ReferenceSet::default();
+    let inp = input_of(&ev, &refs);
     let fig = |stem: &str| Figure {
         stem: stem.into(),
         title: format!("figure {stem}"),
@@ -245,4 +250,44 @@ fn a_failed_gate_colours_its_cells_and_links_to_its_check() {
     // The failed row says by how much.
     assert!(html.contains("<td class=\"o nw\">FAIL</td>"));
     assert!(html.contains("<td class=\"num nw\">1.000 g</td>"), "outside by 1 g");
+}
+
+/// summary.md: one row per (check, reference) of the like-for-like paper comparisons, a per-run
+/// check over several runs as the range of their values and gaps with its verdicts counted, the
+/// LIGGGHTS verdict of the same reference in its own column; analogues and invariants left out.
+#[test]
+fn the_paper_table_has_a_row_per_published_value_compared_like_for_like() {
+    let paper = |engine: &str, case: &str, measured: f64, within: bool, fit: Fit| Verdict {
+        category: Category::Paper,
+        reference_id: "s14.mass".into(),
+        reference_text: "28 ± 2 g".into(),
+        engine: engine.into(),
+        fit,
+        ..verdict("paper.mass", &[case], true, within, measured, "a reason")
+    };
+    let verdicts = vec![
+        paper("native", "p0", 30.0, true, Fit::Exact),
+        paper("native", "p1", 32.5, false, Fit::Exact),
+        paper("liggghts", "p0", 31.0, true, Fit::Exact),
+        paper("native", "small-bed", 60.0, true, Fit::Analogue),
+        verdict("energy.budget", &["p0"], true, true, 0.5, "a bound"),
+    ];
+    let ev = Evaluation { verdicts, coverage: Vec::new() };
+    let refs = ReferenceSet::default();
+    let table = ejecta::report::summary_table(&input_of(&ev, &refs));
+    let rows: Vec<&str> = table.lines().filter(|l| l.starts_with("| ")).collect();
+    assert_eq!(rows.len(), 2, "a header and one row:\n{table}");
+    let cells: Vec<&str> = rows[1].trim_matches('|').split(" | ").map(str::trim).collect();
+    assert_eq!(
+        cells,
+        [
+            "a quantity (`paper.mass`, `s14.mass`)",
+            "28 ± 2 g",
+            "30.000–32.500 g (2 runs)",
+            "31.0000 g",
+            "+29.000 to +31.500 g",
+            "native 1 pass, 1 FAIL; LIGGGHTS pass"
+        ],
+        "{table}"
+    );
 }
